@@ -1,0 +1,148 @@
+/*
+ * src/light.c - the lighting equation (see include/qlight/light.h).
+ *
+ * Working precision: directions are Q2.30 unit vectors, dot products Q2.30,
+ * colour terms Q4.28 (range +-8, saturating), so the rounding of the
+ * arithmetic stays far below one 8-bit level; what is left is the error of
+ * the direction vectors and of the power (see README, "Accuracy").
+ */
+#include <qlight/light.h>
+#include "ql_internal.h"
+
+#define ONE28 (1 << 28)
+
+/* Channel of Q4.28 -> Q16.16 clamped to [0, 1]. */
+static ql_fix channel_out(int32_t acc28)
+{
+    if (acc28 <= 0)
+        return 0;
+    uint32_t v = ((uint32_t)acc28 + 0x800u) >> 12;
+    return v > QL_FIX_ONE ? QL_FIX_ONE : (ql_fix)v;
+}
+
+/* f_att = min(1, 1 / (c1 + c2 d + c3 d^2)) in Q4.28; negative c's count as 0. */
+static int32_t attenuation28(const ql_light *lt, ql_fix d)
+{
+    uint32_t c1 = lt->c1 > 0 ? (uint32_t)lt->c1 : 0u;
+    uint32_t c2 = lt->c2 > 0 ? (uint32_t)lt->c2 : 0u;
+    uint32_t c3 = lt->c3 > 0 ? (uint32_t)lt->c3 : 0u;
+    if ((c1 | c2 | c3) == 0)
+        return ONE28;
+    uint32_t ud = d > 0 ? (uint32_t)d : 0u;
+    uint32_t dd = (uint32_t)ql__mulsh16((int32_t)ud, (int32_t)ud); /* saturates at QL_FIX_MAX */
+    /* The denominator in Q32: each term below 2^62, the sum below 2^63. */
+    uint64_t D = ((uint64_t)c1 << 16) + ql__umul64(c2, ud) + ql__umul64(c3, dd);
+    if (D <= ((uint64_t)1 << 32))
+        return ONE28;
+    if (D < ((uint64_t)1 << 39)) {
+        /* Denominator below 128: divide in Q24 for a 2^-24 relative error. */
+        uint32_t den24 = (uint32_t)((D + 0x80u) >> 8);
+        return (int32_t)ql__divfrac(1u << 24, den24, 28);
+    }
+    uint64_t den16 = (D + 0x8000u) >> 16;
+    uint32_t dn = den16 > 0xFFFFFFFFu ? 0xFFFFFFFFu : (uint32_t)den16;
+    return (int32_t)ql__divfrac(1u << 16, dn, 28);
+}
+
+/* R = 2 (N.L) N - L for Q2.30 unit vectors, given nl = N.L. */
+static ql__v30 reflect30(ql__v30 l, ql__v30 n, int32_t nl)
+{
+    ql__v30 r = {
+        ql__subs(ql__mulsh29(nl, n.x), l.x),
+        ql__subs(ql__mulsh29(nl, n.y), l.y),
+        ql__subs(ql__mulsh29(nl, n.z), l.z),
+    };
+    return r;
+}
+
+/* Q16.16 -> Q2.30 clamped to the representable [-2, 2). */
+static int32_t fix_to_30(ql_fix a)
+{
+    if (a >= 2 * QL_FIX_ONE)
+        return INT32_MAX;
+    if (a < -2 * QL_FIX_ONE)
+        return INT32_MIN;
+    return a * (1 << 14);
+}
+
+ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_vec3 normal)
+{
+    ql_rgb out = { 0, 0, 0 };
+    if (!scene || !m)
+        return out;
+
+    /* Ambient: Ia ka Od. */
+    int32_t acc_r = ql__mulsh16(ql__mulsh4(scene->ambient.r, m->ka), m->diffuse.r);
+    int32_t acc_g = ql__mulsh16(ql__mulsh4(scene->ambient.g, m->ka), m->diffuse.g);
+    int32_t acc_b = ql__mulsh16(ql__mulsh4(scene->ambient.b, m->ka), m->diffuse.b);
+
+    ql__v30 N, V;
+    if (ql__normalize30(normal, &N, 0) && scene->lights) {
+        ql_vec3 to_viewer = scene->local_viewer ? ql_vec3_sub(scene->viewer, point) : scene->viewer;
+        bool have_v = ql__normalize30(to_viewer, &V, 0);
+
+        for (unsigned i = 0; i < scene->light_count; i++) {
+            const ql_light *lt = &scene->lights[i];
+            ql__v30 L;
+            int32_t f28 = ONE28;
+
+            if (lt->type == QL_LIGHT_DIRECTIONAL) {
+                if (!ql__normalize30(lt->position, &L, 0))
+                    continue;
+            } else if (lt->type == QL_LIGHT_POINT || lt->type == QL_LIGHT_SPOT) {
+                ql_fix d;
+                if (!ql__normalize30(ql_vec3_sub(lt->position, point), &L, &d))
+                    continue; /* light at the point: dropped */
+                f28 = attenuation28(lt, d);
+                if (lt->type == QL_LIGHT_SPOT) {
+                    ql__v30 D;
+                    if (!ql__normalize30(lt->spot_direction, &D, 0))
+                        continue;
+                    /* -L.D: the direction from the light to the point against the axis. */
+                    int32_t cs = ql__subs(0, ql__dot30(L, D));
+                    if (cs < fix_to_30(lt->spot_cos_cutoff))
+                        continue;
+                    f28 = ql__mulsh16(f28, ql__pow30(cs, lt->spot_exponent));
+                }
+            } else {
+                continue; /* unknown type: no light */
+            }
+
+            int32_t nl = ql__dot30(N, L);
+            if (nl <= 0)
+                continue;
+
+            /* Scalars of this light: a = f kd (N.L), b = f ks S, in Q4.28. */
+            int32_t a28 = ql__mulsh30(ql__mulsh16(f28, m->kd), nl);
+            int32_t b28 = 0;
+            if (have_v && m->ks != 0) {
+                int32_t c;
+                if (scene->specular_model == QL_SPECULAR_BLINN) {
+                    ql_vec3 h = { L.x / 2 + V.x / 2, L.y / 2 + V.y / 2, L.z / 2 + V.z / 2 };
+                    ql__v30 H;
+                    c = ql__normalize30(h, &H, 0) ? ql__dot30(N, H) : 0;
+                } else {
+                    c = ql__dot30(reflect30(L, N, nl), V);
+                }
+                if (c > 0)
+                    b28 = ql__mulsh16(ql__mulsh16(f28, m->ks), ql__pow30(c, m->shininess));
+            }
+
+            /* Ip (a Od + b Os) per channel. */
+            acc_r = ql__adds(acc_r, ql__mulsh16(ql__adds(ql__mulsh16(a28, m->diffuse.r),
+                                                         ql__mulsh16(b28, m->specular.r)),
+                                                lt->intensity.r));
+            acc_g = ql__adds(acc_g, ql__mulsh16(ql__adds(ql__mulsh16(a28, m->diffuse.g),
+                                                         ql__mulsh16(b28, m->specular.g)),
+                                                lt->intensity.g));
+            acc_b = ql__adds(acc_b, ql__mulsh16(ql__adds(ql__mulsh16(a28, m->diffuse.b),
+                                                         ql__mulsh16(b28, m->specular.b)),
+                                                lt->intensity.b));
+        }
+    }
+
+    out.r = channel_out(acc_r);
+    out.g = channel_out(acc_g);
+    out.b = channel_out(acc_b);
+    return out;
+}

@@ -1,0 +1,175 @@
+/*
+ * src/ql_internal.h - arithmetic building blocks shared by the library's
+ * modules.  Not installed, not part of the API.
+ *
+ * Everything here is exact or states its rounding, and none of it calls a
+ * 64-bit libgcc helper on armv6-m: 32x32->64 products come from four 16x16
+ * partial products when QL_CONFIG_WIDE_MUL is 0 (both paths give the same
+ * bits), 64-bit values are only added, compared and shifted by constants
+ * (inline on every target), never multiplied, divided or shifted by a
+ * variable amount.
+ */
+#ifndef QL_INTERNAL_H
+#define QL_INTERNAL_H
+
+#include <stdint.h>
+#include <stdbool.h>
+#include <qlight/config.h>
+#include <qlight/vec.h>
+
+#if defined(__GNUC__)
+#define QL_INLINE static inline __attribute__((always_inline))
+#else
+#define QL_INLINE static inline
+#endif
+
+/* |a| as unsigned: exact for INT32_MIN too. */
+QL_INLINE uint32_t ql__uabs(int32_t a)
+{
+    return a < 0 ? 0u - (uint32_t)a : (uint32_t)a;
+}
+
+/* Signed magnitude -> int32, saturating: neg ? -mag : mag. */
+QL_INLINE int32_t ql__sat_mag32(uint32_t mag, bool neg)
+{
+    if (neg)
+        return mag >= 0x80000000u ? INT32_MIN : -(int32_t)mag;
+    return mag > 0x7FFFFFFFu ? INT32_MAX : (int32_t)mag;
+}
+
+QL_INLINE int32_t ql__sat_mag64(uint64_t mag, bool neg)
+{
+    if (neg)
+        return mag >= 0x80000000u ? INT32_MIN : -(int32_t)(uint32_t)mag;
+    return mag > 0x7FFFFFFFu ? INT32_MAX : (int32_t)(uint32_t)mag;
+}
+
+/* Saturating int32 add/sub through int64 (add and compare only). */
+QL_INLINE int32_t ql__sat64(int64_t v)
+{
+    return v > INT32_MAX ? INT32_MAX : v < INT32_MIN ? INT32_MIN : (int32_t)v;
+}
+QL_INLINE int32_t ql__adds(int32_t a, int32_t b) { return ql__sat64((int64_t)a + b); }
+QL_INLINE int32_t ql__subs(int32_t a, int32_t b) { return ql__sat64((int64_t)a - b); }
+
+/* Count leading zeros, x != 0.  The portable form is the reference and is
+ * tested against the builtin; targets without a clz instruction use it. */
+QL_INLINE unsigned ql__clz32_soft(uint32_t x)
+{
+    unsigned n = 0;
+    if (x <= 0x0000FFFFu) { n += 16; x <<= 16; }
+    if (x <= 0x00FFFFFFu) { n += 8; x <<= 8; }
+    if (x <= 0x0FFFFFFFu) { n += 4; x <<= 4; }
+    if (x <= 0x3FFFFFFFu) { n += 2; x <<= 2; }
+    if (x <= 0x7FFFFFFFu) { n += 1; }
+    return n;
+}
+QL_INLINE unsigned ql__clz32(uint32_t x)
+{
+#if defined(__GNUC__) && (defined(__ARM_FEATURE_CLZ) || defined(__x86_64__) || \
+                          defined(__i386__) || defined(__aarch64__) || defined(__riscv_zbb))
+    return (unsigned)__builtin_clz(x);
+#else
+    return ql__clz32_soft(x);
+#endif
+}
+
+/* Exact a*b as 64 bits. */
+QL_INLINE uint64_t ql__umul64(uint32_t a, uint32_t b)
+{
+#if QL_CONFIG_WIDE_MUL
+    return (uint64_t)a * b;
+#else
+    uint32_t al = a & 0xFFFFu, ah = a >> 16, bl = b & 0xFFFFu, bh = b >> 16;
+    uint32_t ll = al * bl, lh = al * bh, hl = ah * bl, hh = ah * bh;
+    uint32_t mid = (ll >> 16) + (lh & 0xFFFFu) + (hl & 0xFFFFu);
+    uint32_t lo = (mid << 16) | (ll & 0xFFFFu);
+    uint32_t hi = hh + (lh >> 16) + (hl >> 16) + (mid >> 16);
+    return ((uint64_t)hi << 32) | lo;
+#endif
+}
+
+/* floor(a*b / 2^32), exact. */
+QL_INLINE uint32_t ql__umulhi(uint32_t a, uint32_t b)
+{
+#if QL_CONFIG_WIDE_MUL
+    return (uint32_t)(((uint64_t)a * b) >> 32);
+#else
+    uint32_t al = a & 0xFFFFu, ah = a >> 16, bl = b & 0xFFFFu, bh = b >> 16;
+    uint32_t ll = al * bl, lh = al * bh, hl = ah * bl, hh = ah * bh;
+    uint32_t mid = (ll >> 16) + (lh & 0xFFFFu) + (hl & 0xFFFFu);
+    return hh + (lh >> 16) + (hl >> 16) + (mid >> 16);
+#endif
+}
+
+/*
+ * round(a*b / 2^S), ties away from zero, saturating, for the fixed shifts
+ * the library uses (a constant shift keeps 64-bit shifts inline).
+ */
+#define QL__DEFINE_MULSH(S)                                                   \
+    QL_INLINE int32_t ql__mulsh##S(int32_t a, int32_t b)                      \
+    {                                                                         \
+        uint64_t p = ql__umul64(ql__uabs(a), ql__uabs(b));                    \
+        return ql__sat_mag64((p + ((uint64_t)1 << ((S) - 1))) >> (S),         \
+                             (a < 0) != (b < 0));                             \
+    }
+QL__DEFINE_MULSH(4)
+QL__DEFINE_MULSH(14)
+QL__DEFINE_MULSH(16)
+QL__DEFINE_MULSH(28)
+QL__DEFINE_MULSH(29)
+QL__DEFINE_MULSH(30)
+
+/*
+ * floor(n * 2^bits / d) for n < d, bits <= 32, by restoring division
+ * (the result must fit 32 bits).  No division instruction or helper.
+ */
+QL_INLINE uint32_t ql__divfrac(uint32_t n, uint32_t d, unsigned bits)
+{
+    uint32_t q = 0;
+    while (bits--) {
+        /* n < d <= 2^32 - 1: keep the bit shifted out of n. */
+        uint32_t top = n >> 31;
+        n <<= 1;
+        q <<= 1;
+        if (top || n >= d) {
+            n -= d;
+            q |= 1u;
+        }
+    }
+    return q;
+}
+
+/* A unit vector in Q2.30 (the library's working precision for lighting). */
+typedef struct { int32_t x, y, z; } ql__v30;
+
+#define QL__ONE30 0x40000000
+
+/*
+ * 2^30 / sqrt(x / 2^32) for x in [2^30, 2^32): the result is in (2^30, 2^31],
+ * relative error below 2^-26 (tested exhaustively over the seed table's range).
+ */
+uint32_t ql__rsqrt_norm(uint32_t x);
+
+/*
+ * v / |v| in Q2.30, each component within 2^-26 of the exact value.
+ * Returns false (and a zero vector) for v == 0.  If len is not NULL it
+ * receives |v| in Q16.16 (relative error below 2^-25, saturating).
+ */
+bool ql__normalize30(ql_vec3 v, ql__v30 *out, ql_fix *len);
+
+/* a.b for Q2.30 vectors, in Q2.30, rounded, saturating. */
+int32_t ql__dot30(ql__v30 a, ql__v30 b);
+
+/* x^n with x in Q2.30 clamped to [0, 1], n clamped to QL_SHININESS_MAX: Q16.16. */
+int32_t ql__pow30(int32_t x30, unsigned n);
+
+/* Constant tables (src/tables.c), exported for the table self-test. */
+#define QL__RSQRT_TABLE_SIZE 193
+#define QL__LOG2_TABLE_SIZE 257
+#define QL__EXP2_TABLE_SIZE 257
+extern const uint16_t ql__rsqrt_table[QL__RSQRT_TABLE_SIZE];
+extern const uint32_t ql__log2_table[QL__LOG2_TABLE_SIZE];
+extern const uint32_t ql__exp2_table[QL__EXP2_TABLE_SIZE];
+
+#endif /* QL_INTERNAL_H */

@@ -1,0 +1,220 @@
+/*
+ * src/vec.c - 3-vectors: exact products, one rounding, saturation.
+ *
+ * Sums of products are kept as two unsigned 64-bit accumulators, one for
+ * the positive and one for the negative products (three products of two
+ * int32 reach 3 * 2^62, beyond int64), so nothing can overflow and the
+ * difference is rounded once.
+ */
+#include <qlight/vec.h>
+#include "ql_internal.h"
+
+typedef struct { uint64_t pos, neg; } acc64;
+
+QL_INLINE void acc_mul(acc64 *acc, int32_t a, int32_t b)
+{
+    uint64_t p = ql__umul64(ql__uabs(a), ql__uabs(b));
+    if ((a < 0) != (b < 0))
+        acc->neg += p;
+    else
+        acc->pos += p;
+}
+
+/* round(acc / 2^16), saturating. */
+QL_INLINE int32_t acc_round16(acc64 acc)
+{
+    bool neg = acc.neg > acc.pos;
+    uint64_t mag = neg ? acc.neg - acc.pos : acc.pos - acc.neg;
+    return ql__sat_mag64((mag + 0x8000u) >> 16, neg);
+}
+
+/* round(acc / 2^30), saturating. */
+QL_INLINE int32_t acc_round30(acc64 acc)
+{
+    bool neg = acc.neg > acc.pos;
+    uint64_t mag = neg ? acc.neg - acc.pos : acc.pos - acc.neg;
+    return ql__sat_mag64((mag + 0x20000000u) >> 30, neg);
+}
+
+/* round(acc / 4), saturating. */
+QL_INLINE int32_t acc_round2(acc64 acc)
+{
+    bool neg = acc.neg > acc.pos;
+    uint64_t mag = neg ? acc.neg - acc.pos : acc.pos - acc.neg;
+    return ql__sat_mag64((mag + 2u) >> 2, neg);
+}
+
+ql_vec3 ql_vec3_add(ql_vec3 a, ql_vec3 b)
+{
+    ql_vec3 r = { ql__adds(a.x, b.x), ql__adds(a.y, b.y), ql__adds(a.z, b.z) };
+    return r;
+}
+
+ql_vec3 ql_vec3_sub(ql_vec3 a, ql_vec3 b)
+{
+    ql_vec3 r = { ql__subs(a.x, b.x), ql__subs(a.y, b.y), ql__subs(a.z, b.z) };
+    return r;
+}
+
+ql_vec3 ql_vec3_scale(ql_vec3 v, ql_fix s)
+{
+    ql_vec3 r = { ql__mulsh16(v.x, s), ql__mulsh16(v.y, s), ql__mulsh16(v.z, s) };
+    return r;
+}
+
+ql_fix ql_vec3_dot(ql_vec3 a, ql_vec3 b)
+{
+    acc64 acc = { 0, 0 };
+    acc_mul(&acc, a.x, b.x);
+    acc_mul(&acc, a.y, b.y);
+    acc_mul(&acc, a.z, b.z);
+    return acc_round16(acc);
+}
+
+int32_t ql__dot30(ql__v30 a, ql__v30 b)
+{
+    acc64 acc = { 0, 0 };
+    acc_mul(&acc, a.x, b.x);
+    acc_mul(&acc, a.y, b.y);
+    acc_mul(&acc, a.z, b.z);
+    return acc_round30(acc);
+}
+
+ql_vec3 ql_vec3_cross(ql_vec3 a, ql_vec3 b)
+{
+    ql_vec3 r;
+    acc64 acc;
+    /* a1*b2 - a2*b1: the subtracted product goes to the other accumulator,
+     * which is exact for INT32_MIN operands too. */
+#define CROSS(out, a1, b2, a2, b1)                                            \
+    acc.pos = 0;                                                              \
+    acc.neg = 0;                                                              \
+    acc_mul(&acc, a1, b2);                                                    \
+    {                                                                         \
+        acc64 sub = { 0, 0 };                                                 \
+        acc_mul(&sub, a2, b1);                                                \
+        acc.pos += sub.neg;                                                   \
+        acc.neg += sub.pos;                                                   \
+    }                                                                         \
+    out = acc_round16(acc)
+    CROSS(r.x, a.y, b.z, a.z, b.y);
+    CROSS(r.y, a.z, b.x, a.x, b.z);
+    CROSS(r.z, a.x, b.y, a.y, b.x);
+#undef CROSS
+    return r;
+}
+
+bool ql__normalize30(ql_vec3 v, ql__v30 *out, ql_fix *len)
+{
+    uint32_t ux = ql__uabs(v.x), uy = ql__uabs(v.y), uz = ql__uabs(v.z);
+    uint32_t m = ux | uy | uz;
+    if (m == 0) {
+        out->x = out->y = out->z = 0;
+        if (len)
+            *len = 0;
+        return false;
+    }
+    /* Scale so the largest magnitude has bit 30 as its top bit: u = |v| 2^sh.
+     * Only INT32_MIN needs a right shift (its neighbours lose one bit,
+     * 2^-30 of the length). */
+    int sh;
+    unsigned s = ql__clz32(m);
+    if (s == 0) {
+        ux >>= 1;
+        uy >>= 1;
+        uz >>= 1;
+        sh = -1;
+    } else {
+        sh = (int)s - 1;
+        ux <<= sh;
+        uy <<= sh;
+        uz <<= sh;
+    }
+    /* |u|^2 / 2^32 from the high words of the squares: in [2^28, 3 * 2^30),
+     * short by less than 3 (relative 2^-26.4). */
+    uint32_t S = ql__umulhi(ux, ux) + ql__umulhi(uy, uy) + ql__umulhi(uz, uz);
+    unsigned k = S < 0x40000000u;
+    uint32_t x = S << (2 * k); /* [2^30, 2^32) */
+    uint32_t y = ql__rsqrt_norm(x);
+    /* u_i / |u| in Q2.30 = u_i * 2^k * y / 2^32 (u_i < 2^31, so u_i << 1 fits). */
+    uint32_t cx = ql__umulhi(ux << k, y), cy = ql__umulhi(uy << k, y), cz = ql__umulhi(uz << k, y);
+    out->x = v.x < 0 ? -(int32_t)cx : (int32_t)cx;
+    out->y = v.y < 0 ? -(int32_t)cy : (int32_t)cy;
+    out->z = v.z < 0 ? -(int32_t)cz : (int32_t)cz;
+    if (len) {
+        /* |v| = sqrt(X) 2^(32 - k - sh), sqrt(X) 2^30 = x y / 2^32 in [2^29, 2^30). */
+        uint32_t L = ql__umulhi(x, y);
+        int e = (int)k + sh - 2;
+        if (e <= -2)
+            *len = QL_FIX_MAX;
+        else if (e == -1)
+            *len = (ql_fix)(L << 1);
+        else if (e == 0)
+            *len = (ql_fix)L;
+        else
+            *len = (ql_fix)((L + (1u << (e - 1))) >> e);
+    }
+    return true;
+}
+
+ql_vec3 ql_vec3_normalize(ql_vec3 v)
+{
+    ql__v30 n;
+    ql_vec3 r = { 0, 0, 0 };
+    if (!ql__normalize30(v, &n, 0))
+        return r;
+    /* Q2.30 -> Q16.16, rounded to nearest (magnitudes, then the sign). */
+    uint32_t mx = ql__uabs(n.x), my = ql__uabs(n.y), mz = ql__uabs(n.z);
+    r.x = (int32_t)((mx + 0x2000u) >> 14);
+    r.y = (int32_t)((my + 0x2000u) >> 14);
+    r.z = (int32_t)((mz + 0x2000u) >> 14);
+    if (n.x < 0) r.x = -r.x;
+    if (n.y < 0) r.y = -r.y;
+    if (n.z < 0) r.z = -r.z;
+    return r;
+}
+
+/* Exact integer square root of a 64-bit value, rounded to nearest. */
+static uint32_t isqrt64_round(uint64_t n)
+{
+    uint64_t rem = 0, root = 0;
+    for (int i = 0; i < 32; i++) {
+        rem = (rem << 2) | (n >> 62);
+        n <<= 2;
+        root <<= 1;
+        uint64_t trial = (root << 1) | 1u;
+        if (rem >= trial) {
+            rem -= trial;
+            root |= 1u;
+        }
+    }
+    /* root < 2^32; round up iff rem > root.  root + 1 may reach 2^32. */
+    uint64_t r = root + (rem > root ? 1u : 0u);
+    return r > 0xFFFFFFFFu ? 0xFFFFFFFFu : (uint32_t)r;
+}
+
+ql_fix ql_vec3_length(ql_vec3 v)
+{
+    /* Sum of squares exact in 64 bits: at most 3 * 2^62 < 2^64. */
+    uint32_t ux = ql__uabs(v.x), uy = ql__uabs(v.y), uz = ql__uabs(v.z);
+    uint64_t s = ql__umul64(ux, ux) + ql__umul64(uy, uy) + ql__umul64(uz, uz);
+    uint32_t r = isqrt64_round(s);
+    return r > (uint32_t)QL_FIX_MAX ? QL_FIX_MAX : (ql_fix)r;
+}
+
+ql_vec3 ql_vec3_reflect(ql_vec3 l, ql_vec3 n)
+{
+    /* N.L exactly (Q32), kept as Q2.30, then R_i = 2 (N.L) n_i - l_i with
+     * one rounding of the product. */
+    acc64 acc = { 0, 0 };
+    acc_mul(&acc, l.x, n.x);
+    acc_mul(&acc, l.y, n.y);
+    acc_mul(&acc, l.z, n.z);
+    int32_t d30 = acc_round2(acc);
+    ql_vec3 r = {
+        ql__subs(ql__mulsh29(d30, n.x), l.x),
+        ql__subs(ql__mulsh29(d30, n.y), l.y),
+        ql__subs(ql__mulsh29(d30, n.z), l.z),
+    };
+    return r;
+}
