@@ -17,11 +17,9 @@
 #include <qlight/config.h>
 #include <qlight/vec.h>
 
-#if defined(__GNUC__)
-#define QL_INLINE static inline __attribute__((always_inline))
-#else
+/* Small helpers: the compiler decides what to inline (-Os keeps one copy a
+ * file, -O2 inlines the hot ones). */
 #define QL_INLINE static inline
-#endif
 
 /* |a| as unsigned: exact for INT32_MIN too. */
 QL_INLINE uint32_t ql__uabs(int32_t a)
