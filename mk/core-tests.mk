@@ -4,3 +4,4 @@
 # build (QL_CONFIG_WIDE_MUL=0) and clang ASan+UBSan.  The double-precision
 # reference they judge against is ports/host/ref/ref.c (in HOST_SRCS).
 TEST_CORE_BINS += $(BUILD)/tests/test_fix
+TEST_CORE_BINS += $(BUILD)/tests/test_vec
