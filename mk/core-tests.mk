@@ -5,3 +5,4 @@
 # reference they judge against is ports/host/ref/ref.c (in HOST_SRCS).
 TEST_CORE_BINS += $(BUILD)/tests/test_fix
 TEST_CORE_BINS += $(BUILD)/tests/test_vec
+TEST_CORE_BINS += $(BUILD)/tests/test_pow
