@@ -62,7 +62,9 @@
 #define BENCH_CFLAGS "?"
 #endif
 
-#if defined(__GNUC__)
+#if defined(__clang__)
+#define NOINLINE __attribute__((noinline))
+#elif defined(__GNUC__)
 #define NOINLINE __attribute__((noinline, noclone))
 #else
 #define NOINLINE
@@ -721,7 +723,34 @@ static uint64_t k_shade_d(void)
 /* ------------------------------------------------------------ accuracy */
 
 /* Largest |result - exact| in LSB for each side; exact values in LSB. */
-typedef struct { double q, fx, d; } errs;
+typedef struct {
+    double q, fx, d;
+    /* Shade rows only: at 8 bits (round(255 I)), the largest difference from
+     * the exact value's 8 bits and the number of equal channels. */
+    int has8, max8[3];
+    long eq8[3], n8;
+} errs;
+
+static errs errs0(void)
+{
+    errs e;
+    memset(&e, 0, sizeof e);
+    return e;
+}
+
+static int to8(long double v)
+{
+    v = v < 0 ? 0 : v > 1 ? 1 : v;
+    return (int)lroundl(v * 255.0L);
+}
+
+static void upd8(errs *e, int side, long double got, long double exact)
+{
+    int d = abs(to8(got) - to8(exact));
+    if (d > e->max8[side])
+        e->max8[side] = d;
+    e->eq8[side] += d == 0;
+}
 
 static void upd(double *m, long double got_lsb, long double exact_lsb)
 {
@@ -732,7 +761,7 @@ static void upd(double *m, long double got_lsb, long double exact_lsb)
 
 static errs acc_mul(void)
 {
-    errs e = {0, 0, 0};
+    errs e = errs0();
     size_t i;
     for (i = 0; i < NS; i++) {
         long double x = (long double)qa[i] * qb[i] / 65536.0L;
@@ -745,7 +774,7 @@ static errs acc_mul(void)
 
 static errs acc_div(void)
 {
-    errs e = {0, 0, 0};
+    errs e = errs0();
     size_t i;
     for (i = 0; i < NS; i++) {
         long double x = (long double)qa[i] * 65536.0L / qb[i];
@@ -758,7 +787,7 @@ static errs acc_div(void)
 
 static errs acc_sqrt(void)
 {
-    errs e = {0, 0, 0};
+    errs e = errs0();
     size_t i;
     for (i = 0; i < NS; i++) {
         long double x = sqrtl((long double)qa[i] * 65536.0L);
@@ -771,7 +800,7 @@ static errs acc_sqrt(void)
 
 static errs acc_pow(void)
 {
-    errs e = {0, 0, 0};
+    errs e = errs0();
     size_t i;
     for (i = 0; i < NS; i++) {
         long double x = powl(q2ld(qa[i]), (long double)pn[i]) * 65536.0L;
@@ -784,7 +813,7 @@ static errs acc_pow(void)
 
 static errs acc_norm(void)
 {
-    errs e = {0, 0, 0};
+    errs e = errs0();
     size_t i;
     for (i = 0; i < NS; i++) {
         long double x = qv[i].x, y = qv[i].y, z = qv[i].z;
@@ -806,8 +835,9 @@ static unsigned shade_excluded;
 
 static errs acc_shade(void)
 {
-    errs e = {0, 0, 0};
+    errs e = errs0();
     size_t i;
+    e.has8 = 1;
     shade_excluded = 0;
     for (i = 0; i < NC; i++) {
         const case_q *c = &cq[i];
@@ -829,6 +859,16 @@ static errs acc_shade(void)
         upd(&e.d, (long double)d.r * 65536.0L, x.r);
         upd(&e.d, (long double)d.g * 65536.0L, x.g);
         upd(&e.d, (long double)d.b * 65536.0L, x.b);
+        upd8(&e, 0, r.r / 65536.0L, x.r / 65536.0L);
+        upd8(&e, 0, r.g / 65536.0L, x.g / 65536.0L);
+        upd8(&e, 0, r.b / 65536.0L, x.b / 65536.0L);
+        upd8(&e, 1, f.r / 65536.0L, x.r / 65536.0L);
+        upd8(&e, 1, f.g / 65536.0L, x.g / 65536.0L);
+        upd8(&e, 1, f.b / 65536.0L, x.b / 65536.0L);
+        upd8(&e, 2, (long double)d.r, x.r / 65536.0L);
+        upd8(&e, 2, (long double)d.g, x.g / 65536.0L);
+        upd8(&e, 2, (long double)d.b, x.b / 65536.0L);
+        e.n8 += 3;
     }
     return e;
 }
@@ -946,6 +986,32 @@ static void print_tables(double overhead)
     }
 }
 
+/* The shade rows at 8 bits, text and markdown. */
+static void print_8bit(void)
+{
+    int i, k, md;
+    printf("\nShade at 8 bits (round(255 I) against the exact value's): largest difference,\n"
+           "and the share of channels that are equal, same cases as above.\n");
+    for (md = 0; md < 2; md++) {
+        printf(md ? "\n| operation | qlight | libfixmath | double |\n|---|---:|---:|---:|\n" : "\n");
+        if (!md)
+            printf("%-28s  %19s  %19s  %19s\n", "operation", "qlight", "libfixmath", "double");
+        for (i = 0; i < nrows; i++) {
+            const errs *e = &rows[i].err;
+            if (!e->has8)
+                continue;
+            printf(md ? "| %s |" : "%-28s", rows[i].name);
+            for (k = 0; k < 3; k++) {
+                char c[32];
+                snprintf(c, sizeof c, "%d (%.2f%% equal)", e->max8[k],
+                         e->n8 ? 100.0 * (double)e->eq8[k] / (double)e->n8 : 0.0);
+                printf(md ? " %s |" : "  %19s", c);
+            }
+            printf("\n");
+        }
+    }
+}
+
 static void print_machine(void)
 {
     FILE *f = fopen("/proc/cpuinfo", "r");
@@ -1019,6 +1085,7 @@ int main(void)
             excl[t] = shade_excluded;
         }
         print_tables(overhead);
+        print_8bit();
         printf("\nInputs: mul/div/sqrt/normalize/pow %d each, shade %d scenes per row.\n", NS, NC);
         printf("mul, div: operands of random bit length whose result fits; sqrt: positive, every bit length;\n");
         printf("normalize: random directions, |v| log-uniform in [0.05, 100], or components of a shared\n");

@@ -17,6 +17,8 @@
  *   BS_ADD(a, b), BS_SUB(a, b), BS_MUL(a, b), BS_DIV(a, b), BS_SQRT(a)
  *   BS_POW(x, n)  x^n for x >= 0, unsigned n, with 0^0 = 1
  *   BS_ONE, BS_ZERO
+ * and NOINLINE (the includer's attribute keeping a function out of line, so
+ * the double and fix16 code pay one call per operation like the libraries).
  * The file #undefs them all at the end.
  */
 
@@ -89,9 +91,9 @@ static BS_(vec) BS_(normalize_len)(BS_(vec) v, BS_T *len)
 }
 
 #if defined(__GNUC__)
-__attribute__((noinline, noclone, unused))
+__attribute__((unused))
 #endif
-static BS_(vec) BS_(normalize)(BS_(vec) v)
+NOINLINE static BS_(vec) BS_(normalize)(BS_(vec) v)
 {
     BS_T l;
     return BS_(normalize_len)(v, &l);
@@ -102,10 +104,7 @@ static BS_T BS_(clamp01)(BS_T v)
     return v < BS_ZERO ? BS_ZERO : v > BS_ONE ? BS_ONE : v;
 }
 
-#if defined(__GNUC__)
-__attribute__((noinline, noclone))
-#endif
-static BS_(rgb) BS_(shade)(const BS_(scene) *s, const BS_(mat) *m, BS_(vec) p, BS_(vec) nrm)
+NOINLINE static BS_(rgb) BS_(shade)(const BS_(scene) *s, const BS_(mat) *m, BS_(vec) p, BS_(vec) nrm)
 {
     BS_(rgb) c;
     BS_(vec) N, V;
