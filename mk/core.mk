@@ -1,0 +1,11 @@
+# mk/core.mk - the README's example and the install tree, checked by `make test`.
+
+MINIMAL_BIN := $(BUILD)/examples/minimal-shade
+
+$(MINIMAL_BIN): examples/minimal/shade.c $(LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(QL_HOST_FLAGS) $(CFLAGS) $(SAN) $< -o $@ $(LIB) $(LDFLAGS)
+
+TEST_BINS += $(MINIMAL_BIN)
+TEST_CHECKS += "tests/scripts/check-example.sh $(MINIMAL_BIN)"
+TEST_CHECKS += "tests/scripts/check-install.sh"
