@@ -18,3 +18,4 @@ QLIGHT_SRC_NAMES += vec.c
 QLIGHT_SRC_NAMES += pow.c
 QLIGHT_SRC_NAMES += light.c
 QLIGHT_SRC_NAMES += tables.c
+QLIGHT_SRC_NAMES += panel.c

@@ -1,0 +1,39 @@
+/*
+ * ports/linux/spi_chunk.h - split SPI writes into messages the spidev driver
+ * accepts.
+ *
+ * spidev copies a whole SPI_IOC_MESSAGE through one buffer of `bufsiz` bytes
+ * (module parameter, /sys/module/spidev/parameters/bufsiz, 4096 by
+ * default): the SUM of a message's transfer lengths must not exceed it, or
+ * the ioctl fails with EMSGSIZE.  qlp_send_chunked packs a list of byte
+ * segments, in order, into messages of at most QLP_MAX_XFERS transfers whose
+ * lengths add up to at most bufsiz, splitting segments where needed.  Plain
+ * C (no Linux header) so the host tests can run it.
+ */
+#ifndef QLP_SPI_CHUNK_H
+#define QLP_SPI_CHUNK_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#define QLP_MAX_XFERS 8
+#define QLP_DEFAULT_BUFSIZ 4096u
+
+typedef struct qlp_seg {
+    const uint8_t *buf;
+    uint32_t len;
+} qlp_seg;
+
+/* Called once per message with 1..QLP_MAX_XFERS non-empty transfers; returns
+ * 0 to go on, non-zero to stop (that value is returned). */
+typedef int (*qlp_msg_fn)(void *ctx, const qlp_seg *xfers, unsigned n);
+
+/* Send segs[0..nseg) as messages (see above).  Empty segments are skipped.
+ * bufsiz 0 is taken as 1.  Returns 0, or fn's first non-zero return. */
+int qlp_send_chunked(const qlp_seg *segs, unsigned nseg, size_t bufsiz, qlp_msg_fn fn, void *ctx);
+
+/* Parse the text of /sys/module/spidev/parameters/bufsiz ("4096\n");
+ * returns QLP_DEFAULT_BUFSIZ for NULL, empty, non-numeric or zero text. */
+size_t qlp_parse_bufsiz(const char *text);
+
+#endif /* QLP_SPI_CHUNK_H */
