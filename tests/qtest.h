@@ -34,13 +34,13 @@ static int qt_passed, qt_failed;
 static int qt_case_fail;
 static const char *qt_case_name;
 
-static void qt_case(const char *name)
+static inline void qt_case(const char *name)
 {
     qt_case_name = name;
     qt_case_fail = 0;
 }
 
-static void qt_end(void)
+static inline void qt_end(void)
 {
     if (qt_case_fail == 0) {
         qt_passed++;
@@ -59,13 +59,13 @@ static void qt_end(void)
                           QT_PRINTF(__VA_ARGS__), QT_PRINTF("\n"), 0)          \
                        : 0))
 
-static int qt_summary(void)
+static inline int qt_summary(void)
 {
     QT_PRINTF("qtest: %d passed, %d failed\n", qt_passed, qt_failed);
     return qt_failed ? 1 : 0;
 }
 
-static uint64_t qt_scaled(uint64_t n)
+static inline uint64_t qt_scaled(uint64_t n)
 {
 #if QT_HAVE_GETENV
     const char *s = getenv("QL_TEST_SCALE");
@@ -82,16 +82,16 @@ static uint64_t qt_scaled(uint64_t n)
 
 /* xorshift64*: a small, fast, seedable generator; every test states its seed. */
 typedef struct { uint64_t s; } qt_rng;
-static uint64_t qt_next(qt_rng *r)
+static inline uint64_t qt_next(qt_rng *r)
 {
     uint64_t x = r->s;
     x ^= x >> 12; x ^= x << 25; x ^= x >> 27;
     r->s = x;
     return x * 2685821657736338717ull;
 }
-static uint32_t qt_u32(qt_rng *r) { return (uint32_t)(qt_next(r) >> 32); }
+static inline uint32_t qt_u32(qt_rng *r) { return (uint32_t)(qt_next(r) >> 32); }
 /* Uniform in [lo, hi] for lo <= hi. */
-static int32_t qt_range(qt_rng *r, int32_t lo, int32_t hi)
+static inline int32_t qt_range(qt_rng *r, int32_t lo, int32_t hi)
 {
     uint64_t span = (uint64_t)((int64_t)hi - (int64_t)lo) + 1u;
     return (int32_t)((int64_t)lo + (int64_t)(qt_next(r) % span));
