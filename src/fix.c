@@ -31,9 +31,14 @@ ql_fix ql_fix_div(ql_fix a, ql_fix b)
     uint32_t q = ua / ub;
     if (q >= 0x8000u)
         return neg ? QL_FIX_MIN : QL_FIX_MAX;
+#if QL_CONFIG_WIDE_MUL && UINTPTR_MAX > 0xFFFFFFFFu
+    /* 64-bit hosts divide in one instruction; same bits as the loop below. */
+    q = (uint32_t)(((uint64_t)ua << 17) / ub);
+#else
     uint32_t r = ua - q * ub;
     /* 17 more quotient bits: floor(ua * 2^17 / ub), then round the last. */
     q = (q << 17) | ql__divfrac(r, ub, 17);
+#endif
     return ql__sat_mag32((q >> 1) + (q & 1u), neg);
 }
 

@@ -116,15 +116,18 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
             int32_t a28 = ql__mulsh30(ql__mulsh16(f28, m->kd), nl);
             int32_t b28 = 0;
             if (have_v && m->ks != 0) {
+                /* S = max(0, c)^n: with n = 0 that is 1 wherever N.L > 0. */
                 int32_t c;
+                bool have_s = true;
                 if (scene->specular_model == QL_SPECULAR_BLINN) {
                     ql_vec3 h = { L.x / 2 + V.x / 2, L.y / 2 + V.y / 2, L.z / 2 + V.z / 2 };
                     ql__v30 H;
-                    c = ql__normalize30(h, &H, 0) ? ql__dot30(N, H) : 0;
+                    have_s = ql__normalize30(h, &H, 0); /* L + V = 0: no half vector, S = 0 */
+                    c = have_s ? ql__dot30(N, H) : 0;
                 } else {
                     c = ql__dot30(reflect30(L, N, nl), V);
                 }
-                if (c > 0)
+                if (have_s)
                     b28 = ql__mulsh16(ql__mulsh16(f28, m->ks), ql__pow30(c, m->shininess));
             }
 

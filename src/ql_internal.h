@@ -124,6 +124,10 @@ QL__DEFINE_MULSH(30)
  */
 QL_INLINE uint32_t ql__divfrac(uint32_t n, uint32_t d, unsigned bits)
 {
+#if QL_CONFIG_WIDE_MUL && UINTPTR_MAX > 0xFFFFFFFFu
+    /* 64-bit hosts: one division instruction, the same quotient. */
+    return (uint32_t)(((uint64_t)n << bits) / d);
+#else
     uint32_t q = 0;
     while (bits--) {
         /* n < d <= 2^32 - 1: keep the bit shifted out of n. */
@@ -136,6 +140,7 @@ QL_INLINE uint32_t ql__divfrac(uint32_t n, uint32_t d, unsigned bits)
         }
     }
     return q;
+#endif
 }
 
 /* A unit vector in Q2.30 (the library's working precision for lighting). */

@@ -1,0 +1,414 @@
+/*
+ * src/mat.c - 4x4 transforms, the normal matrix, clip-space clipping and
+ * the viewport mapping.
+ *
+ * Every sum of products goes through ql__acc (src/ql_geom.h): exact, then
+ * rounded once.  Nothing here needs a 64-bit multiply, divide or variable
+ * 64-bit shift helper; divisions are 32-bit restoring loops or ql_fix_div.
+ */
+#include <qlight/mat.h>
+#include "ql_geom.h"
+
+void ql_mat4_identity(ql_mat4 *out)
+{
+    int i, j;
+    for (i = 0; i < 4; i++)
+        for (j = 0; j < 4; j++)
+            out->m[i][j] = i == j ? QL_FIX_ONE : 0;
+}
+
+void ql_mat4_mul(ql_mat4 *out, const ql_mat4 *a, const ql_mat4 *b)
+{
+    ql_mat4 r;
+    int i, j, k;
+    for (i = 0; i < 4; i++)
+        for (j = 0; j < 4; j++) {
+            ql__acc acc = {0, 0};
+            for (k = 0; k < 4; k++)
+                ql__acc_mul(&acc, a->m[i][k], b->m[k][j]);
+            r.m[i][j] = ql__acc_q16(&acc);
+        }
+    *out = r;
+}
+
+void ql_mat4_translate(ql_mat4 *out, ql_vec3 t)
+{
+    ql_mat4_identity(out);
+    out->m[0][3] = t.x;
+    out->m[1][3] = t.y;
+    out->m[2][3] = t.z;
+}
+
+void ql_mat4_scale(ql_mat4 *out, ql_vec3 s)
+{
+    ql_mat4_identity(out);
+    out->m[0][0] = s.x;
+    out->m[1][1] = s.y;
+    out->m[2][2] = s.z;
+}
+
+/* Rotation in the plane of axes (p, q): p -> p cos + q sin. */
+static void ql__rotate(ql_mat4 *out, ql_angle a, int p, int q)
+{
+    ql_fix c = ql_cos(a), s = ql_sin(a);
+    ql_mat4_identity(out);
+    out->m[p][p] = c;
+    out->m[p][q] = -s;
+    out->m[q][p] = s;
+    out->m[q][q] = c;
+}
+
+void ql_mat4_rotate_x(ql_mat4 *out, ql_angle a) { ql__rotate(out, a, 1, 2); }
+void ql_mat4_rotate_y(ql_mat4 *out, ql_angle a) { ql__rotate(out, a, 2, 0); }
+void ql_mat4_rotate_z(ql_mat4 *out, ql_angle a) { ql__rotate(out, a, 0, 1); }
+
+/* round(n / d) for d > 0, by restoring division (setup code only). */
+static uint64_t ql__udiv64r(uint64_t n, uint32_t d)
+{
+    uint64_t q = 0, r = 0;
+    int i;
+    for (i = 63; i >= 0; i--) {
+        r = (r << 1) | ((n >> 63) & 1u);
+        n <<= 1;
+        q <<= 1;
+        if (r >= d) {
+            r -= d;
+            q |= 1u;
+        }
+    }
+    return q + (r >= d - r ? 1u : 0u);
+}
+
+static bool ql__is_zero(ql_vec3 v) { return v.x == 0 && v.y == 0 && v.z == 0; }
+
+int ql_mat4_look_at(ql_mat4 *out, ql_vec3 eye, ql_vec3 target, ql_vec3 up)
+{
+    ql_vec3 f = ql_vec3_normalize(ql_vec3_sub(target, eye));
+    ql_vec3 s, u;
+    int rc = 0;
+    if (ql__is_zero(f)) {
+        ql_vec3 neg = { ql__subs(0, eye.x), ql__subs(0, eye.y), ql__subs(0, eye.z) };
+        ql_mat4_translate(out, neg);
+        return -1;
+    }
+    s = ql_vec3_normalize(ql_vec3_cross(f, ql_vec3_normalize(up)));
+    if (ql__is_zero(s)) {
+        /* up parallel to f (or zero): take +y, or +z if f is along y. */
+        ql_vec3 alt = { 0, QL_FIX_ONE, 0 };
+        rc = -1;
+        s = ql_vec3_normalize(ql_vec3_cross(f, alt));
+        if (ql__is_zero(s)) {
+            ql_vec3 alt2 = { 0, 0, QL_FIX_ONE };
+            s = ql_vec3_normalize(ql_vec3_cross(f, alt2));
+        }
+    }
+    u = ql_vec3_cross(s, f);
+    out->m[0][0] = s.x;  out->m[0][1] = s.y;  out->m[0][2] = s.z;
+    out->m[1][0] = u.x;  out->m[1][1] = u.y;  out->m[1][2] = u.z;
+    out->m[2][0] = -f.x; out->m[2][1] = -f.y; out->m[2][2] = -f.z;
+    out->m[0][3] = ql__subs(0, ql_vec3_dot(s, eye));
+    out->m[1][3] = ql__subs(0, ql_vec3_dot(u, eye));
+    out->m[2][3] = ql_vec3_dot(f, eye);
+    out->m[3][0] = 0; out->m[3][1] = 0; out->m[3][2] = 0;
+    out->m[3][3] = QL_FIX_ONE;
+    return rc;
+}
+
+void ql_mat4_perspective(ql_mat4 *out, ql_angle fovy, ql_fix aspect, ql_fix znear, ql_fix zfar)
+{
+    ql_fix f, nf;
+    int i, j;
+    if (fovy < 2) fovy = 2;
+    if (fovy > 32766) fovy = 32766;
+    if (aspect <= 0) aspect = QL_FIX_ONE;
+    if (znear < 256) znear = 256;
+    if (zfar < ql__adds(znear, 256)) zfar = ql__adds(znear, 256);
+    if (zfar - znear < 256) znear = zfar - 256;   /* zfar saturated at QL_FIX_MAX */
+    f = ql_fix_div(ql_cos(fovy / 2), ql_sin(fovy / 2));
+    nf = znear - zfar;                             /* < 0, no overflow: both > 0 */
+    for (i = 0; i < 4; i++)
+        for (j = 0; j < 4; j++)
+            out->m[i][j] = 0;
+    out->m[0][0] = ql_fix_div(f, aspect);
+    out->m[1][1] = f;
+    out->m[2][2] = ql_fix_div(ql__adds(zfar, znear), nf);
+    /* 2 f n / (n - f): the exact product, one rounded division. */
+    out->m[2][3] = ql__sat_mag64(ql__udiv64r(ql__umul64((uint32_t)zfar, (uint32_t)znear) << 1,
+                                             (uint32_t)(zfar - znear)), true);
+    out->m[3][2] = -QL_FIX_ONE;
+}
+
+ql_vec4 ql_mat4_transform(const ql_mat4 *m, ql_vec3 p)
+{
+    ql_fix r[4];
+    int i;
+    for (i = 0; i < 4; i++) {
+        ql__acc acc = {0, 0};
+        ql__acc_mul(&acc, m->m[i][0], p.x);
+        ql__acc_mul(&acc, m->m[i][1], p.y);
+        ql__acc_mul(&acc, m->m[i][2], p.z);
+        ql__acc_add16(&acc, m->m[i][3]);
+        r[i] = ql__acc_q16(&acc);
+    }
+    {
+        ql_vec4 v = { r[0], r[1], r[2], r[3] };
+        return v;
+    }
+}
+
+ql_vec3 ql_mat4_transform_point(const ql_mat4 *m, ql_vec3 p)
+{
+    ql_fix r[3];
+    int i;
+    for (i = 0; i < 3; i++) {
+        ql__acc acc = {0, 0};
+        ql__acc_mul(&acc, m->m[i][0], p.x);
+        ql__acc_mul(&acc, m->m[i][1], p.y);
+        ql__acc_mul(&acc, m->m[i][2], p.z);
+        ql__acc_add16(&acc, m->m[i][3]);
+        r[i] = ql__acc_q16(&acc);
+    }
+    {
+        ql_vec3 v = { r[0], r[1], r[2] };
+        return v;
+    }
+}
+
+ql_vec3 ql_mat3_transform(const ql_mat3 *n, ql_vec3 v)
+{
+    ql_fix r[3];
+    int i;
+    for (i = 0; i < 3; i++) {
+        ql__acc acc = {0, 0};
+        ql__acc_mul(&acc, n->m[i][0], v.x);
+        ql__acc_mul(&acc, n->m[i][1], v.y);
+        ql__acc_mul(&acc, n->m[i][2], v.z);
+        r[i] = ql__acc_q16(&acc);
+    }
+    {
+        ql_vec3 o = { r[0], r[1], r[2] };
+        return o;
+    }
+}
+
+int ql_mat4_normal_matrix(ql_mat3 *out, const ql_mat4 *m)
+{
+    /* Cofactor C[i][j] = (-1)^(i+j) minor(i, j) = a[i1][j1] a[i2][j2] - a[i1][j2] a[i2][j1]
+     * with (i1, i2), (j1, j2) the cyclic successors: C = det(A) A^-T. */
+    uint64_t mag[3][3];
+    bool neg[3][3];
+    uint64_t top = 0;
+    unsigned bits, i, j;
+    for (i = 0; i < 3; i++)
+        for (j = 0; j < 3; j++) {
+            unsigned i1 = (i + 1u) % 3u, i2 = (i + 2u) % 3u;
+            unsigned j1 = (j + 1u) % 3u, j2 = (j + 2u) % 3u;
+            ql__acc acc = {0, 0};
+            ql__acc_mul(&acc, m->m[i1][j1], m->m[i2][j2]);
+            ql__acc_mul(&acc, -ql__sat_mag32(ql__uabs_c(m->m[i1][j2]), m->m[i1][j2] < 0),
+                        m->m[i2][j1]);
+            mag[i][j] = ql__acc_mag(&acc, &neg[i][j]);
+            if (mag[i][j] > top)
+                top = mag[i][j];
+        }
+    if (top == 0) {
+        for (i = 0; i < 3; i++)
+            for (j = 0; j < 3; j++)
+                out->m[i][j] = 0;
+        return -1;
+    }
+    /* Scale so that the largest magnitude lands in [2^15, 2^16]. */
+    bits = ql__bits64(top);
+    for (i = 0; i < 3; i++)
+        for (j = 0; j < 3; j++) {
+            uint64_t v = mag[i][j];
+            uint32_t r;
+            if (bits > 16u) {
+                unsigned s = bits - 16u;
+                r = (uint32_t)(ql__shr64(v, s) + (ql__shr64(v, s - 1u) & 1u));
+            } else {
+                r = (uint32_t)v << (16u - bits);
+            }
+            out->m[i][j] = neg[i][j] ? -(ql_fix)r : (ql_fix)r;
+        }
+    /* sign(det A) = sign(sum_j a0j C0j), with the scaled cofactors (exact sum). */
+    {
+        ql__acc acc = {0, 0};
+        bool dneg;
+        for (j = 0; j < 3; j++)
+            ql__acc_mul(&acc, m->m[0][j], out->m[0][j]);
+        (void)ql__acc_mag(&acc, &dneg);
+        if (dneg)
+            for (i = 0; i < 3; i++)
+                for (j = 0; j < 3; j++)
+                    out->m[i][j] = -out->m[i][j];
+    }
+    return 0;
+}
+
+/* ------------------------------------------------------------- clipping */
+
+/* Signed distance of v to a plane, scaled (inside >= 0), exact in int64. */
+static int64_t ql__smul64(int32_t a, int32_t b)
+{
+    uint64_t p = ql__umul64(ql__uabs_c(a), ql__uabs_c(b));
+    return (a < 0) != (b < 0) ? -(int64_t)p : (int64_t)p;
+}
+
+static int64_t ql__plane_dist(ql_vec4 v, unsigned plane, ql_fix g)
+{
+    switch (plane) {
+    case QL_CLIP_NEAR:   return (int64_t)v.z + v.w;
+    case QL_CLIP_FAR:    return (int64_t)v.w - v.z;
+    case QL_CLIP_LEFT:   return ql__smul64(g, v.w) + ql__smul64(v.x, QL_FIX_ONE);
+    case QL_CLIP_RIGHT:  return ql__smul64(g, v.w) - ql__smul64(v.x, QL_FIX_ONE);
+    case QL_CLIP_BOTTOM: return ql__smul64(g, v.w) + ql__smul64(v.y, QL_FIX_ONE);
+    default:             return ql__smul64(g, v.w) - ql__smul64(v.y, QL_FIX_ONE);
+    }
+}
+
+unsigned ql_clip_outcode(ql_vec4 v, unsigned planes, ql_fix g)
+{
+    unsigned code = 0, p;
+    if (g <= 0)
+        g = QL_FIX_ONE;
+    for (p = 1u; p <= QL_CLIP_TOP; p <<= 1)
+        if ((planes & p) && ql__plane_dist(v, p, g) < 0)
+            code |= p;
+    return code;
+}
+
+/* round(a (1 - t) + b t) with t in Q16 [0, 1]. */
+static ql_fix ql__blend(ql_fix a, ql_fix b, uint32_t t)
+{
+    ql__acc acc = {0, 0};
+    ql__acc_mul(&acc, a, (int32_t)(65536u - t));
+    ql__acc_mul(&acc, b, (int32_t)t);
+    return ql__acc_q16(&acc);
+}
+
+/* Q16 t = da / (da - db) for da >= 0 > db, rounded, in [0, 65536]. */
+static uint32_t ql__clip_t(int64_t da, int64_t db)
+{
+    uint64_t num = (uint64_t)da, den = (uint64_t)da + (uint64_t)(-(db + 1)) + 1u;
+    unsigned bits = ql__bits64(den);
+    uint32_t q;
+    if (bits > 32u) {
+        num = ql__shr64(num, bits - 32u);
+        den = ql__shr64(den, bits - 32u);
+    }
+    if (num >= den)
+        return 65536u;
+    q = ql__divfrac((uint32_t)num, (uint32_t)den, 17);
+    return (q >> 1) + (q & 1u);
+}
+
+/* The point of edge a -> b on the plane, interpolated from the inside end. */
+static void ql__clip_edge(const ql_clip_vertex *in, const ql_clip_vertex *out,
+                          int64_t din, int64_t dout, ql_clip_vertex *r)
+{
+    uint32_t t = ql__clip_t(din, dout);
+    int k;
+    r->pos.x = ql__blend(in->pos.x, out->pos.x, t);
+    r->pos.y = ql__blend(in->pos.y, out->pos.y, t);
+    r->pos.z = ql__blend(in->pos.z, out->pos.z, t);
+    r->pos.w = ql__blend(in->pos.w, out->pos.w, t);
+    for (k = 0; k < 3; k++)
+        r->b[k] = ql__blend(in->b[k], out->b[k], t);
+}
+
+unsigned ql_clip_triangle(const ql_vec4 v[3], unsigned planes, ql_fix g,
+                          ql_clip_vertex out[QL_CLIP_MAX_VERTS])
+{
+    ql_clip_vertex tmp[QL_CLIP_MAX_VERTS];
+    int64_t d[QL_CLIP_MAX_VERTS];
+    unsigned n = 3, p, i, k;
+    if (g <= 0)
+        g = QL_FIX_ONE;
+    for (i = 0; i < 3; i++) {
+        out[i].pos = v[i];
+        for (k = 0; k < 3; k++)
+            out[i].b[k] = i == k ? QL_FIX_ONE : 0;
+    }
+    for (p = 1u; p <= QL_CLIP_TOP; p <<= 1) {
+        unsigned m = 0, outside = 0;
+        if (!(planes & p))
+            continue;
+        for (i = 0; i < n; i++) {
+            d[i] = ql__plane_dist(out[i].pos, p, g);
+            outside += d[i] < 0;
+        }
+        if (outside == 0)
+            continue;
+        if (outside == n)
+            return 0;
+        for (i = 0; i < n; i++) {
+            unsigned j = i + 1u == n ? 0u : i + 1u;
+            if (d[i] >= 0)
+                tmp[m++] = out[i];
+            if ((d[i] >= 0) != (d[j] >= 0)) {
+                /* Always from the inside end, so a shared edge of two
+                 * triangles gets the same point whichever way it runs. */
+                if (d[i] >= 0)
+                    ql__clip_edge(&out[i], &out[j], d[i], d[j], &tmp[m]);
+                else
+                    ql__clip_edge(&out[j], &out[i], d[j], d[i], &tmp[m]);
+                m++;
+            }
+        }
+        for (i = 0; i < m; i++)
+            out[i] = tmp[i];
+        n = m;
+    }
+    return n;
+}
+
+/* ------------------------------------------------------------- viewport */
+
+/* round(v * 2^16 / w)-style NDC: round(|c| * r / 2^s), saturating, signed. */
+static ql_fix ql__ndc(ql_fix c, uint32_t r, unsigned s)
+{
+    uint64_t p = ql__umul64(ql__uabs_c(c), r);
+    uint64_t q = ql__shr64(p, s) + (ql__shr64(p, s - 1u) & 1u);
+    return ql__sat_mag64(q, c < 0);
+}
+
+/* round((a + b) * k / 2^13), a and b Q16, k a pixel count, saturating. */
+static int32_t ql__to_screen(ql_fix a, ql_fix b, int32_t k)
+{
+    ql__acc acc = {0, 0};
+    bool neg;
+    uint64_t m;
+    ql__acc_mul(&acc, a, k);
+    ql__acc_mul(&acc, b, k);
+    m = ql__acc_mag(&acc, &neg);
+    return ql__sat_mag64((m >> 13) + ((m >> 12) & 1u), neg);
+}
+
+ql_screen_pos ql_viewport_map(const ql_viewport *vp, ql_vec4 clip)
+{
+    ql_screen_pos s;
+    int32_t W = vp && vp->width > 0 ? vp->width : 1;
+    int32_t H = vp && vp->height > 0 ? vp->height : 1;
+    uint32_t w = clip.w > 0 ? (uint32_t)clip.w : 1u;
+    unsigned e = ql__clz32(w);
+    uint32_t wn = w << e;                       /* [2^31, 2^32) */
+    /* r = floor((2^31 - 1) 2^32 / wn) ~ 2^63 / wn = 2^(63 - e) / w. */
+    uint32_t r = ql__divfrac(0x7FFFFFFFu, wn, 32);
+    unsigned sh = 47u - e;                      /* c/w in Q16 = c r / 2^(47 - e) */
+    ql_fix nx = ql__ndc(clip.x, r, sh);
+    ql_fix ny = ql__ndc(clip.y, r, sh);
+    ql_fix nz = ql__ndc(clip.z, r, sh);
+    /* (ndc + 1) W/2 pixels, in 1/16 px: (ndc + 1) * W * 8 (Q16) -> >> 13. */
+    s.x = ql__to_screen(nx, QL_FIX_ONE, W);
+    s.y = ql__to_screen(-ql__sat_mag32(ql__uabs_c(ny), ny < 0), QL_FIX_ONE, H);
+    if (nz < -QL_FIX_ONE) nz = -QL_FIX_ONE;
+    if (nz > QL_FIX_ONE) nz = QL_FIX_ONE;
+    {
+        /* (nz + 1) / 2 * 65535 = v * 65535 / 2^17, v in [0, 2^17]. */
+        uint32_t v = (uint32_t)(nz + QL_FIX_ONE);
+        uint64_t p = ql__umul64(v, 65535u);
+        s.depth = (uint32_t)((p + 65536u) >> 17);
+    }
+    return s;
+}

@@ -1,0 +1,87 @@
+/*
+ * src/ql_geom.h - exact accumulation helpers for the transform, mesh and
+ * draw modules.  Not installed, not part of the API.
+ *
+ * A ql__acc holds a sum of 32x32-bit products exactly, as the sum of the
+ * positive and the sum of the negative products (two uint64 magnitudes).
+ * Operands are clamped to [-INT32_MAX, INT32_MAX] first (INT32_MIN counts
+ * as -INT32_MAX: one LSB on a value that saturates anyway), so each product
+ * is below 2^62 and four of them fit each magnitude.  Only 64-bit adds,
+ * compares and constant shifts: nothing calls a libgcc helper on armv6-m.
+ */
+#ifndef QL_GEOM_H
+#define QL_GEOM_H
+
+#include "ql_internal.h"
+
+typedef struct { uint64_t pos, neg; } ql__acc;
+
+QL_INLINE uint32_t ql__uabs_c(int32_t a)
+{
+    uint32_t u = ql__uabs(a);
+    return u > 0x7FFFFFFFu ? 0x7FFFFFFFu : u;
+}
+
+/* acc += a * b (at most 4 calls per accumulator). */
+QL_INLINE void ql__acc_mul(ql__acc *acc, int32_t a, int32_t b)
+{
+    uint64_t p = ql__umul64(ql__uabs_c(a), ql__uabs_c(b));
+    if ((a < 0) != (b < 0))
+        acc->neg += p;
+    else
+        acc->pos += p;
+}
+
+/* acc += v * 2^16 (a Q16 value added to a Q32 sum). */
+QL_INLINE void ql__acc_add16(ql__acc *acc, int32_t v)
+{
+    uint64_t p = (uint64_t)ql__uabs_c(v) << 16;
+    if (v < 0)
+        acc->neg += p;
+    else
+        acc->pos += p;
+}
+
+/* Magnitude and sign of the sum. */
+QL_INLINE uint64_t ql__acc_mag(const ql__acc *acc, bool *neg)
+{
+    if (acc->pos >= acc->neg) {
+        *neg = false;
+        return acc->pos - acc->neg;
+    }
+    *neg = true;
+    return acc->neg - acc->pos;
+}
+
+/* round(sum / 2^16), ties away from zero, saturating to int32. */
+QL_INLINE int32_t ql__acc_q16(const ql__acc *acc)
+{
+    bool neg;
+    uint64_t m = ql__acc_mag(acc, &neg);
+    return ql__sat_mag64((m >> 16) + ((m >> 15) & 1u), neg);
+}
+
+/* v >> s for s < 64 without a variable 64-bit shift (no __aeabi_llsr). */
+QL_INLINE uint64_t ql__shr64(uint64_t v, unsigned s)
+{
+    uint32_t lo = (uint32_t)v, hi = (uint32_t)(v >> 32);
+    if (s >= 32u) {
+        lo = s >= 64u ? 0u : hi >> (s - 32u);
+        hi = 0;
+    } else if (s) {
+        lo = (lo >> s) | (hi << (32u - s));
+        hi >>= s;
+    }
+    return ((uint64_t)hi << 32) | lo;
+}
+
+/* Number of significant bits of v (0 for v == 0). */
+QL_INLINE unsigned ql__bits64(uint64_t v)
+{
+    uint32_t hi = (uint32_t)(v >> 32), lo = (uint32_t)v;
+    if (hi)
+        return 64u - ql__clz32(hi);
+    return lo ? 32u - ql__clz32(lo) : 0u;
+}
+
+#endif /* QL_GEOM_H */
