@@ -1,0 +1,187 @@
+# mk/firmware.mk - qlight on microcontrollers, under qemu (issue 5).
+#
+#   make firmware    the library and the example firmware for every target
+#   make test-mcu    unit tests and frame CRCs on every target, in qemu
+#   make bench-mcu   instruction counts under -icount (figures, never asserted)
+#   make size        .text/.rodata/.data/.bss per module and target, stack depth
+#
+# Targets (code) and the qemu machines that run them:
+#   m0plus  -mcpu=cortex-m0plus (armv6-m)   microbit (Cortex-M0, 16 KB RAM) and
+#                                            mps2-an385 (4 MB: RP2040-class RAM)
+#   m4      -mcpu=cortex-m4, hard-float ABI mps2-an386
+#   rv32    rv32imac / ilp32                 virt (-bios none)
+# The runtime (startup, semihosting, printf, instruction counter) is in
+# examples/firmware; test glue and scripts in tests/mcu.
+
+FW_DIR := examples/firmware
+FWB := build/fw
+FW_TARGETS := m0plus m4 rv32
+FW_MACHINES := microbit mps2-an385 mps2-an386 virt
+FW_OPTS := O2 Os
+
+FW_CC_m0plus := arm-none-eabi-gcc
+FW_CC_m4 := arm-none-eabi-gcc
+FW_CC_rv32 := riscv64-unknown-elf-gcc
+FW_ARCH_m0plus := -mcpu=cortex-m0plus -mthumb -mfloat-abi=soft
+FW_ARCH_m4 := -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard
+# -misa-spec=2.2 keeps the rv32imac multilib and still accepts CSR instructions.
+FW_ARCH_rv32 := -march=rv32imac -mabi=ilp32 -mcmodel=medany -misa-spec=2.2
+
+# machine -> target, linker script, SysTick period (ps; see count.c)
+FW_T_microbit := m0plus
+FW_T_mps2-an385 := m0plus
+FW_T_mps2-an386 := m4
+FW_T_virt := rv32
+FW_LD_microbit := microbit.ld
+FW_LD_mps2-an385 := mps2.ld
+FW_LD_mps2-an386 := mps2.ld
+FW_LD_virt := rv_virt.ld
+FW_TICK_microbit := 62500
+FW_TICK_mps2-an385 := 40000
+FW_TICK_mps2-an386 := 40000
+FW_TICK_virt := 0
+# -icount shift for the counting runs: 64 ns per instruction on Arm (a
+# SysTick tick is 62.5 or 40 ns), 1 ns on RISC-V (minstret is exact anyway).
+FW_SHIFT_microbit := 6
+FW_SHIFT_mps2-an385 := 6
+FW_SHIFT_mps2-an386 := 6
+FW_SHIFT_virt := 0
+
+# Flags of the runtime and programs (not the library's, which are QL_LIB_FLAGS).
+FW_CFLAGS := -std=c99 -O2 -g -ffreestanding -fno-builtin -fno-tree-loop-distribute-patterns \
+	-ffunction-sections -fdata-sections -Wall -Wextra -Wno-unused-function \
+	-I$(FW_DIR) $(QLIGHT_CPPFLAGS)
+FW_LDFLAGS := -nostdlib -nostartfiles -Wl,--gc-sections -L$(FW_DIR)/ld
+FW_LDFLAGS_rv32 := -Wl,--no-warn-rwx-segments
+
+FW_RT_C := semihost.c printf.c count.c mem.c crc32.c
+FW_RT_arm := startup_cm.c
+FW_RT_rv := startup_rv.S trap_rv.c
+fw_rt_srcs = $(FW_RT_C) $(if $(filter virt,$(1)),$(FW_RT_rv),$(FW_RT_arm))
+
+# ---------------------------------------------------------------- library
+# $(FWB)/lib/TARGET-OPT/libqlight.a: the library exactly as a user builds it
+# from qlight.mk, for one target at one optimisation level.
+define fw_lib
+FW_LIB_OBJS_$(1)-$(2) := $$(LIB_SRCS:src/%.c=$(FWB)/lib/$(1)-$(2)/%.o)
+$(FWB)/lib/$(1)-$(2)/%.o: src/%.c
+	@mkdir -p $$(dir $$@)
+	$(FW_CC_$(1)) $$(QL_LIB_FLAGS) $(FW_ARCH_$(1)) -$(2) -g -fstack-usage -c $$< -o $$@
+$(FWB)/lib/$(1)-$(2)/libqlight.a: $$(FW_LIB_OBJS_$(1)-$(2))
+	rm -f $$@
+	$(patsubst %gcc,%ar,$(FW_CC_$(1))) rcs $$@ $$^
+endef
+$(foreach t,$(FW_TARGETS),$(foreach o,$(FW_OPTS),$(eval $(call fw_lib,$(t),$(o)))))
+
+# ---------------------------------------------------------------- runtime
+# One runtime a machine (the SysTick period differs); NOFLOAT: printf
+# without %f, for programs that must link no float helper.
+define fw_rt
+$(FWB)/$(1)/rt/%.o: $(FW_DIR)/%.c $(FW_DIR)/fw.h
+	@mkdir -p $$(dir $$@)
+	$(FW_CC_$(FW_T_$(1))) $(FW_CFLAGS) $(FW_ARCH_$(FW_T_$(1))) -DFW_TICK_PS=$(FW_TICK_$(1)) \
+		-DFW_ICOUNT_SHIFT=$(FW_SHIFT_$(1)) -c $$< -o $$@
+$(FWB)/$(1)/rt/%.o: $(FW_DIR)/%.S
+	@mkdir -p $$(dir $$@)
+	$(FW_CC_$(FW_T_$(1))) $(FW_ARCH_$(FW_T_$(1))) -c $$< -o $$@
+$(FWB)/$(1)/rt/printf-nofloat.o: $(FW_DIR)/printf.c $(FW_DIR)/fw.h
+	@mkdir -p $$(dir $$@)
+	$(FW_CC_$(FW_T_$(1))) $(FW_CFLAGS) $(FW_ARCH_$(FW_T_$(1))) -DFW_PRINTF_NO_FLOAT -c $$< -o $$@
+FW_RT_OBJS_$(1) := $$(patsubst %,$(FWB)/$(1)/rt/%.o,$$(basename $$(filter-out printf.c,$$(call fw_rt_srcs,$(1)))))
+$(FWB)/$(1)/librt.a: $$(FW_RT_OBJS_$(1)) $(FWB)/$(1)/rt/printf.o
+	rm -f $$@
+	$(patsubst %gcc,%ar,$(FW_CC_$(FW_T_$(1)))) rcs $$@ $$^
+$(FWB)/$(1)/librt-nofloat.a: $$(FW_RT_OBJS_$(1)) $(FWB)/$(1)/rt/printf-nofloat.o
+	rm -f $$@
+	$(patsubst %gcc,%ar,$(FW_CC_$(FW_T_$(1)))) rcs $$@ $$^
+endef
+$(foreach m,$(FW_MACHINES),$(eval $(call fw_rt,$(m))))
+
+# fw_link MACHINE, ELF, OBJS/ARCHIVES (before the runtime), RUNTIME (librt or librt-nofloat)
+define fw_link_cmd
+	@mkdir -p $(dir $(2))
+	$(FW_CC_$(FW_T_$(1))) $(FW_ARCH_$(FW_T_$(1))) $(FW_LDFLAGS) $(FW_LDFLAGS_$(FW_T_$(1))) -T $(FW_LD_$(1)) \
+		-Wl,-Map=$(2:.elf=.map) $(3) $(FWB)/$(1)/$(4).a -lgcc -o $(2)
+endef
+
+.PHONY: firmware test-mcu bench-mcu size fw-deps
+
+fw-deps:
+	@tools/deps.sh mcu
+
+# ---------------------------------------------------------------- programs
+# Program objects are built per machine: $(FWB)/MACHINE/obj/PATH.o
+# (FW_PROG_DEFS: extra -D options, set per object where needed).
+define fw_obj
+$(FWB)/$(1)/obj/%.o: %.c $(FW_DIR)/fw.h
+	@mkdir -p $$(dir $$@)
+	$(FW_CC_$(FW_T_$(1))) $(FW_CFLAGS) $(FW_ARCH_$(FW_T_$(1))) -DQL_FW -Itests $$(FW_PROG_DEFS) \
+		-MMD -MP -c $$< -o $$@
+endef
+$(foreach m,$(FW_MACHINES),$(eval $(call fw_obj,$(m))))
+
+# The core test on the targets (tests/mcu/test_mcu_core.c).
+define fw_core_test
+$(FWB)/$(1)/test_mcu_core.elf: $(FWB)/$(1)/obj/tests/mcu/test_mcu_core.o \
+		$(FWB)/lib/$(FW_T_$(1))-O2/libqlight.a $(FWB)/$(1)/librt.a
+	$$(call fw_link_cmd,$(1),$$@,$$< $(FWB)/lib/$(FW_T_$(1))-O2/libqlight.a,librt)
+endef
+$(foreach m,$(FW_MACHINES),$(eval $(call fw_core_test,$(m))))
+
+# The same test on the host, with gcc and with clang, for the digests.
+FW_HOST_CCS := gcc clang
+define fw_host_prog
+$(FWB)/host-$(1)/$(2): $(3) $$(LIB_SRCS) $$(wildcard include/qlight/*.h src/*.h)
+	@mkdir -p $$(dir $$@)
+	$(1) $$(QL_HOST_FLAGS) -O2 -Itests -I$(FW_DIR) $(3) $$(LIB_SRCS) -o $$@ -lm
+endef
+$(foreach c,$(FW_HOST_CCS),$(eval $(call fw_host_prog,$(c),test_mcu_core,tests/mcu/test_mcu_core.c)))
+
+FW_CORE_ELFS := $(foreach m,$(FW_MACHINES),$(FWB)/$(m)/test_mcu_core.elf)
+FW_HOST_BINS := $(foreach c,$(FW_HOST_CCS),$(FWB)/host-$(c)/test_mcu_core)
+
+-include $(shell find $(FWB) -name '*.d' 2>/dev/null)
+
+# ---------------------------------------------------------------- checks in `make test`
+# The cortex-m0plus library at -Os and -O2 leaves undefined only the
+# symbols check_syms.sh allows; the same script must reject an object with
+# a 64-bit product and a libc call (so the check is known to be able to fail).
+TEST_CHECKS += "$(MAKE) --no-print-directory -s fw-check-syms"
+TEST_CHECKS += "$(MAKE) --no-print-directory -s fw-check-syms-can-fail"
+# The library compiles for every target with -std=c99 -pedantic -Werror and QL_WARN.
+TEST_CHECKS += "$(MAKE) --no-print-directory -s fw-check-pedantic"
+
+.PHONY: fw-check-syms fw-check-syms-can-fail fw-check-pedantic
+fw-check-syms: $(FWB)/lib/m0plus-O2/libqlight.a $(FWB)/lib/m0plus-Os/libqlight.a
+	@for a in $^; do tests/mcu/check_syms.sh arm-none-eabi-nm $$a || exit 1; done
+
+$(FWB)/bad64.o: tests/mcu/bad64.c
+	@mkdir -p $(dir $@)
+	arm-none-eabi-gcc $(FW_ARCH_m0plus) -O2 -ffreestanding -c $< -o $@
+
+fw-check-syms-can-fail: $(FWB)/bad64.o
+	@if tests/mcu/check_syms.sh arm-none-eabi-nm $<; then \
+	  echo "fw-check-syms-can-fail: FAIL the symbol check accepted $<"; exit 1; \
+	else echo "fw-check-syms-can-fail: ok, the symbol check rejects a bad object"; fi
+
+fw-check-pedantic:
+	@n=0; for t in $(FW_TARGETS); do for o in O2 Os; do for s in $(LIB_SRCS); do \
+	  case $$t in m0plus) cc=arm-none-eabi-gcc a="$(FW_ARCH_m0plus)";; m4) cc=arm-none-eabi-gcc a="$(FW_ARCH_m4)";; \
+	    rv32) cc=riscv64-unknown-elf-gcc a="$(FW_ARCH_rv32)";; esac; \
+	  $$cc $(QL_LIB_FLAGS) -pedantic -Werror $$a -$$o -c $$s -o /dev/null || \
+	    { echo "fw-check-pedantic: FAIL $$s for $$t -$$o"; exit 1; }; n=$$((n + 1)); \
+	done; done; done; echo "fw-check-pedantic: ok, $$n compiles (-std=c99 -pedantic -Werror, QL_WARN) for $(FW_TARGETS) at -O2 and -Os"
+
+# ---------------------------------------------------------------- test-mcu
+FW_LOGS := $(FWB)/logs
+FW_TEST_CMDS = $(foreach m,$(FW_MACHINES),"tests/mcu/qemu.sh --log $(FW_LOGS)/core-$(m).txt $(m) $(FWB)/$(m)/test_mcu_core.elf") \
+	$(foreach c,$(FW_HOST_CCS),"set -o pipefail; $(FWB)/host-$(c)/test_mcu_core | tee $(FW_LOGS)/core-host-$(c).txt") \
+	"tests/mcu/same_digests.sh $(foreach c,$(FW_HOST_CCS),$(FW_LOGS)/core-host-$(c).txt) $(foreach m,$(FW_MACHINES),$(FW_LOGS)/core-$(m).txt)"
+
+test-mcu: fw-deps
+	@$(MAKE) --no-print-directory fw-test-build
+	@rm -rf $(FW_LOGS); mkdir -p $(FW_LOGS)
+	@tests/run.sh $(FW_TEST_CMDS)
+
+.PHONY: fw-test-build
+fw-test-build: $(FW_CORE_ELFS) $(FW_HOST_BINS)
