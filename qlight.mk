@@ -19,3 +19,5 @@ QLIGHT_SRC_NAMES += pow.c
 QLIGHT_SRC_NAMES += light.c
 QLIGHT_SRC_NAMES += tables.c
 QLIGHT_SRC_NAMES += panel.c
+QLIGHT_SRC_NAMES += trig.c
+QLIGHT_SRC_NAMES += mat.c

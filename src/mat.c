@@ -124,7 +124,10 @@ void ql_mat4_perspective(ql_mat4 *out, ql_angle fovy, ql_fix aspect, ql_fix znea
     if (znear < 256) znear = 256;
     if (zfar < ql__adds(znear, 256)) zfar = ql__adds(znear, 256);
     if (zfar - znear < 256) znear = zfar - 256;   /* zfar saturated at QL_FIX_MAX */
-    f = ql_fix_div(ql_cos(fovy / 2), ql_sin(fovy / 2));
+    {
+        ql_angle half = (ql_angle)((uint32_t)fovy >> 1);
+        f = ql_fix_div(ql_cos(half), ql_sin(half));
+    }
     nf = znear - zfar;                             /* < 0, no overflow: both > 0 */
     for (i = 0; i < 4; i++)
         for (j = 0; j < 4; j++)
@@ -201,8 +204,9 @@ int ql_mat4_normal_matrix(ql_mat3 *out, const ql_mat4 *m)
     unsigned bits, i, j;
     for (i = 0; i < 3; i++)
         for (j = 0; j < 3; j++) {
-            unsigned i1 = (i + 1u) % 3u, i2 = (i + 2u) % 3u;
-            unsigned j1 = (j + 1u) % 3u, j2 = (j + 2u) % 3u;
+            static const unsigned char next[5] = { 0, 1, 2, 0, 1 };
+            unsigned i1 = next[i + 1u], i2 = next[i + 2u];
+            unsigned j1 = next[j + 1u], j2 = next[j + 2u];
             ql__acc acc = {0, 0};
             ql__acc_mul(&acc, m->m[i1][j1], m->m[i2][j2]);
             ql__acc_mul(&acc, -ql__sat_mag32(ql__uabs_c(m->m[i1][j2]), m->m[i1][j2] < 0),
@@ -278,16 +282,19 @@ unsigned ql_clip_outcode(ql_vec4 v, unsigned planes, ql_fix g)
     return code;
 }
 
-/* round(a (1 - t) + b t) with t in Q16 [0, 1]. */
+/* round(a (1 - t) + b t) with t in Q30 [0, 1]. */
 static ql_fix ql__blend(ql_fix a, ql_fix b, uint32_t t)
 {
     ql__acc acc = {0, 0};
-    ql__acc_mul(&acc, a, (int32_t)(65536u - t));
+    bool neg;
+    uint64_t m;
+    ql__acc_mul(&acc, a, (int32_t)(0x40000000u - t));
     ql__acc_mul(&acc, b, (int32_t)t);
-    return ql__acc_q16(&acc);
+    m = ql__acc_mag(&acc, &neg);
+    return ql__sat_mag64((m >> 30) + ((m >> 29) & 1u), neg);
 }
 
-/* Q16 t = da / (da - db) for da >= 0 > db, rounded, in [0, 65536]. */
+/* Q30 t = da / (da - db) for da >= 0 > db, rounded, in [0, 2^30]. */
 static uint32_t ql__clip_t(int64_t da, int64_t db)
 {
     uint64_t num = (uint64_t)da, den = (uint64_t)da + (uint64_t)(-(db + 1)) + 1u;
@@ -298,8 +305,8 @@ static uint32_t ql__clip_t(int64_t da, int64_t db)
         den = ql__shr64(den, bits - 32u);
     }
     if (num >= den)
-        return 65536u;
-    q = ql__divfrac((uint32_t)num, (uint32_t)den, 17);
+        return 0x40000000u;
+    q = ql__divfrac((uint32_t)num, (uint32_t)den, 31);
     return (q >> 1) + (q & 1u);
 }
 

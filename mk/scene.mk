@@ -1,0 +1,3 @@
+# mk/scene.mk - transforms, meshes, the teapot asset, the OBJ reader and the
+# draw call (issue 3, "scene" part).
+TEST_BINS += $(BUILD)/tests/test_mat
