@@ -7,3 +7,4 @@ TEST_CORE_BINS += $(BUILD)/tests/test_fix
 TEST_CORE_BINS += $(BUILD)/tests/test_vec
 TEST_CORE_BINS += $(BUILD)/tests/test_pow
 TEST_CORE_BINS += $(BUILD)/tests/test_shade
+TEST_CORE_BINS += $(BUILD)/tests/test_tables
