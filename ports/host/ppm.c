@@ -11,6 +11,9 @@
 
 #include <qlight/raster.h>
 
+#if defined(__GNUC__)
+__attribute__((format(printf, 5, 6)))
+#endif
 static int fail(char *err, size_t errlen, int code, const char *path, const char *fmt, ...)
 {
     if (err && errlen > 0) {
