@@ -21,3 +21,4 @@ QLIGHT_SRC_NAMES += tables.c
 QLIGHT_SRC_NAMES += panel.c
 QLIGHT_SRC_NAMES += trig.c
 QLIGHT_SRC_NAMES += mat.c
+QLIGHT_SRC_NAMES += mesh.c
