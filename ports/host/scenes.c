@@ -183,3 +183,45 @@ void qls_projection_matrix(const qls_scene_def *def, unsigned width, unsigned he
                            : QL_FIX_ONE;
     ql_mat4_perspective(out, def->fovy, aspect, def->znear, def->zfar);
 }
+
+void qls_mesh_counts(const qls_scene_def *def, uint32_t *vertices, uint32_t *triangles)
+{
+    uint32_t v = 0, t = 0;
+    if (def) {
+        switch (def->geom) {
+        case QLS_GEOM_SPHERE:
+            v = QL_SPHERE_VERTICES(def->u, def->v);
+            t = QL_SPHERE_TRIANGLES(def->u, def->v);
+            break;
+        case QLS_GEOM_TORUS:
+            v = QL_TORUS_VERTICES(def->u, def->v);
+            t = QL_TORUS_TRIANGLES(def->u, def->v);
+            break;
+        case QLS_GEOM_CUBE:
+            v = QL_CUBE_VERTICES;
+            t = QL_CUBE_TRIANGLES;
+            break;
+        default:
+            break;
+        }
+    }
+    *vertices = v;
+    *triangles = t;
+}
+
+int qls_build_mesh(const qls_scene_def *def, ql_mesh *out, ql_vec3 *pos, ql_vec3 *nrm,
+                   ql_index *idx, uint32_t vcap, uint32_t tcap)
+{
+    if (!def || !out)
+        return -1;
+    switch (def->geom) {
+    case QLS_GEOM_SPHERE:
+        return ql_mesh_sphere(out, pos, nrm, idx, vcap, tcap, def->u, def->v, def->a);
+    case QLS_GEOM_TORUS:
+        return ql_mesh_torus(out, pos, nrm, idx, vcap, tcap, def->u, def->v, def->a, def->b);
+    case QLS_GEOM_CUBE:
+        return ql_mesh_cube(out, pos, nrm, idx, vcap, tcap, def->a);
+    default:
+        return -1;   /* the teapot arrives with the transforms helper's const mesh */
+    }
+}

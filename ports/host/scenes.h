@@ -24,6 +24,7 @@
 #include <stdint.h>
 #include <qlight/qlight.h>
 #include <qlight/mat.h>
+#include <qlight/mesh.h>
 
 #ifdef __cplusplus
 extern "C" {
@@ -99,6 +100,20 @@ void qls_model_matrix(const qls_scene_def *def, unsigned frame, unsigned frames,
 /** View and projection matrices for an image of width x height pixels. */
 void qls_view_matrix(const qls_scene_def *def, ql_mat4 *out);
 void qls_projection_matrix(const qls_scene_def *def, unsigned width, unsigned height, ql_mat4 *out);
+
+/**
+ * Vertex and triangle counts of the scene's generated mesh (sphere, torus,
+ * cube; 0 for the teapot, which is a const mesh, and for OBJ).
+ */
+void qls_mesh_counts(const qls_scene_def *def, uint32_t *vertices, uint32_t *triangles);
+
+/**
+ * The scene's mesh: generated into the caller's buffers (sized with
+ * qls_mesh_counts) for sphere, torus and cube, the const teapot otherwise.
+ * @return 0, or -1 when the buffers are too small or the scene has no mesh
+ */
+int qls_build_mesh(const qls_scene_def *def, ql_mesh *out, ql_vec3 *pos, ql_vec3 *nrm,
+                   ql_index *idx, uint32_t vcap, uint32_t tcap);
 
 /** The turntable angle of a frame: frame * 65536 / frames (0 when frames <= 1). */
 ql_angle qls_turntable_angle(unsigned frame, unsigned frames);

@@ -1,0 +1,415 @@
+/*
+ * examples/sim/qlight-sim.c - the host simulator: render a scene to PPM.
+ *
+ *   qlight-sim [--scene sphere|teapot|torus|cube] [--obj FILE]
+ *              [--shading flat|gouraud|phong] [--size WxH] [--band-lines N]
+ *              [--format rgb565|rgb888|gray8] [--dither]
+ *              [--specular phong|blinn] [--reference] [--diff FILE]
+ *              [--frames N] [-o FILE]
+ *
+ * Exit status: 0 on success, 2 for a bad command line, 1 when rendering or
+ * writing fails.  Messages name the flag and the accepted values.
+ */
+#include <errno.h>
+#include <limits.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <time.h>
+
+#include "ppm.h"
+#include "scenes.h"
+#include "sim.h"
+
+#define PROG "qlight-sim"
+#define MAX_SIZE 8192
+#define MAX_FRAMES 100000
+
+static const char usage_text[] =
+    "usage: " PROG " [options]\n"
+    "Render a scene with the qlight fixed-point pipeline to a binary PPM (P6).\n"
+    "\n"
+    "  --scene NAME          sphere | teapot | torus | cube (default teapot)\n"
+    "  --obj FILE            draw the mesh of an OBJ file, lit and framed like the scene\n"
+    "  --shading MODE        flat | gouraud | phong (default: the scene's)\n"
+    "  --size WxH            image size, 1..8192 each (default: the scene's)\n"
+    "  --band-lines N        rows per band, N >= 1 (default 16)\n"
+    "  --format FMT          rgb565 | rgb888 | gray8 (default rgb888)\n"
+    "  --dither              4x4 ordered dither (rgb565, gray8)\n"
+    "  --specular MODEL      phong | blinn (default: the scene's)\n"
+    "  --reference           render through the double-precision pipeline instead\n"
+    "  --diff FILE           also write a heat map of |fixed - reference| to FILE and\n"
+    "                        print max, mean and PSNR over the covered pixels\n"
+    "  --frames N            turntable: N frames, one turn; -o must hold a frame\n"
+    "                        number pattern such as out/spin-%03d.ppm\n"
+    "  -o FILE               output file (default out/SCENE.ppm; '-' is stdout)\n"
+    "  -h, --help            this text\n";
+
+static int usage_error(const char *fmt, ...)
+{
+    va_list ap;
+    fprintf(stderr, PROG ": ");
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fprintf(stderr, "\n(" PROG " --help lists the options)\n");
+    return 2;
+}
+
+typedef struct {
+    const char *scene, *obj, *out, *diff;
+    int shading;            /* -1: the scene's */
+    int specular;           /* -1: the scene's */
+    int width, height;      /* 0: the scene's */
+    int band_lines;
+    int format;
+    int dither, reference;
+    long frames;            /* 0: a single image */
+} options;
+
+static int parse_choice(const char *flag, const char *val, const char *const *names,
+                        const int *values, int n, int *out)
+{
+    int i;
+    char list[128] = "";
+    for (i = 0; i < n; i++) {
+        if (strcmp(val, names[i]) == 0) {
+            *out = values[i];
+            return 0;
+        }
+    }
+    for (i = 0; i < n; i++) {
+        strncat(list, names[i], sizeof list - strlen(list) - 1);
+        if (i + 1 < n)
+            strncat(list, ", ", sizeof list - strlen(list) - 1);
+    }
+    return usage_error("%s: unknown value '%s' (accepted: %s)", flag, val, list);
+}
+
+static int parse_int(const char *flag, const char *val, long lo, long hi, long *out)
+{
+    char *end;
+    long v;
+    errno = 0;
+    v = strtol(val, &end, 10);
+    if (end == val || *end != 0 || errno != 0 || v < lo || v > hi)
+        return usage_error("%s: '%s' is not a whole number in %ld..%ld", flag, val, lo, hi);
+    *out = v;
+    return 0;
+}
+
+static int parse_size(const char *val, int *w, int *h)
+{
+    char *end;
+    long a, b;
+    errno = 0;
+    a = strtol(val, &end, 10);
+    if (end == val || (*end != 'x' && *end != 'X'))
+        goto bad;
+    val = end + 1;
+    b = strtol(val, &end, 10);
+    if (end == val || *end != 0 || errno != 0)
+        goto bad;
+    if (a < 1 || b < 1 || a > MAX_SIZE || b > MAX_SIZE)
+        return usage_error("--size: %ldx%ld is out of range (width and height 1..%d)", a, b,
+                           MAX_SIZE);
+    *w = (int)a;
+    *h = (int)b;
+    return 0;
+bad:
+    return usage_error("--size: '%s' is not WxH (e.g. 320x240)", val);
+}
+
+/* A frame pattern holds exactly one %d conversion (flags 0-9 allowed), %% escapes. */
+static int check_pattern(const char *p)
+{
+    int conv = 0;
+    for (; *p; p++) {
+        if (*p != '%')
+            continue;
+        p++;
+        if (*p == '%')
+            continue;
+        while (*p >= '0' && *p <= '9')
+            p++;
+        if (*p != 'd')
+            return -1;
+        conv++;
+    }
+    return conv == 1 ? 0 : -1;
+}
+
+static int parse_args(int argc, char **argv, options *o)
+{
+    static const char *const shading_names[] = { "flat", "gouraud", "phong" };
+    static const int shading_values[] = { QLS_SHADE_FLAT, QLS_SHADE_GOURAUD, QLS_SHADE_PHONG };
+    static const char *const format_names[] = { "rgb565", "rgb888", "gray8" };
+    static const int format_values[] = { QL_FMT_RGB565, QL_FMT_RGB888, QL_FMT_GRAY8 };
+    static const char *const spec_names[] = { "phong", "blinn" };
+    static const int spec_values[] = { QL_SPECULAR_PHONG, QL_SPECULAR_BLINN };
+    static const char *const takes_value[] = {
+        "--scene", "--obj", "--shading", "--size", "--band-lines", "--format",
+        "--specular", "--diff", "--frames", "-o"
+    };
+    int i;
+
+    memset(o, 0, sizeof *o);
+    o->shading = -1;
+    o->specular = -1;
+    o->band_lines = 16;
+    o->format = QL_FMT_RGB888;
+    for (i = 1; i < argc; i++) {
+        const char *a = argv[i], *val = NULL;
+        size_t k;
+        int rc = 0, needs = 0;
+        if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
+            fputs(usage_text, stdout);
+            exit(0);
+        }
+        for (k = 0; k < sizeof takes_value / sizeof takes_value[0]; k++)
+            if (strcmp(a, takes_value[k]) == 0)
+                needs = 1;
+        if (needs) {
+            if (i + 1 >= argc)
+                return usage_error("%s needs a value", a);
+            val = argv[++i];
+        }
+        if (strcmp(a, "--scene") == 0) {
+            if (!qls_scene_by_name(val))
+                return usage_error("--scene: unknown scene '%s' (accepted: sphere, teapot, "
+                                   "torus, cube)", val);
+            o->scene = val;
+        } else if (strcmp(a, "--obj") == 0) {
+            o->obj = val;
+        } else if (strcmp(a, "--shading") == 0) {
+            rc = parse_choice(a, val, shading_names, shading_values, 3, &o->shading);
+        } else if (strcmp(a, "--size") == 0) {
+            rc = parse_size(val, &o->width, &o->height);
+        } else if (strcmp(a, "--band-lines") == 0) {
+            long n;
+            rc = parse_int(a, val, 1, 32767, &n);
+            o->band_lines = (int)n;
+        } else if (strcmp(a, "--format") == 0) {
+            rc = parse_choice(a, val, format_names, format_values, 3, &o->format);
+        } else if (strcmp(a, "--dither") == 0) {
+            o->dither = 1;
+        } else if (strcmp(a, "--specular") == 0) {
+            rc = parse_choice(a, val, spec_names, spec_values, 2, &o->specular);
+        } else if (strcmp(a, "--reference") == 0) {
+            o->reference = 1;
+        } else if (strcmp(a, "--diff") == 0) {
+            o->diff = val;
+        } else if (strcmp(a, "--frames") == 0) {
+            rc = parse_int(a, val, 1, MAX_FRAMES, &o->frames);
+        } else if (strcmp(a, "-o") == 0) {
+            o->out = val;
+        } else if (a[0] == '-') {
+            return usage_error("unknown option '%s'", a);
+        } else {
+            return usage_error("unexpected argument '%s' (options start with --)", a);
+        }
+        if (rc)
+            return rc;
+    }
+    if (o->frames > 1) {
+        if (!o->out || check_pattern(o->out) != 0)
+            return usage_error("--frames %ld: -o must be a pattern with one frame number "
+                               "conversion, e.g. -o out/spin-%%03d.ppm", o->frames);
+        if (o->diff && check_pattern(o->diff) != 0)
+            return usage_error("--frames %ld: --diff must be a pattern with one frame number "
+                               "conversion, e.g. --diff out/diff-%%03d.ppm", o->frames);
+    }
+    return 0;
+}
+
+/* mkdir -p of the directory part of path (ignores failures: fopen reports them). */
+static void make_parent_dirs(const char *path)
+{
+    char buf[4096];
+    size_t i, n = strlen(path);
+    if (n >= sizeof buf || strcmp(path, "-") == 0)
+        return;
+    memcpy(buf, path, n + 1);
+    for (i = 1; i < n; i++) {
+        if (buf[i] == '/') {
+            buf[i] = 0;
+            (void)mkdir(buf, 0777);
+            buf[i] = '/';
+        }
+    }
+}
+
+static double now_sec(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+static void frame_name(char *buf, size_t n, const char *pattern, long frames, long k)
+{
+    if (frames > 1) {
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wformat-nonliteral"
+#endif
+        snprintf(buf, n, pattern, (int)k);   /* checked by check_pattern: one %d */
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+    } else {
+        snprintf(buf, n, "%s", pattern);
+    }
+}
+
+int main(int argc, char **argv)
+{
+    options o;
+    qlsim_job job;
+    char err[512], out_default[256], path[4096];
+    uint8_t *img = NULL, *ref = NULL, *heat = NULL, *cov = NULL;
+    int32_t *tri_f = NULL, *tri_r = NULL;
+    size_t npix;
+    long frames, k;
+    int rc = parse_args(argc, argv, &o), status = 0;
+    double t0;
+
+    if (rc)
+        return rc;
+    if (qlsim_job_init(&job, o.scene, o.obj, err, sizeof err) != 0) {
+        fprintf(stderr, PROG ": %s\n", err);
+        return 1;
+    }
+    if (o.shading >= 0)
+        job.shading = (qls_shading)o.shading;
+    if (o.specular >= 0)
+        job.specular = (ql_specular_model)o.specular;
+    if (o.width > 0) {
+        job.width = o.width;
+        job.height = o.height;
+    }
+    job.band_lines = o.band_lines;
+    job.format = (ql_format)o.format;
+    job.dither = o.dither;
+    if (!o.out) {
+        snprintf(out_default, sizeof out_default, "out/%s.ppm", job.def->name);
+        o.out = out_default;
+    }
+
+    npix = (size_t)job.width * (size_t)job.height;
+    img = malloc(npix * 3);
+    if (o.diff || o.reference)
+        ref = malloc(npix * 3);
+    if (o.diff) {
+        heat = malloc(npix * 3);
+        cov = malloc(npix);
+        tri_f = malloc(npix * sizeof *tri_f);
+        tri_r = malloc(npix * sizeof *tri_r);
+    }
+    if (!img || ((o.diff || o.reference) && !ref) || (o.diff && (!heat || !cov || !tri_f || !tri_r))) {
+        fprintf(stderr, PROG ": out of memory for a %dx%d image\n", job.width, job.height);
+        status = 1;
+        goto done;
+    }
+
+    frames = o.frames > 1 ? o.frames : 1;
+    t0 = now_sec();
+    for (k = 0; k < frames; k++) {
+        const uint8_t *shown;
+        double t1 = now_sec();
+        if (!o.reference || o.diff) {
+            if (qlsim_render_fixed(&job, (unsigned)k, (unsigned)frames, img, cov, tri_f, err,
+                                   sizeof err) != 0) {
+                fprintf(stderr, PROG ": %s\n", err);
+                status = 1;
+                goto done;
+            }
+        }
+        if (o.reference || o.diff) {
+            if (qlsim_render_reference(&job, (unsigned)k, (unsigned)frames, ref, tri_r, err,
+                                       sizeof err) != 0) {
+                fprintf(stderr, PROG ": %s\n", err);
+                status = 1;
+                goto done;
+            }
+        }
+        shown = o.reference ? ref : img;
+        frame_name(path, sizeof path, o.out, frames, k);
+        make_parent_dirs(path);
+        if (ql_ppm_write(path, job.width, job.height, shown, "qlight-sim", err, sizeof err) != 0) {
+            fprintf(stderr, PROG ": %s\n", err);
+            status = 1;
+            goto done;
+        }
+        if (strcmp(path, "-") != 0)
+            printf("%s: %s %dx%d %s %s%s%s, %.1f ms\n", path, o.obj ? o.obj : job.def->name,
+                   job.width, job.height, qlsim_shading_name(job.shading),
+                   qlsim_format_name(job.format), job.dither ? " dithered" : "",
+                   o.reference ? " (double reference)" : "", (now_sec() - t1) * 1e3);
+        if (o.diff) {
+            /* statistics over the pixels both pipelines covered */
+            size_t i;
+            long n = 0, same = 0, differ = 0;
+            int maxd = 0, c;
+            double sum = 0, sse = 0;
+            uint8_t *mask = cov;
+            for (i = 0; i < npix; i++) {
+                int both = cov[i] && tri_r[i] >= 0;
+                if (!both) {
+                    mask[i] = 0;
+                    continue;
+                }
+                if (qlsim_has_tri_ids()) {
+                    if (tri_f[i] == tri_r[i])
+                        same++;
+                    else
+                        differ++;
+                }
+                n++;
+                for (c = 0; c < 3; c++) {
+                    int d = abs((int)img[3 * i + c] - (int)ref[3 * i + c]);
+                    maxd = d > maxd ? d : maxd;
+                    sum += d;
+                    sse += (double)d * d;
+                }
+                mask[i] = 1;
+            }
+            ql_ppm_heatmap(job.width, job.height, img, ref, mask, 8, heat);
+            frame_name(path, sizeof path, o.diff, frames, k);
+            make_parent_dirs(path);
+            if (ql_ppm_write(path, job.width, job.height, heat, "qlight-sim |fixed - reference|",
+                             err, sizeof err) != 0) {
+                fprintf(stderr, PROG ": %s\n", err);
+                status = 1;
+                goto done;
+            }
+            if (n > 0) {
+                double mse = sse / (3.0 * (double)n);
+                printf("%s: |fixed - reference| over %ld covered pixels: max %d, mean %.4f, "
+                       "PSNR %.2f dB", path, n, maxd, sum / (3.0 * (double)n),
+                       mse > 0 ? 10.0 * log10(255.0 * 255.0 / mse) : HUGE_VAL);
+                if (qlsim_has_tri_ids())
+                    printf(" (triangle differs at %ld)", differ);
+                printf("\n");
+            } else {
+                printf("%s: no pixel covered by both pipelines\n", path);
+            }
+            (void)same;
+        }
+    }
+    if (frames > 1)
+        printf("%ld frames in %.1f ms\n", frames, (now_sec() - t0) * 1e3);
+done:
+    free(img);
+    free(ref);
+    free(heat);
+    free(cov);
+    free(tri_f);
+    free(tri_r);
+    qlsim_job_free(&job);
+    return status;
+}
