@@ -43,14 +43,15 @@ static ql_fix rq(qt_rng *r, double lo, double hi)
     return qt_range(r, ql_ref_q(lo), ql_ref_q(hi));
 }
 
-static ql_vec3 rcoord(qt_rng *r)
+static ql_vec3 rcoord_in(qt_rng *r, double c)
 {
     ql_vec3 v;
-    v.x = rq(r, -50, 50);
-    v.y = rq(r, -50, 50);
-    v.z = rq(r, -50, 50);
+    v.x = rq(r, -c, c);
+    v.y = rq(r, -c, c);
+    v.z = rq(r, -c, c);
     return v;
 }
+static ql_vec3 rcoord(qt_rng *r) { return rcoord_in(r, 50); }
 
 static ql_rgb rcolour(qt_rng *r, double hi)
 {
@@ -94,30 +95,53 @@ static void gen_material(qt_rng *r, ql_material *m)
     m->shininess = (unsigned)qt_range(r, 0, 255);
 }
 
-/* spot: 0 = point and directional only; 1 = spot lights among them. */
-static void gen_case(qt_rng *r, tcase *t, int spot)
+/* flags: GEN_SPOT puts spot lights among the point and directional ones;
+ * GEN_WIDE draws from the whole domain of light.h's bounds (coordinates
+ * in [-100, 100], intensities and c1..c3 in [0, 4]) instead of the issue's
+ * test distribution. */
+#define GEN_SPOT 1
+#define GEN_WIDE 2
+#define GEN_ATT 4 /* with GEN_WIDE: attenuation always on, c's log-uniform */
+
+/* 0 (one time in four) or log-uniform in [2^-16, 4]. */
+static ql_fix rlogc(qt_rng *r)
 {
+    if ((qt_u32(r) & 3u) == 0)
+        return 0;
+    return ql_ref_q(ldexp(1.0 + rnd_unit(r), (int)(qt_u32(r) % 18u) - 16));
+}
+
+static void gen_case(qt_rng *r, tcase *t, int flags)
+{
+    const int spot = flags & GEN_SPOT, wide = flags & GEN_WIDE;
+    const double C = wide ? 100 : 50;
     unsigned i, n = (unsigned)qt_range(r, 1, MAXL);
     memset(t, 0, sizeof *t);
     gen_material(r, &t->m);
-    t->point = rcoord(r);
+    t->point = rcoord_in(r, C);
     t->normal = qvec(rdir(r), 0.05 + 4.95 * rnd_unit(r));
     t->scene.ambient = rcolour(r, 1);
     t->scene.lights = t->lights;
     t->scene.light_count = n;
-    t->scene.viewer = rcoord(r);
+    t->scene.viewer = rcoord_in(r, C);
     t->scene.local_viewer = (int)(qt_u32(r) & 1u);
     t->scene.specular_model = (qt_u32(r) & 1u) ? QL_SPECULAR_BLINN : QL_SPECULAR_PHONG;
     for (i = 0; i < n; i++) {
         ql_light *l = &t->lights[i];
         unsigned kind = qt_u32(r) % (spot ? 4u : 2u);
         l->type = kind == 0 ? QL_LIGHT_POINT : kind == 1 ? QL_LIGHT_DIRECTIONAL : QL_LIGHT_SPOT;
-        l->position = rcoord(r);
-        l->intensity = rcolour(r, 1.5);
-        if (qt_u32(r) & 1u) {
-            l->c1 = rq(r, 0, 2);
-            l->c2 = rq(r, 0, 0.5);
-            l->c3 = rq(r, 0, 0.1);
+        l->position = rcoord_in(r, C);
+        l->intensity = rcolour(r, wide ? 4 : 1.5);
+        if (flags & GEN_ATT) {
+            if (l->type == QL_LIGHT_DIRECTIONAL)
+                l->type = QL_LIGHT_POINT;
+            l->c1 = rlogc(r);
+            l->c2 = rlogc(r);
+            l->c3 = rlogc(r);
+        } else if (qt_u32(r) & 1u) {
+            l->c1 = rq(r, 0, wide ? 4 : 2);
+            l->c2 = rq(r, 0, wide ? 4 : 0.5);
+            l->c3 = rq(r, 0, wide ? 4 : 0.1);
         }
         if (l->type == QL_LIGHT_SPOT) {
             /* Aim near the point so that the cone is hit about half the time. */
@@ -188,25 +212,28 @@ static int bucket(const tcase *t)
     return n <= 64 ? 0 : 1;
 }
 
-static void run_accuracy(const char *name, int spot, uint64_t count, uint64_t seed)
+static void run_accuracy(const char *name, int flags, uint64_t count, uint64_t seed)
 {
     static const int bound[2] = {1, 2};
     sstat s;
     qt_rng r = {seed};
-    tcase t, worst[2];
+    tcase t, worst[2], worstq;
+    ql_rgb worstq_got = {0, 0, 0};
+    ql_ref_rgb worstq_want = {0, 0, 0};
     unsigned long long i;
     unsigned k;
     double eq;
 
     memset(&s, 0, sizeof s);
     memset(worst, 0, sizeof worst);
+    memset(&worstq, 0, sizeof worstq);
     for (i = 0; i < count; i++) {
         ql_rgb got;
         ql_ref_rgb want;
         ql_ref_jumps j;
         int excl, b, d8[3];
         double dq[3];
-        gen_case(&r, &t, spot);
+        gen_case(&r, &t, flags);
         got = ql_shade(&t.scene, &t.m, t.point, t.normal);
         want = ql_ref_shade_q(&t.scene, &t.m, t.point, t.normal);
         j = ql_ref_shade_jumps_q(&t.scene, &t.m, t.point, t.normal);
@@ -240,8 +267,12 @@ static void run_accuracy(const char *name, int spot, uint64_t count, uint64_t se
             }
             s.channels++;
             s.hist[h]++;
-            if (dq[k] > s.maxq16)
+            if (dq[k] > s.maxq16) {
                 s.maxq16 = dq[k];
+                worstq = t;
+                worstq_got = got;
+                worstq_want = want;
+            }
             if (d8[k] > s.max8[b]) {
                 s.max8[b] = d8[k];
                 s.worst_i[b] = i;
@@ -264,6 +295,12 @@ static void run_accuracy(const char *name, int spot, uint64_t count, uint64_t se
     printf("\n%s: shininess <= 64: max 8-bit difference %d (bound %d); shininess <= 255: max %d "
            "(bound %d); equal %.4f%% (bound >= 99%%); largest Q16 difference %.1f LSB\n",
            name, s.max8[0], bound[0], s.max8[1], bound[1], 100.0 * eq, s.maxq16);
+    if (s.maxq16 > 8) {
+        printf("  largest Q16 difference at: got (%ld,%ld,%ld), reference (%.2f,%.2f,%.2f)\n",
+               (long)worstq_got.r, (long)worstq_got.g, (long)worstq_got.b,
+               65536.0 * worstq_want.r, 65536.0 * worstq_want.g, 65536.0 * worstq_want.b);
+        dump_case(&worstq);
+    }
     for (k = 0; k < 2; k++)
         if (s.max8[k] > bound[k]) {
             printf("  worst case of bucket %u (scene #%llu):\n", k, s.worst_i[k]);
@@ -377,7 +414,7 @@ static void defined_results(void)
         ql_scene nolights;
         ql_rgb got, amb;
         ql_ref_rgb want;
-        gen_case(&r, &t, 1);
+        gen_case(&r, &t, GEN_SPOT);
         got = ql_shade(&t.scene, &t.m, t.point, zero);
         nolights = t.scene;
         nolights.light_count = 0;
@@ -398,7 +435,7 @@ static void defined_results(void)
     for (i = 0; i < n; i++) {
         tcase t, u;
         unsigned k;
-        gen_case(&r, &t, 1);
+        gen_case(&r, &t, GEN_SPOT);
         u = t;
         u.scene.lights = u.lights;
         k = (unsigned)qt_range(&r, 0, (int32_t)t.scene.light_count - 1);
@@ -429,7 +466,7 @@ static void defined_results(void)
         ql_scene s2;
         ql_material m2;
         for (i = 0; i < 1000; i++) {
-            gen_case(&r, &t, 1);
+            gen_case(&r, &t, GEN_SPOT);
             QT_CHECK(same(ql_shade(NULL, &t.m, t.point, t.normal), black), "NULL scene");
             QT_CHECK(same(ql_shade(&t.scene, NULL, t.point, t.normal), black), "NULL material");
             QT_CHECK(same(ql_shade(NULL, NULL, t.point, t.normal), black), "NULL both");
@@ -439,7 +476,7 @@ static void defined_results(void)
             QT_CHECK(same(ql_shade(&s2, &t.m, t.point, t.normal),
                           ql_shade(&t.scene, &t.m, t.point, t.normal)),
                      "NULL lights must act as no lights");
-            gen_case(&r, &t, 1);
+            gen_case(&r, &t, GEN_SPOT);
             m2 = t.m;
             m2.ks = 0;
             s2 = t.scene;
@@ -547,7 +584,16 @@ int main(void)
     qt_end();
 
     qt_case("shade: random scenes with spot lights (Warn) vs double reference, 8-bit bounds");
-    run_accuracy("spot", 1, qt_scaled(300000), SEED ^ 0x5907);
+    run_accuracy("spot", GEN_SPOT, qt_scaled(300000), SEED ^ 0x5907);
+    qt_end();
+
+    qt_case("shade: whole bound domain of light.h (|c| <= 100, Ip and c's in [0, 4]), with spots");
+    run_accuracy("wide", GEN_SPOT | GEN_WIDE, qt_scaled(300000), SEED ^ 0x31DE);
+    qt_end();
+
+    qt_case("shade: attenuation over the whole domain (d up to 346, c's log-uniform in "
+            "[2^-16, 4] or 0)");
+    run_accuracy("attenuation", GEN_SPOT | GEN_WIDE | GEN_ATT, qt_scaled(300000), SEED ^ 0xA77);
     qt_end();
 
     near_mirror();
