@@ -254,6 +254,16 @@ int ql_panel_write_rect(ql_panel *p, int32_t x0, int32_t y0, int32_t x1, int32_t
     return ql_panel_write_pixels(p, px, (size_t)(x1 - x0 + 1) * (size_t)(y1 - y0 + 1) * 2u);
 }
 
+void ql_panel_flush(void *user, int32_t x0, int32_t y0, int32_t x1, int32_t y1,
+                    const void *pixels)
+{
+    ql_panel *p = (ql_panel *)user;
+    int e;
+    if (!p) return;
+    e = ql_panel_write_rect(p, x0, y0, x1, y1, (const uint8_t *)pixels);
+    if (e && !p->err) p->err = e;
+}
+
 int ql_panel_backlight(ql_panel *p, int on)
 {
     if (!p) return QL_PANEL_ERR_ARG;

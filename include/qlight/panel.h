@@ -151,6 +151,7 @@ typedef struct ql_panel {
     uint32_t data_bytes;     /* parameter and pixel bytes sent with DC high */
     uint32_t pixel_bytes;    /* of data_bytes, pixel bytes after RAMWR */
     uint32_t rects;          /* ql_panel_write_rect / ql_panel_window calls */
+    int32_t err;             /* first error of ql_panel_flush (sticky), 0 if none */
 } ql_panel;
 
 /**
@@ -207,6 +208,15 @@ int ql_panel_write_pixels(ql_panel *p, const uint8_t *px, size_t n);
  */
 int ql_panel_write_rect(ql_panel *p, int32_t x0, int32_t y0, int32_t x1, int32_t y1,
                         const uint8_t *px);
+
+/**
+ * The per-band flush in the shape of ql_frame_flush_fn (qlight/frame.h):
+ * user is a ql_panel, pixels RGB565 big-endian rows packed (stride
+ * (x1 - x0 + 1) * 2).  It cannot return an error, so the first one is kept
+ * in p->err (and later bands are still attempted).
+ */
+void ql_panel_flush(void *user, int32_t x0, int32_t y0, int32_t x1, int32_t y1,
+                    const void *pixels);
 
 /**
  * Backlight on (1) or off (0).  Without a backlight callback this is a no-op
