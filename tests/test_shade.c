@@ -573,11 +573,134 @@ static void defined_results(void)
     qt_end();
 }
 
+/* ------------------------------------------ the witness, by hand */
+
+static ql_ref_vec3 rv(double x, double y, double z)
+{
+    ql_ref_vec3 v;
+    v.x = x;
+    v.y = y;
+    v.z = z;
+    return v;
+}
+
+static int near_rgb(ql_ref_rgb c, double r, double g, double b)
+{
+    return fabs(c.r - r) < 1e-12 && fabs(c.g - g) < 1e-12 && fabs(c.b - b) < 1e-12;
+}
+
+/* The reference on scenes small enough to work out on paper. */
+static void reference_by_hand(void)
+{
+    ql_ref_light l;
+    ql_ref_scene s;
+    ql_ref_material m;
+    ql_ref_rgb c;
+    const ql_ref_vec3 o = rv(0, 0, 0), up = rv(0, 0, 1);
+
+    qt_case("reference: hand-computed scenes (diffuse, attenuation, Phong, Blinn, spot)");
+    memset(&l, 0, sizeof l);
+    memset(&s, 0, sizeof s);
+    memset(&m, 0, sizeof m);
+    s.lights = &l;
+    s.light_count = 1;
+    l.type = QL_LIGHT_DIRECTIONAL;
+    l.position = rv(0, 0, 3);
+    l.intensity.r = l.intensity.g = l.intensity.b = 1;
+    m.diffuse.r = 0.5;
+    m.diffuse.g = 0.25;
+    m.diffuse.b = 1;
+    m.kd = 1;
+    c = ql_ref_shade(&s, &m, o, rv(0, 0, 0.1));
+    QT_CHECK(near_rgb(c, 0.5, 0.25, 1), "diffuse: (%g, %g, %g)", c.r, c.g, c.b);
+    s.ambient.r = s.ambient.g = s.ambient.b = 0.5;
+    m.ka = 0.5;
+    c = ql_ref_shade(&s, &m, o, o);
+    QT_CHECK(near_rgb(c, 0.125, 0.0625, 0.25), "zero normal, ambient: (%g, %g, %g)", c.r, c.g, c.b);
+    s.ambient.r = s.ambient.g = s.ambient.b = 0;
+
+    /* Point light at distance 2, c = (1, 1, 0): f = 1/3. */
+    l.type = QL_LIGHT_POINT;
+    l.position = rv(0, 0, 2);
+    l.c1 = 1;
+    l.c2 = 1;
+    m.diffuse.r = m.diffuse.g = m.diffuse.b = 1;
+    c = ql_ref_shade(&s, &m, o, up);
+    QT_CHECK(near_rgb(c, 1.0 / 3, 1.0 / 3, 1.0 / 3), "attenuation 1/3: %g", c.r);
+    l.c1 = 0.25; /* den = 0.25 + 2 + 0.25 * 4 = 3.25 */
+    l.c2 = 1;
+    l.c3 = 0.25;
+    c = ql_ref_shade(&s, &m, o, up);
+    QT_CHECK(near_rgb(c, 1 / 3.25, 1 / 3.25, 1 / 3.25), "attenuation 1/3.25: %g", c.r);
+    l.c1 = 0.1; /* den < 1: f = 1 */
+    l.c2 = 0.1;
+    l.c3 = 0;
+    c = ql_ref_shade(&s, &m, o, up);
+    QT_CHECK(near_rgb(c, 1, 1, 1), "attenuation capped at 1: %g", c.r);
+    l.c1 = l.c2 = l.c3 = 0;
+
+    /* Phong: L = (0, .6, .8), N = z.  V = z: R = (0, -.6, .8), R.V = .8. */
+    l.type = QL_LIGHT_DIRECTIONAL;
+    l.position = rv(0, 0.6, 0.8);
+    l.intensity.r = l.intensity.g = l.intensity.b = 0.5;
+    m.kd = 0;
+    m.ks = 1;
+    m.specular.r = m.specular.g = m.specular.b = 1;
+    m.shininess = 2;
+    s.viewer = rv(0, 0, 7);
+    c = ql_ref_shade(&s, &m, o, up);
+    QT_CHECK(near_rgb(c, 0.32, 0.32, 0.32), "Phong 0.5 * 0.8^2: %g", c.r);
+    s.local_viewer = 1;
+    s.viewer = rv(0, -6, 8); /* the mirror direction: S = 1 */
+    c = ql_ref_shade(&s, &m, o, up);
+    QT_CHECK(near_rgb(c, 0.5, 0.5, 0.5), "Phong at the mirror: %g", c.r);
+    s.local_viewer = 0;
+    /* Blinn: H = (0, .6, 1.8)/|.|, N.H^2 = 3.24 / 3.6 = 0.9. */
+    s.specular_model = QL_SPECULAR_BLINN;
+    s.viewer = rv(0, 0, 1);
+    c = ql_ref_shade(&s, &m, o, up);
+    QT_CHECK(near_rgb(c, 0.45, 0.45, 0.45), "Blinn 0.5 * 0.9: %g", c.r);
+    s.viewer = rv(0, -0.6, -0.8); /* L + V = 0: S = 0 */
+    c = ql_ref_shade(&s, &m, o, up);
+    QT_CHECK(near_rgb(c, 0, 0, 0), "Blinn L + V = 0: %g", c.r);
+    s.specular_model = QL_SPECULAR_PHONG;
+    l.position = rv(0, 0.6, -0.8); /* N.L < 0: no S even with n = 0 */
+    m.shininess = 0;
+    s.viewer = rv(0, 0, 1);
+    c = ql_ref_shade(&s, &m, o, up);
+    QT_CHECK(near_rgb(c, 0, 0, 0), "N.L < 0 gates S: %g", c.r);
+
+    /* Spot at (0, 0, 2) pointing down, point (1, 0, 0): -L.D = 2/sqrt 5. */
+    l.type = QL_LIGHT_SPOT;
+    l.position = rv(0, 0, 2);
+    l.spot_direction = rv(0, 0, -5);
+    l.spot_exponent = 2;
+    l.intensity.r = l.intensity.g = l.intensity.b = 1;
+    m.ks = 0;
+    m.kd = 1;
+    l.spot_cos_cutoff = 0.85;
+    c = ql_ref_shade(&s, &m, rv(1, 0, 0), up);
+    QT_CHECK(near_rgb(c, 0.8 * 2 / sqrt(5.0), 0.8 * 2 / sqrt(5.0), 0.8 * 2 / sqrt(5.0)),
+             "spot inside: %g", c.r);
+    l.spot_cos_cutoff = 0.9;
+    c = ql_ref_shade(&s, &m, rv(1, 0, 0), up);
+    QT_CHECK(near_rgb(c, 0, 0, 0), "spot outside: %g", c.r);
+    {
+        ql_ref_jumps j = ql_ref_shade_jumps(&s, &m, rv(1, 0, 0), up);
+        QT_CHECK(fabs(j.cone - (0.9 - 2 / sqrt(5.0))) < 1e-12 &&
+                     fabs(j.gate - 2 / sqrt(5.0)) < 1e-12 && fabs(j.near - sqrt(5.0)) < 1e-12,
+                 "jumps: cone %g gate %g near %g", j.cone, j.gate, j.near);
+    }
+    qt_end();
+}
+
 int main(void)
 {
     uint64_t n = qt_scaled(1000000);
     printf("test_shade: seed 0x%llx, QL_TEST_SCALE=%s\n", (unsigned long long)SEED,
            getenv("QL_TEST_SCALE") ? getenv("QL_TEST_SCALE") : "1");
+
+    reference_by_hand();
 
     qt_case("shade: random scenes (point + directional) vs double reference, 8-bit bounds");
     run_accuracy("shade", 0, n, SEED);
