@@ -75,6 +75,15 @@ static ql_ref_vec3 rdir(qt_rng *r)
     return ql_ref_vnormalize(v);
 }
 
+static ql_ref_vec3 rv(double x, double y, double z)
+{
+    ql_ref_vec3 v;
+    v.x = x;
+    v.y = y;
+    v.z = z;
+    return v;
+}
+
 static ql_vec3 qvec(ql_ref_vec3 v, double s)
 {
     ql_vec3 q;
@@ -329,8 +338,9 @@ static void near_mirror(void)
     unsigned k;
 
     qt_case("shade: adversarial near-mirror cases at shininess 255 (measured, not bounded)");
-    for (model = 0; model < 2; model++) {
-        for (i = 0; i < n; i++) {
+    for (model = 0; model < 4; model++) {
+        const int blinn = model & 1, local = model >> 1;
+        for (i = 0; i < n / 2; i++) {
             tcase t;
             ql_ref_vec3 N = rdir(&r), L, V, R, perturb = rdir(&r);
             double nl, th;
@@ -345,7 +355,7 @@ static void near_mirror(void)
             /* V within a small angle of the mirror direction (Phong) or such
              * that H is within it of N (Blinn). */
             th = 0.12 * rnd_unit(&r);
-            if (model == 0) {
+            if (!blinn) {
                 V.x = R.x + th * perturb.x;
                 V.y = R.y + th * perturb.y;
                 V.z = R.z + th * perturb.z;
@@ -359,14 +369,25 @@ static void near_mirror(void)
             t.m.shininess = 255;
             t.normal = qvec(N, 0.05 + 4.95 * rnd_unit(&r));
             t.point = rcoord(&r);
-            t.lights[0].type = QL_LIGHT_DIRECTIONAL;
-            t.lights[0].position = qvec(L, 1 + 40 * rnd_unit(&r));
+            if (local) {
+                /* Point light and local eye along L and V from the point. */
+                ql_ref_vec3 p0 = ql_ref_vec(t.point);
+                double dl = 0.5 + 40 * rnd_unit(&r), dv = 0.5 + 40 * rnd_unit(&r);
+                ql_ref_vec3 Vn = ql_ref_vnormalize(V);
+                t.lights[0].type = QL_LIGHT_POINT;
+                t.lights[0].position = qvec(rv(p0.x + dl * L.x, p0.y + dl * L.y, p0.z + dl * L.z), 1);
+                t.scene.local_viewer = 1;
+                V = rv(p0.x + dv * Vn.x, p0.y + dv * Vn.y, p0.z + dv * Vn.z);
+            } else {
+                t.lights[0].type = QL_LIGHT_DIRECTIONAL;
+                t.lights[0].position = qvec(L, 1 + 40 * rnd_unit(&r));
+            }
             t.lights[0].intensity.r = t.lights[0].intensity.g = t.lights[0].intensity.b =
                 QL_FIX_ONE;
             t.scene.lights = t.lights;
             t.scene.light_count = 1;
-            t.scene.viewer = qvec(ql_ref_vnormalize(V), 1 + 40 * rnd_unit(&r));
-            t.scene.specular_model = model ? QL_SPECULAR_BLINN : QL_SPECULAR_PHONG;
+            t.scene.viewer = local ? qvec(V, 1) : qvec(ql_ref_vnormalize(V), 1 + 40 * rnd_unit(&r));
+            t.scene.specular_model = blinn ? QL_SPECULAR_BLINN : QL_SPECULAR_PHONG;
             got = ql_shade(&t.scene, &t.m, t.point, t.normal);
             want = ql_ref_shade_q(&t.scene, &t.m, t.point, t.normal);
             {
@@ -380,9 +401,10 @@ static void near_mirror(void)
             }
         }
     }
-    printf("near-mirror (n=255, %llu Phong + %llu Blinn): max 8-bit difference %d, largest Q16 "
-           "difference %.1f LSB (not part of the bound); histogram:",
-           n, n, max8, maxq);
+    printf("near-mirror (n=255, %llu cases: Phong and Blinn, directional light + infinite viewer "
+           "and point light + local viewer): max 8-bit difference %d, largest Q16 difference "
+           "%.1f LSB (not part of the bound); histogram:",
+           2 * n, max8, maxq);
     for (k = 0; k < NHIST; k++)
         printf(" %s%u:%llu", k == NHIST - 1 ? ">=" : "", k, hist[k]);
     printf("\n");
@@ -574,15 +596,6 @@ static void defined_results(void)
 }
 
 /* ------------------------------------------ the witness, by hand */
-
-static ql_ref_vec3 rv(double x, double y, double z)
-{
-    ql_ref_vec3 v;
-    v.x = x;
-    v.y = y;
-    v.z = z;
-    return v;
-}
 
 static int near_rgb(ql_ref_rgb c, double r, double g, double b)
 {
