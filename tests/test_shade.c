@@ -164,7 +164,7 @@ static void gen_case(qt_rng *r, tcase *t, int flags)
             d.y += j.y * wob * len;
             d.z += j.z * wob * len;
             l->spot_direction = qvec(ql_ref_vnormalize(d), 0.05 + 9.95 * rnd_unit(r));
-            l->spot_cos_cutoff = rq(r, 0, 1);
+            l->spot_cos_cutoff = rq(r, wide ? -0.5 : 0, 1);
             l->spot_exponent = (unsigned)qt_range(r, 0, 255);
         }
     }
