@@ -22,3 +22,5 @@ QLIGHT_SRC_NAMES += panel.c
 QLIGHT_SRC_NAMES += trig.c
 QLIGHT_SRC_NAMES += mat.c
 QLIGHT_SRC_NAMES += mesh.c
+QLIGHT_SRC_NAMES += shade_fast.c
+QLIGHT_SRC_NAMES += draw.c

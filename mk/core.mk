@@ -9,3 +9,4 @@ $(MINIMAL_BIN): examples/minimal/shade.c $(LIB)
 TEST_BINS += $(MINIMAL_BIN)
 TEST_CHECKS += "tests/scripts/check-example.sh $(MINIMAL_BIN)"
 TEST_CHECKS += "tests/scripts/check-install.sh"
+TEST_CORE_BINS += $(BUILD)/tests/test_shade_fast

@@ -35,6 +35,7 @@
 
 #include <qlight/vec.h>
 #include <qlight/pow.h>
+#include <stdbool.h>
 
 #ifdef __cplusplus
 extern "C" {
@@ -86,6 +87,75 @@ typedef struct {
  * @return each channel in [0, QL_FIX_ONE]
  */
 ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_vec3 normal);
+
+
+/* ------------------------------------------------------------------------
+ * Prepared shading: the same equation, prepared once per draw call and
+ * evaluated per pixel with 16x16-bit products (Phong spans).
+ *
+ * ql_shade_prepare() says whether the fast path serves the scene: up to
+ * QL_PREP_MAX_LIGHTS point or directional lights with constant attenuation
+ * (c2 = c3 = 0), no spot lights, shininess <= QL_PREP_MAX_SHININESS.  For
+ * anything else it returns false and the caller uses ql_shade().
+ * Accuracy (measured by tests/test_shade_fast.c, asserted there): against
+ * ql_shade at points of small triangles, at most 3 levels in 8 bits and
+ * >= 99.9% of channels within 1 (measured: 3 levels in 5 of 3 million
+ * channels, 99.999% within 1, 99.0% equal).
+ * Directions are held to about 2^-15, x^n comes from a 129-entry table of
+ * the material's own exponent over the range where x^n >= 2^-10.
+ */
+#define QL_PREP_MAX_LIGHTS    4
+#define QL_PREP_MAX_SHININESS 128u
+#define QL_PREP_POW_SIZE      129
+
+typedef struct {
+    int      point;         /* 1: point light at pos; 0: directional, dir */
+    ql_vec3  pos;           /* Q16.16 */
+    int16_t  dir[3];        /* unit vector towards the light, Q1.14 */
+    int32_t  kd[3];         /* f_att Ip kd Od per channel, Q4.12 */
+    int32_t  ks[3];         /* f_att Ip ks Os per channel, Q4.12 */
+} ql_prep_light;
+
+typedef struct {
+    bool     usable;        /* false: use ql_shade() */
+    bool     local_viewer, blinn, spec_const;
+    unsigned light_count;
+    int32_t  ambient[3];    /* Ia ka Od, Q5.27 */
+    ql_vec3  eye;           /* local viewer position, Q16.16 */
+    int16_t  vdir[3];       /* infinite viewer direction, Q1.14 */
+    int32_t  pow_x0;        /* the table covers x in [pow_x0, 1], Q1.15 */
+    uint32_t pow_scale;     /* 2^30 / (2^15 - pow_x0) */
+    uint16_t pow_table[QL_PREP_POW_SIZE]; /* x^n, Q0.16 (65535 = 1) */
+    ql_prep_light light[QL_PREP_MAX_LIGHTS];
+} ql_shade_prep;
+
+/* Per-triangle scaling of the per-pixel vectors (from its three vertices). */
+typedef struct {
+    int8_t sh_n, sh_v;
+    int8_t sh_l[QL_PREP_MAX_LIGHTS];
+} ql_shade_tri;
+
+/**
+ * Prepare scene + material for ql_shade_fast().
+ * @return true when the fast path serves them (see above); false leaves
+ *         p->usable false.  NULL arguments give false.
+ */
+bool ql_shade_prepare(ql_shade_prep *p, const ql_scene *scene, const ql_material *m);
+
+/**
+ * Choose the per-triangle scaling from the triangle's vertex positions and
+ * normals (every point shaded inside it must be a convex combination of
+ * them, as affine interpolation gives).
+ */
+void ql_shade_prepare_triangle(const ql_shade_prep *p, ql_shade_tri *t,
+                               const ql_vec3 pos[3], const ql_vec3 normal[3]);
+
+/**
+ * The lighting equation at one point inside a prepared triangle (t may be
+ * NULL: the scaling is then taken from this point alone).  Each channel in
+ * [0, QL_FIX_ONE]; an unusable p gives black.
+ */
+ql_rgb ql_shade_fast(const ql_shade_prep *p, const ql_shade_tri *t, ql_vec3 point, ql_vec3 normal);
 
 #ifdef __cplusplus
 }
