@@ -226,21 +226,21 @@ static int parse_args(int argc, char **argv, options *o)
     return 0;
 }
 
-/* mkdir -p of the directory part of path (ignores failures: fopen reports them). */
-static void make_parent_dirs(const char *path)
+/* Create the file's own directory (one level, like `mkdir out`) when its
+ * parent exists; failures are left to fopen, which names the file. */
+static void make_parent_dir(const char *path)
 {
     char buf[4096];
-    size_t i, n = strlen(path);
+    char *slash;
+    size_t n = strlen(path);
     if (n >= sizeof buf || strcmp(path, "-") == 0)
         return;
     memcpy(buf, path, n + 1);
-    for (i = 1; i < n; i++) {
-        if (buf[i] == '/') {
-            buf[i] = 0;
-            (void)mkdir(buf, 0777);
-            buf[i] = '/';
-        }
-    }
+    slash = strrchr(buf, '/');
+    if (!slash || slash == buf)
+        return;
+    *slash = 0;
+    (void)mkdir(buf, 0777);
 }
 
 static double now_sec(void)
@@ -339,14 +339,14 @@ int main(int argc, char **argv)
         }
         shown = o.reference ? ref : img;
         frame_name(path, sizeof path, o.out, frames, k);
-        make_parent_dirs(path);
+        make_parent_dir(path);
         if (ql_ppm_write(path, job.width, job.height, shown, "qlight-sim", err, sizeof err) != 0) {
             fprintf(stderr, PROG ": %s\n", err);
             status = 1;
             goto done;
         }
         if (strcmp(path, "-") != 0)
-            printf("%s: %s %dx%d %s %s%s%s, %.1f ms\n", path, o.obj ? o.obj : job.def->name,
+            printf("wrote %s: %s %dx%d %s %s%s%s in %.1f ms\n", path, o.obj ? o.obj : job.def->name,
                    job.width, job.height, qlsim_shading_name(job.shading),
                    qlsim_format_name(job.format), job.dither ? " dithered" : "",
                    o.reference ? " (double reference)" : "", (now_sec() - t1) * 1e3);
@@ -380,7 +380,7 @@ int main(int argc, char **argv)
             }
             ql_ppm_heatmap(job.width, job.height, img, ref, mask, 8, heat);
             frame_name(path, sizeof path, o.diff, frames, k);
-            make_parent_dirs(path);
+            make_parent_dir(path);
             if (ql_ppm_write(path, job.width, job.height, heat, "qlight-sim |fixed - reference|",
                              err, sizeof err) != 0) {
                 fprintf(stderr, PROG ": %s\n", err);
@@ -389,7 +389,7 @@ int main(int argc, char **argv)
             }
             if (n > 0) {
                 double mse = sse / (3.0 * (double)n);
-                printf("%s: |fixed - reference| over %ld covered pixels: max %d, mean %.4f, "
+                printf("wrote %s: |fixed - reference| over %ld covered pixels: max %d, mean %.4f, "
                        "PSNR %.2f dB", path, n, maxd, sum / (3.0 * (double)n),
                        mse > 0 ? 10.0 * log10(255.0 * 255.0 / mse) : HUGE_VAL);
                 if (qlsim_has_tri_ids())

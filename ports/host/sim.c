@@ -8,7 +8,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <qlight/draw.h>
 #include <qlight/frame.h>
+
+#include "ppm.h"
 
 /* ------------------------------------------------------------------ job */
 
@@ -143,46 +146,245 @@ void qlsim_matrices_d(const qlsim_job *job, unsigned frame, unsigned frames,
                         ql_ref_d(d->znear), ql_ref_d(d->zfar));
 }
 
-/* ------------------------------------------------------------ snapping */
+/* ------------------------------------------------------------ fixed path */
 
-int qlsim_snapped(const qlsim_job *job, unsigned frame, unsigned frames,
-                  ql_screen_pos *snapped, uint8_t *snapped_ok)
+static void draw_params(const qlsim_job *job, const ql_mat4 *m, const ql_mat4 *v, const ql_mat4 *p,
+                        const ql_scene *scene, ql_draw_params *dp)
 {
-    ql_mat4 m, v, p, mvp;
-    ql_viewport vp;
-    uint32_t i;
-    qlsim_matrices(job, frame, frames, &m, &v, &p);
-    ql_mat4_mul(&mvp, &v, &m);
-    ql_mat4_mul(&mvp, &p, &mvp);
-    vp.width = job->width;
-    vp.height = job->height;
-    for (i = 0; i < job->mesh.vertex_count; i++) {
-        ql_vec4 c = ql_mat4_transform(&mvp, job->mesh.positions[i]);
-        snapped[i] = ql_viewport_map(&vp, c);
-        snapped_ok[i] = ql_clip_outcode(c, QL_CLIP_NEAR, 0) == 0 && c.w > 0;
+    memset(dp, 0, sizeof *dp);
+    dp->mesh = &job->mesh;
+    dp->model = m;
+    dp->view = v;
+    dp->proj = p;
+    dp->scene = scene;
+    dp->material = &job->def->material;
+    dp->shading = job->shading == QLS_SHADE_FLAT      ? QL_SHADE_FLAT
+                  : job->shading == QLS_SHADE_GOURAUD ? QL_SHADE_GOURAUD
+                                                      : QL_SHADE_PHONG;
+    dp->flags = job->cull_back ? 0u : QL_DRAW_NO_CULL;
+}
+
+/* Everything one fixed-point frame needs (heap buffers). */
+typedef struct {
+    const qlsim_job *job;
+    ql_mat4          m, v, p;
+    ql_scene         scene;
+    ql_draw_ctx      draw;
+    ql_draw_vertex  *verts;
+    ql_draw_tri     *tris;
+    uint8_t         *rgb;       /* frame image, or NULL */
+    uint8_t         *covered;   /* or NULL */
+    uint16_t        *depth;     /* the whole frame's depth, or NULL */
+} fixed_frame;
+
+static void fixed_release(fixed_frame *f)
+{
+    free(f->verts);
+    free(f->tris);
+    f->verts = NULL;
+    f->tris = NULL;
+}
+
+static int fixed_begin(fixed_frame *f, const qlsim_job *job, unsigned frame, unsigned frames,
+                       char *err, size_t errlen)
+{
+    ql_draw_params dp;
+    int rc;
+    memset(f, 0, sizeof *f);
+    f->job = job;
+    qlsim_matrices(job, frame, frames, &f->m, &f->v, &f->p);
+    f->scene = qls_light_scene(job->def, job->specular);
+    draw_params(job, &f->m, &f->v, &f->p, &f->scene, &dp);
+    f->verts = malloc((job->mesh.vertex_count + 1) * sizeof *f->verts);
+    f->tris = malloc((job->mesh.triangle_count + 1) * sizeof *f->tris);
+    if (!f->verts || !f->tris) {
+        fixed_release(f);
+        set_err(err, errlen, "out of memory (vertex buffer)", NULL);
+        return -1;
+    }
+    rc = ql_draw_begin(&f->draw, &dp, job->width, job->height, f->verts, job->mesh.vertex_count,
+                       f->tris, job->mesh.triangle_count);
+    if (rc != QL_DRAW_OK) {
+        char msg[96];
+        snprintf(msg, sizeof msg, "ql_draw_begin failed (%d)", rc);
+        fixed_release(f);
+        set_err(err, errlen, msg, NULL);
+        return -1;
     }
     return 0;
 }
 
-int qlsim_has_tri_ids(void)
+static void fixed_render_cb(void *user, const ql_band *band)
 {
+    fixed_frame *f = user;
+    int32_t r, x, w = band->width;
+    (void)ql_draw_band(&f->draw, band);
+    for (r = 0; r < band->rows && band->y0 + r < band->height; r++) {
+        size_t row = (size_t)(band->y0 + r) * (size_t)w;
+        for (x = 0; x < w; x++) {
+            uint16_t d = band->depth[(size_t)r * (size_t)w + (size_t)x];
+            if (f->covered)
+                f->covered[row + (size_t)x] = d != QL_DEPTH_FAR;
+            if (f->depth)
+                f->depth[row + (size_t)x] = d;
+        }
+    }
+}
+
+static void fixed_flush_cb(void *user, int32_t x0, int32_t y0, int32_t x1, int32_t y1,
+                           const void *pixels)
+{
+    fixed_frame *f = user;
+    int w = f->job->width;
+    (void)x0;
+    (void)x1;
+    if (f->rgb)
+        (void)ql_ppm_from_pixels((int)f->job->format, pixels, 0, w, y1 - y0 + 1,
+                                 f->rgb + (size_t)y0 * (size_t)w * 3u);
+}
+
+/*
+ * The triangle the fixed pipeline chose at each pixel.  The draw call's own
+ * rasterizer is run again over the frame's vertex buffer, triangle by
+ * triangle in mesh order, with the same culling and depth test, each
+ * triangle flat-filled with its number (24 bits through an RGB888 band).
+ * Since the depth values and the order are those of the draw call, the
+ * winner at every pixel is the draw call's (the caller can confirm it: the
+ * depth buffer must equal the real frame's bit for bit).  Triangles that
+ * take the clipping path are not reproduced (their pixels get -2).
+ */
+static int fixed_tri_ids(const fixed_frame *f, int32_t *tri, uint16_t *id_depth)
+{
+    const qlsim_job *job = f->job;
+    int W = job->width, H = job->height;
+    size_t npix = (size_t)W * (size_t)H, i;
+    uint8_t *px = malloc(npix * 3);
+    ql_band band;
+    ql_raster_state st;
+    uint32_t t;
+    if (!px)
+        return -1;
+    ql_band_init(&band, QL_FMT_RGB888, W, H, 0, H, px, id_depth);
+    ql_band_clear(&band, (ql_rgb){ 0, 0, 0 }, QL_DEPTH_FAR);
+    memset(&st, 0, sizeof st);
+    st.shading = QL_SHADE_FLAT;
+    st.depth_test = true;
+    st.cull_back = job->cull_back != 0;
+    for (t = 0; t < job->mesh.triangle_count && f->draw.visible; t++) {
+        const ql_index *ix = job->mesh.indices + 3 * (size_t)t;
+        ql_raster_vertex rv[3];
+        uint32_t id = t + 1, k, clipped = 0;
+        memset(rv, 0, sizeof rv);
+        if (ix[0] >= job->mesh.vertex_count || ix[1] >= job->mesh.vertex_count ||
+            ix[2] >= job->mesh.vertex_count)
+            continue;
+        for (k = 0; k < 3; k++) {
+            const ql_draw_vertex *dv = &f->verts[ix[k]];
+            rv[k].x = dv->x;
+            rv[k].y = dv->y;
+            rv[k].z = dv->z;
+            clipped |= dv->clip;
+        }
+        if (clipped)
+            id = 0xFFFFFFu;   /* not reproduced: marked */
+        /* channel value c / 255 exactly packs to c: I = ceil(c * 65536 / 255) */
+        st.flat_color.r = (ql_fix)((((id >> 16) & 255u) * 65536u + 254u) / 255u);
+        st.flat_color.g = (ql_fix)((((id >> 8) & 255u) * 65536u + 254u) / 255u);
+        st.flat_color.b = (ql_fix)(((id & 255u) * 65536u + 254u) / 255u);
+        (void)ql_raster_triangle(&band, &st, &rv[0], &rv[1], &rv[2]);
+    }
+    for (i = 0; i < npix; i++) {
+        uint32_t id = (uint32_t)px[3 * i] << 16 | (uint32_t)px[3 * i + 1] << 8 | px[3 * i + 2];
+        tri[i] = id == 0 ? -1 : id == 0xFFFFFFu ? -2 : (int32_t)(id - 1);
+    }
+    free(px);
     return 0;
 }
 
-/* ----------------------------------------------------------- fixed path */
+int qlsim_render_fixed_ex(const qlsim_job *job, unsigned frame, unsigned frames,
+                          uint8_t *rgb, uint8_t *covered, int32_t *tri, uint16_t *depth,
+                          uint16_t *tri_depth, char *err, size_t errlen)
+{
+    fixed_frame f;
+    ql_frame fr;
+    ql_frame_config cfg;
+    unsigned bpp = ql_format_bytes(job->format);
+    int rows = job->band_lines > 0 ? job->band_lines : QL_FRAME_DEFAULT_ROWS;
+    void *band_px;
+    uint16_t *band_depth;
+    int rc = 0;
+
+    if (rows > job->height)
+        rows = job->height;
+    if (fixed_begin(&f, job, frame, frames, err, errlen) != 0)
+        return -1;
+    f.rgb = rgb;
+    f.covered = covered;
+    f.depth = depth;
+    band_px = malloc((size_t)rows * (size_t)job->width * bpp + 4);
+    band_depth = malloc((size_t)rows * (size_t)job->width * sizeof *band_depth);
+    if (!band_px || !band_depth) {
+        set_err(err, errlen, "out of memory (band buffers)", NULL);
+        rc = -1;
+        goto out;
+    }
+    memset(&cfg, 0, sizeof cfg);
+    cfg.format = job->format;
+    cfg.width = job->width;
+    cfg.height = job->height;
+    cfg.band_rows = rows;
+    cfg.pixels[0] = band_px;
+    cfg.depth = band_depth;
+    cfg.dither = job->dither != 0;
+    cfg.clear_color = job->def->background;
+    cfg.render = fixed_render_cb;
+    cfg.flush = fixed_flush_cb;
+    cfg.user = &f;
+    if (ql_frame_init(&fr, &cfg) != 0 || ql_frame_render(&fr) != 0) {
+        set_err(err, errlen, "ql_frame_init/ql_frame_render refused the frame", NULL);
+        rc = -1;
+        goto out;
+    }
+    if (tri) {
+        uint16_t *td = tri_depth ? tri_depth
+                                 : malloc((size_t)job->width * (size_t)job->height * sizeof *td);
+        if (!td || fixed_tri_ids(&f, tri, td) != 0) {
+            set_err(err, errlen, "out of memory (triangle ids)", NULL);
+            rc = -1;
+        }
+        if (td != tri_depth)
+            free(td);
+    }
+out:
+    free(band_px);
+    free(band_depth);
+    fixed_release(&f);
+    return rc;
+}
 
 int qlsim_render_fixed(const qlsim_job *job, unsigned frame, unsigned frames,
                        uint8_t *rgb, uint8_t *covered, int32_t *tri,
                        char *err, size_t errlen)
 {
-    (void)job;
-    (void)frame;
-    (void)frames;
-    (void)rgb;
-    (void)covered;
-    (void)tri;
-    set_err(err, errlen, "the fixed-point draw call is not available in this build yet", NULL);
-    return -1;
+    return qlsim_render_fixed_ex(job, frame, frames, rgb, covered, tri, NULL, NULL, err, errlen);
+}
+
+int qlsim_snapped(const qlsim_job *job, unsigned frame, unsigned frames,
+                  ql_screen_pos *snapped, uint8_t *snapped_ok)
+{
+    fixed_frame f;
+    uint32_t i;
+    if (fixed_begin(&f, job, frame, frames, NULL, 0) != 0)
+        return -1;
+    for (i = 0; i < job->mesh.vertex_count; i++)
+        snapped_ok[i] = ql_draw_vertex_screen(&f.draw, i, &snapped[i]) == 0;
+    fixed_release(&f);
+    return 0;
+}
+
+int qlsim_has_tri_ids(void)
+{
+    return 1;
 }
 
 /* ------------------------------------------------------- reference path */
@@ -235,7 +437,8 @@ int qlsim_render_reference(const qlsim_job *job, unsigned frame, unsigned frames
         set_err(err, errlen, "out of memory (reference pipeline)", NULL);
         return -1;
     }
-    qlsim_snapped(job, frame, frames, snapped, ok);
+    if (qlsim_snapped(job, frame, frames, snapped, ok) != 0)
+        memset(ok, 0, job->mesh.vertex_count + 1);   /* own snapping */
     p.snapped = snapped;
     p.snapped_ok = ok;
     for (i = 0; i < (size_t)job->mesh.triangle_count * 3; i++)

@@ -1,0 +1,141 @@
+/*
+ * tests/test_pipeline.c - the fixed-point pipeline against the double one.
+ *
+ * For the teapot and torus scenes, Gouraud and Phong, RGB888: the fixed
+ * pipeline (frame.h + draw.h, band by band, as qlight-sim renders) and the
+ * double-precision pipeline of ports/host/ref/pipeline.c, fed the fixed
+ * pipeline's snapped vertex positions (ql_draw_vertex_screen) and doing
+ * everything else in double.  Over the pixels where both chose the same
+ * triangle: >= 99% within 1 level (every channel), none beyond 3.
+ *
+ * "The triangle the fixed pipeline chose" comes from re-running the
+ * library's rasterizer over the draw call's vertex buffer with triangle
+ * numbers as flat colours (ports/host/sim.c); this test first checks that
+ * the re-run's depth buffer equals the real frame's bit for bit, so the
+ * numbers are the draw call's own choice and not a guess.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "qtest.h"
+#include "sim.h"
+
+static void run(const char *scene, qls_shading shading)
+{
+    char name[160], err[256];
+    qlsim_job job;
+    size_t npix, i;
+    uint8_t *fx, *rf, *cov;
+    int32_t *tf, *tr;
+    uint16_t *depth, *tdepth;
+    long cov_f = 0, cov_r = 0, both = 0, same = 0, differ = 0, within1 = 0, beyond3 = 0;
+    long depth_mismatch = 0, clipped = 0, cov_mismatch = 0;
+    long hist[8] = { 0 };
+    int maxd = 0, rc;
+    double sse = 0, sum = 0;
+
+    snprintf(name, sizeof name, "pipeline: %s %s, fixed vs double over same-triangle pixels",
+             scene, qlsim_shading_name(shading));
+    qt_case(name);
+    rc = qlsim_job_init(&job, scene, NULL, err, sizeof err);
+    QT_CHECK(rc == 0, "job: %s", err);
+    if (rc != 0) {
+        qt_end();
+        return;
+    }
+    job.shading = shading;
+    job.format = QL_FMT_RGB888;
+    npix = (size_t)job.width * (size_t)job.height;
+    fx = malloc(npix * 3);
+    rf = malloc(npix * 3);
+    cov = malloc(npix);
+    tf = malloc(npix * sizeof *tf);
+    tr = malloc(npix * sizeof *tr);
+    depth = malloc(npix * sizeof *depth);
+    tdepth = malloc(npix * sizeof *tdepth);
+    if (!fx || !rf || !cov || !tf || !tr || !depth || !tdepth) {
+        QT_CHECK(0, "out of memory");
+        goto out;
+    }
+    rc = qlsim_render_fixed_ex(&job, 0, 1, fx, cov, tf, depth, tdepth, err, sizeof err);
+    QT_CHECK(rc == 0, "fixed: %s", err);
+    if (rc == 0) {
+        rc = qlsim_render_reference(&job, 0, 1, rf, tr, err, sizeof err);
+        QT_CHECK(rc == 0, "reference: %s", err);
+    }
+    if (rc != 0)
+        goto out;
+
+    for (i = 0; i < npix; i++) {
+        int d = 0, c;
+        if (depth[i] != tdepth[i])
+            depth_mismatch++;
+        if (tf[i] == -2)
+            clipped++;
+        if ((tf[i] != -1) != (cov[i] != 0))
+            cov_mismatch++;
+        cov_f += cov[i] != 0;
+        cov_r += tr[i] >= 0;
+        if (!(cov[i] && tr[i] >= 0))
+            continue;
+        both++;
+        if (tf[i] != tr[i]) {
+            differ++;
+            continue;
+        }
+        same++;
+        for (c = 0; c < 3; c++) {
+            int e = abs((int)fx[3 * i + c] - (int)rf[3 * i + c]);
+            d = e > d ? e : d;
+            sum += e;
+            sse += (double)e * e;
+        }
+        hist[d < 7 ? d : 7]++;
+        within1 += d <= 1;
+        beyond3 += d > 3;
+        maxd = d > maxd ? d : maxd;
+    }
+    {
+        double mse = same ? sse / (3.0 * (double)same) : 0;
+        printf("%-7s %-7s %dx%d: covered fixed %ld, double %ld, both %ld; same triangle %ld, "
+               "differs %ld\n", scene, qlsim_shading_name(shading), job.width, job.height,
+               cov_f, cov_r, both, same, differ);
+        printf("%-7s %-7s within 1 level %.3f%% (bound >= 99%%), beyond 3: %ld (bound 0), max %d, "
+               "mean %.4f, PSNR %.2f dB; |d| histogram 0..6,7+: %ld %ld %ld %ld %ld %ld %ld %ld\n",
+               scene, qlsim_shading_name(shading), same ? 100.0 * (double)within1 / (double)same : 0.0,
+               beyond3, maxd, same ? sum / (3.0 * (double)same) : 0.0,
+               mse > 0 ? 10.0 * log10(255.0 * 255.0 / mse) : 99.0, hist[0], hist[1], hist[2],
+               hist[3], hist[4], hist[5], hist[6], hist[7]);
+    }
+    QT_CHECK(depth_mismatch == 0, "triangle-id pass depth differs from the frame's at %ld pixels "
+             "(ids would not be the draw call's choice)", depth_mismatch);
+    QT_CHECK(cov_mismatch == 0, "triangle-id pass coverage differs at %ld pixels", cov_mismatch);
+    QT_CHECK(clipped == 0, "%ld pixels from clipped triangles (not reproduced)", clipped);
+    QT_CHECK(same >= 10000, "only %ld same-triangle pixels: the comparison would be empty", same);
+    QT_CHECK(same >= (long)(0.97 * (double)both), "same triangle at only %ld of %ld pixels", same,
+             both);
+    QT_CHECK((double)within1 >= 0.99 * (double)same, "within 1 level: %ld of %ld (< 99%%)",
+             within1, same);
+    QT_CHECK(beyond3 == 0, "%ld pixels beyond 3 levels (max %d)", beyond3, maxd);
+out:
+    qt_end();
+    free(fx);
+    free(rf);
+    free(cov);
+    free(tf);
+    free(tr);
+    free(depth);
+    free(tdepth);
+    qlsim_job_free(&job);
+}
+
+int main(void)
+{
+    run("teapot", QLS_SHADE_GOURAUD);
+    run("teapot", QLS_SHADE_PHONG);
+    run("torus", QLS_SHADE_GOURAUD);
+    run("torus", QLS_SHADE_PHONG);
+    return qt_summary();
+}

@@ -1,0 +1,109 @@
+#!/usr/bin/env bash
+# tests/test_ppm.sh [SIM] - the simulator's files as netpbm reads them, and
+# its command-line errors.
+#
+# Every PPM the simulator writes (each format, dither, the double reference,
+# the --diff heat map, turntable frames) must be read by netpbm: `pamfile`
+# must report "PPM raw, W by H  maxval 255" and `ppmtoppm` must read the
+# whole raster.  Bad command lines must exit with status 2 and a message that
+# names the flag and the accepted values; an unwritable output exits 1.
+# Prints "qtest: P passed, F failed" like the C tests.
+set -u
+SIM=${1:-build/qlight-sim}
+pass=0; fail=0
+tmp=$(mktemp -d /tmp/qlight-test-ppm-sh.XXXXXX)
+trap 'rm -rf "$tmp"' EXIT
+
+ok()  { pass=$((pass + 1)); echo "ok   $1"; }
+bad() { fail=$((fail + 1)); echo "FAIL $1"; }
+
+for tool in pamfile ppmtoppm; do
+  if ! command -v "$tool" >/dev/null 2>&1; then
+    echo "FAIL netpbm's $tool is not installed (tools/deps.sh test)"
+    echo "qtest: 0 passed, 1 failed"; exit 1
+  fi
+done
+if [ ! -x "$SIM" ]; then
+  echo "FAIL $SIM not built"; echo "qtest: 0 passed, 1 failed"; exit 1
+fi
+
+# netpbm reads FILE as a W x H P6 image with maxval 255
+check_ppm() {  # name file W H
+  local info
+  info=$(pamfile "$2" 2>&1)
+  if [ "$info" != "$2:	PPM raw, $3 by $4  maxval 255" ]; then
+    bad "$1: pamfile says '$info'"; return
+  fi
+  if ! ppmtoppm < "$2" > /dev/null 2> "$tmp/err"; then
+    bad "$1: ppmtoppm cannot read the raster: $(cat "$tmp/err")"; return
+  fi
+  ok "$1: pamfile: PPM raw, $3 by $4  maxval 255; ppmtoppm reads the raster"
+}
+
+render() {  # name W H args...
+  local name=$1 w=$2 h=$3; shift 3
+  if ! "$SIM" "$@" > "$tmp/out" 2>&1; then
+    bad "$name: $SIM $* failed: $(cat "$tmp/out")"; return 1
+  fi
+  return 0
+}
+
+render "rgb888 sphere" 64 48 --scene sphere --size 64x48 -o "$tmp/a.ppm" &&
+  check_ppm "rgb888 sphere" "$tmp/a.ppm" 64 48
+render "rgb565 dither torus" 40 30 --scene torus --size 40x30 --format rgb565 --dither --band-lines 7 -o "$tmp/b.ppm" &&
+  check_ppm "rgb565 dither torus" "$tmp/b.ppm" 40 30
+render "gray8 cube" 33 17 --scene cube --size 33x17 --format gray8 --shading gouraud -o "$tmp/c.ppm" &&
+  check_ppm "gray8 cube" "$tmp/c.ppm" 33 17
+render "teapot reference" 48 36 --scene teapot --size 48x36 --reference --specular blinn -o "$tmp/d.ppm" &&
+  check_ppm "teapot reference" "$tmp/d.ppm" 48 36
+if render "diff heat map" 50 50 --scene sphere --size 50x50 --diff "$tmp/heat.ppm" -o "$tmp/e.ppm"; then
+  check_ppm "diff: image" "$tmp/e.ppm" 50 50
+  check_ppm "diff: heat map" "$tmp/heat.ppm" 50 50
+  if grep -Eq 'max [0-9]+, mean [0-9.]+, PSNR [0-9.inf]+ dB' "$tmp/out"; then
+    ok "diff prints max, mean and PSNR: $(grep -o 'max .*' "$tmp/out")"
+  else
+    bad "diff output lacks max/mean/PSNR: $(cat "$tmp/out")"
+  fi
+fi
+if render "turntable" 20 20 --scene torus --size 20x20 --frames 3 -o "$tmp/spin-%02d.ppm"; then
+  for k in 00 01 02; do check_ppm "turntable frame $k" "$tmp/spin-$k.ppm" 20 20; done
+  if cmp -s "$tmp/spin-00.ppm" "$tmp/spin-01.ppm"; then bad "turntable: frames 0 and 1 are identical"
+  else ok "turntable: frames differ"; fi
+fi
+# band height must not change a pixel
+if render "bands 1" 30 20 --scene teapot --size 30x20 --band-lines 1 -o "$tmp/b1.ppm" &&
+   render "bands 64" 30 20 --scene teapot --size 30x20 --band-lines 64 -o "$tmp/b64.ppm"; then
+  if cmp -s "$tmp/b1.ppm" "$tmp/b64.ppm"; then ok "--band-lines 1 and 64 give the same file"
+  else bad "--band-lines 1 and 64 differ"; fi
+fi
+
+# ---- errors: exit status and message text
+expect_err() {  # status "text" args...
+  local want=$1 text=$2 rc; shift 2
+  "$SIM" "$@" > "$tmp/out" 2>&1; rc=$?
+  if [ "$rc" -ne "$want" ]; then
+    bad "'$*': exit $rc, want $want ($(head -c 300 "$tmp/out"))"
+  elif ! grep -qF -- "$text" "$tmp/out"; then
+    bad "'$*': message '$(head -c 300 "$tmp/out")' lacks '$text'"
+  else
+    ok "'$*' -> exit $want: $(head -n 1 "$tmp/out")"
+  fi
+}
+expect_err 2 "--shading: unknown value 'glossy' (accepted: flat, gouraud, phong)" --shading glossy
+expect_err 2 "--format: unknown value 'bgr' (accepted: rgb565, rgb888, gray8)" --format bgr
+expect_err 2 "--specular: unknown value 'cook' (accepted: phong, blinn)" --specular cook
+expect_err 2 "--scene: unknown scene 'moon' (accepted: sphere, teapot, torus, cube)" --scene moon
+expect_err 2 "--size: '320' is not WxH (e.g. 320x240)" --size 320
+expect_err 2 "--size: 0x10 is out of range (width and height 1..8192)" --size 0x10
+expect_err 2 "--band-lines: '0' is not a whole number in 1..32767" --band-lines 0
+expect_err 2 "--frames: 'many' is not a whole number in 1..100000" --frames many
+expect_err 2 "--frames 4: -o must be a pattern with one frame number conversion" --frames 4 -o "$tmp/x.ppm"
+expect_err 2 "--size needs a value" --size
+expect_err 2 "unknown option '--bogus'" --bogus
+expect_err 2 "unexpected argument 'teapot'" teapot
+expect_err 1 "cannot create: No such file or directory" --size 8x8 -o /nonexistent-dir/x/y.ppm
+expect_err 1 "$tmp/none.obj" --obj "$tmp/none.obj"
+"$SIM" --help > "$tmp/out" 2>&1 && grep -q -- "--band-lines N" "$tmp/out" && ok "--help lists the options" || bad "--help"
+
+echo "qtest: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]
