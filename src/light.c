@@ -29,9 +29,25 @@ static int32_t attenuation28(const ql_light *lt, ql_fix d)
     if ((c1 | c2 | c3) == 0)
         return ONE28;
     uint32_t ud = d > 0 ? (uint32_t)d : 0u;
-    uint32_t dd = (uint32_t)ql__mulsh16((int32_t)ud, (int32_t)ud); /* saturates at QL_FIX_MAX */
-    /* The denominator in Q32: each term below 2^62, the sum below 2^63. */
-    uint64_t D = ((uint64_t)c1 << 16) + ql__umul64(c2, ud) + ql__umul64(c3, dd);
+    /* The denominator in Q32.  d^2 is exact in Q32; c3 d^2 takes it at 24
+     * fraction bits below d = 16 and at 16 above (where the term is large),
+     * so the relative error of the sum stays below 2^-24 or so. */
+    uint64_t dd = ql__umul64(ud, ud);
+    uint64_t t3 = 0;
+    if (c3 != 0) {
+        if (dd < ((uint64_t)1 << 40)) {
+            t3 = ql__umul64(c3, (uint32_t)((dd + 0x80u) >> 8)) >> 8;
+        } else {
+            /* d^2 in Q16 can need 46 bits: c3 times its two words. */
+            uint64_t dd16 = (dd + 0x8000u) >> 16;
+            uint64_t hi = ql__umul64(c3, (uint32_t)(dd16 >> 32));
+            t3 = hi >= ((uint64_t)1 << 31) ? ((uint64_t)1 << 63)
+                                           : (hi << 32) + ql__umul64(c3, (uint32_t)dd16);
+        }
+    }
+    /* The first two terms are below 2^62 together; the sum saturates. */
+    uint64_t D = ((uint64_t)c1 << 16) + ql__umul64(c2, ud);
+    D = D + t3 < D ? UINT64_MAX : D + t3;
     if (D <= ((uint64_t)1 << 32))
         return ONE28;
     if (D < ((uint64_t)1 << 39)) {
