@@ -24,3 +24,6 @@ QLIGHT_SRC_NAMES += mat.c
 QLIGHT_SRC_NAMES += mesh.c
 QLIGHT_SRC_NAMES += shade_fast.c
 QLIGHT_SRC_NAMES += draw.c
+QLIGHT_SRC_NAMES += pack.c
+QLIGHT_SRC_NAMES += raster.c
+QLIGHT_SRC_NAMES += frame.c

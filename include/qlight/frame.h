@@ -84,11 +84,17 @@ typedef struct {
     int32_t skipped;      /* bands marked clean, not rendered */
 } ql_frame_stats;
 
-/* The frame: configuration plus the little state the walk needs. */
+/* The frame: configuration plus the little state the walk needs (each
+ * counter is written by one side only, so flush_done may run in an ISR). */
 typedef struct {
     ql_frame_config cfg;
     ql_frame_stats  stats;
-    volatile int32_t in_flight;   /* transfers started, not yet done */
+    uint32_t started;             /* transfers handed to flush */
+    volatile uint32_t done;       /* transfers reported by ql_frame_flush_done */
+    int32_t  rows;                /* effective band height */
+    int32_t  count;               /* bands */
+    unsigned cur;                 /* buffer the next band renders into */
+    bool     ok;                  /* ql_frame_init accepted the config */
 } ql_frame;
 
 /**

@@ -1,0 +1,98 @@
+/*
+ * src/ql_raster.h - what pack.c, raster.c and frame.c share.  Not installed.
+ */
+#ifndef QL_RASTER_INTERNAL_H
+#define QL_RASTER_INTERNAL_H
+
+#include <stdint.h>
+#include <stdbool.h>
+#include <stddef.h>
+#include <qlight/raster.h>
+#include "ql_internal.h"
+
+/* A validated band: the on-screen rows [r0, r1) (screen rows) it may write. */
+typedef struct {
+    uint8_t  *pix;        /* screen row y is at pix + (y - y0) * stride */
+    size_t    stride;
+    uint16_t *depth;      /* screen row y at depth + (y - y0) * w, or NULL */
+    int32_t   w, h, y0, r0, r1;
+    ql_format fmt;
+    unsigned  bpp;
+    bool      dither;
+    const uint16_t *gamma;
+} ql__bandv;
+
+/* False for an invalid band (then r0 == r1); a valid band may still have
+ * no on-screen rows (r0 == r1). */
+bool ql__band_view(const ql_band *b, ql__bandv *v);
+
+/* 4x4 Bayer matrix, index (y & 3) * 4 + (x & 3). */
+extern const uint8_t ql__bayer[16];
+
+#if defined(__BYTE_ORDER__) && defined(__ORDER_LITTLE_ENDIAN__) && \
+    __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+#define QL__LITTLE_ENDIAN 1
+#else
+#define QL__LITTLE_ENDIAN 0
+#endif
+
+/* Channel clamped to [0, 65536]. */
+QL_INLINE uint32_t ql__chan(ql_fix c)
+{
+    return c <= 0 ? 0u : c >= QL_FIX_ONE ? (uint32_t)QL_FIX_ONE : (uint32_t)c;
+}
+
+/* Gamma table lookup: I in [0, 65536] -> I' in [0, 65536]. */
+QL_INLINE uint32_t ql__gamma(const uint16_t *t, uint32_t i)
+{
+    uint32_t k = i >> 8, f = i & 255u, g;
+    if (k >= 256u)
+        g = t[256];
+    else
+        g = (t[k] * (256u - f) + t[k + 1] * f + 128u) >> 8;
+    g <<= 1;
+    return g > 65536u ? 65536u : g;
+}
+
+/* Exact floor((19595 R + 38470 G + 7471 B) / 65536) for channels in [0, 65536]. */
+QL_INLINE uint32_t ql__luma(uint32_t r, uint32_t g, uint32_t b)
+{
+    uint32_t lo = 19595u * (r & 0xFFFFu) + 38470u * (g & 0xFFFFu) + 7471u * (b & 0xFFFFu);
+    return (lo >> 16) + 19595u * (r >> 16) + 38470u * (g >> 16) + 7471u * (b >> 16);
+}
+
+/* Level of I in [0, 65536] at L levels with rounding offset off (32768, or
+ * 4096 B + 2048 when dithering): (L I + off) >> 16, never above L. */
+QL_INLINE uint32_t ql__quant(uint32_t i, uint32_t levels, uint32_t off)
+{
+    return (levels * i + off) >> 16;
+}
+
+/* Packed value of c at screen (x, y) for a validated band. */
+uint32_t ql__pack(const ql__bandv *v, ql_rgb c, int32_t x, int32_t y);
+
+/* Store a packed value at column x of a row (rowp = start of the row). */
+QL_INLINE void ql__store(ql_format fmt, uint8_t *rowp, int32_t x, uint32_t px)
+{
+    switch (fmt) {
+    case QL_FMT_RGB565: {
+        uint16_t *p = (uint16_t *)(void *)rowp;
+        p[x] = (uint16_t)px;
+        break;
+    }
+    case QL_FMT_RGB565_BE:
+        rowp[2 * x] = (uint8_t)(px >> 8);
+        rowp[2 * x + 1] = (uint8_t)px;
+        break;
+    case QL_FMT_RGB888:
+        rowp[3 * x] = (uint8_t)(px >> 16);
+        rowp[3 * x + 1] = (uint8_t)(px >> 8);
+        rowp[3 * x + 2] = (uint8_t)px;
+        break;
+    default:
+        rowp[x] = (uint8_t)px;
+        break;
+    }
+}
+
+#endif /* QL_RASTER_INTERNAL_H */

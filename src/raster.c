@@ -1,0 +1,823 @@
+/*
+ * src/raster.c - the scanline triangle rasterizer.
+ *
+ * Edges.  Pixel column c of row r is inside a left edge when its centre
+ * 16c + 8 >= X(r) and inside a right edge when 16c + 8 < X(r), X(r) the
+ * exact crossing of the edge with the row's centre line (subpixels).  Both
+ * tests reduce to one boundary F(r) = ceil((X(r) - 8) / 16), so the span is
+ * [F_left, F_right) and an edge shared by two triangles gives both the same
+ * F (it depends only on the edge's end points, ordered top to bottom).
+ * F is kept exactly as an integer and a remainder over 16 dy and stepped per
+ * row with additions only; the one division per edge is 32-bit.
+ *
+ * Attributes.  Each is an affine function a(col, row) = A + (col - c0) gx +
+ * (row - r0) gy evaluated in uint32 (wrapping) arithmetic, with integer
+ * gradients per pixel: the value at a pixel depends only on the triangle and
+ * the pixel, never on the band or on where a span or chunk starts, so bands
+ * are bit-identical to a full frame.  Gradients come from one reciprocal of
+ * the triangle's doubled area (relative error below 2^-14), so the error at
+ * a pixel is below 2^-14 of the attribute's range over the triangle plus
+ * half an LSB per pixel of distance from the anchor vertex.  Attributes are
+ * scaled so that range is at most 2^24 - 2^28 LSB with margins the span
+ * loops rely on (see "safe" below).
+ */
+#include <qlight/raster.h>
+#include <qlight/light.h>
+#include "ql_raster.h"
+
+#define QL__EXACT   (1L << 26)            /* |x|, |y| below: exact path */
+#define QL__CLIPLIM (1L << 25)            /* bigger triangles are clipped to this */
+#define QL__GMAX    (1L << 27)            /* |gradient| per pixel, LSB */
+#define QL__SAFE    (2048L * QL_SUBPIXEL) /* bbox extent for the unclamped loops */
+#define QL__CHUNK   1024                  /* packed RGB565 spans re-anchor this often */
+
+/* floor(a / 2^s), 0 <= s <= 31, without shifting a negative value. */
+QL_INLINE int32_t ql__sar(int32_t a, unsigned s)
+{
+    return (int32_t)((((uint32_t)a + 0x80000000u) >> s) - (0x80000000u >> s));
+}
+QL_INLINE int32_t ql__fl16(int32_t a) { return ql__sar(a, 4); }
+
+/* Exact a * b for |a| * |b| < 2^63. */
+QL_INLINE int64_t ql__smul64(int32_t a, int32_t b)
+{
+    uint64_t m = ql__umul64(ql__uabs(a), ql__uabs(b));
+    return ((a < 0) != (b < 0)) ? -(int64_t)m : (int64_t)m;
+}
+
+/* floor(n / d), n < d * 2^32, remainder in *rem: restoring division. */
+static uint32_t ql__udiv64(uint64_t n, uint32_t d, uint32_t *rem)
+{
+    uint32_t hi = (uint32_t)(n >> 32), lo = (uint32_t)n, q = 0;
+    int i;
+    for (i = 0; i < 32; i++) {
+        uint32_t top = hi >> 31;
+        hi = (hi << 1) | (lo >> 31);
+        lo <<= 1;
+        q <<= 1;
+        if (top || hi >= d) {
+            hi -= d;
+            q |= 1u;
+        }
+    }
+    *rem = hi;
+    return q;
+}
+
+/* ------------------------------------------------------------------ edges */
+
+typedef struct {
+    int32_t f;   /* boundary column F of the current row */
+    int32_t r;   /* F * d - N, in [0, d) */
+    int32_t s;   /* floor(dx / dy): whole columns per row */
+    int32_t t;   /* 16 (dx - s dy): remainder step */
+    int32_t d;   /* 16 dy */
+} ql__edge;
+
+/* Edge from (xt, yt) down to (xb, yb), yt < yb, set up at row `row` whose
+ * centre 16 row + 8 lies in [yt, yb).  All values below 2^26 in magnitude. */
+static void ql__edge_init(ql__edge *e, int32_t xt, int32_t yt, int32_t xb, int32_t yb,
+                          int32_t row)
+{
+    int32_t dy = yb - yt, dx = xb - xt;
+    int32_t k = 16 * row + 8 - yt;             /* [0, dy) */
+    int32_t s = dx / dy, m, b, f;
+    uint32_t j, rem;
+    if (dx % dy < 0)
+        s--;
+    m = dx - s * dy;                           /* [0, dy) */
+    if ((((uint32_t)k | (uint32_t)m) >> 16) == 0) {
+        uint32_t km = (uint32_t)k * (uint32_t)m;
+        j = km / (uint32_t)dy;
+        rem = km - j * (uint32_t)dy;
+    } else {
+        j = ql__udiv64(ql__umul64((uint32_t)k, (uint32_t)m), (uint32_t)dy, &rem);
+    }
+    /* N = (xt - 8) dy + k dx = b dy + rem, crossing - 8 = (b + rem/dy) / 16 */
+    b = xt - 8 + k * s + (int32_t)j;
+    f = ql__fl16(b);
+    if (rem == 0) {
+        if (b - 16 * f)
+            f++;
+        e->r = (16 * f - b) * dy;
+    } else {
+        f++;
+        e->r = (16 * f - b) * dy - (int32_t)rem;
+    }
+    e->f = f;
+    e->s = s;
+    e->t = 16 * m;
+    e->d = 16 * dy;
+}
+
+QL_INLINE void ql__edge_step(ql__edge *e)
+{
+    e->r -= e->t;
+    e->f += e->s;
+    if (e->r < 0) {
+        e->r += e->d;
+        e->f++;
+    }
+}
+
+/* First row whose centre is at or below y (subpixels): ceil((y - 8) / 16). */
+QL_INLINE int32_t ql__rowc(int32_t y) { return ql__fl16(y + 7); }
+
+/* ------------------------------------------------------------- attributes */
+
+typedef struct {
+    int32_t  dx1, dy1, dx2, dy2;   /* v1 - v0, v2 - v0 of the sorted vertices */
+    uint32_t inv;                  /* ~2^63 / m, |o| = m 2^e, m in [2^31, 2^32) */
+    int32_t  e;
+    bool     oneg;                 /* o < 0 */
+    int32_t  c0, r0, ox, oy;       /* anchor pixel; its centre minus v0 (subpixels) */
+} ql__geom;
+
+typedef struct {
+    uint32_t a;                    /* value at the anchor pixel's centre */
+    int32_t  gx, gy;               /* per pixel */
+} ql__plane;
+
+/* |x| = m 2^e with m in [2^31, 2^32) (truncated); x != 0. */
+static uint32_t ql__norm64(uint64_t x, int32_t *e)
+{
+    uint32_t hi = (uint32_t)(x >> 32), lo = (uint32_t)x;
+    unsigned s;
+    if (hi) {
+        s = ql__clz32(hi);
+        *e = 32 - (int32_t)s;
+        return s ? (hi << s) | (lo >> (32u - s)) : hi;
+    }
+    s = ql__clz32(lo);
+    *e = -(int32_t)s;
+    return lo << s;
+}
+
+/* round(16 num / o) per pixel; false if |result| would reach QL__GMAX. */
+static bool ql__grad(const ql__geom *g, int64_t num, int32_t *out)
+{
+    uint64_t mag;
+    uint32_t m, hi, q;
+    int32_t e, sh;
+    bool neg;
+    *out = 0;
+    if (num == 0)
+        return true;
+    neg = (num < 0) != g->oneg;
+    mag = num < 0 ? 0u - (uint64_t)num : (uint64_t)num;
+    m = ql__norm64(mag, &e);
+    hi = ql__umulhi(m, g->inv);            /* (m / m_o) 2^31, in (2^30, 2^32) */
+    sh = e - g->e - 27;
+    if (sh >= -3)
+        return false;
+    if (sh <= -33)
+        return true;
+    q = ((hi >> (unsigned)(-sh - 1)) + 1u) >> 1;
+    if (q >= (uint32_t)QL__GMAX)
+        return false;
+    *out = neg ? -(int32_t)q : (int32_t)q;
+    return true;
+}
+
+/* Plane through values a0, a1, a2 (|a| < 2^28) at the sorted vertices.  A
+ * gradient too steep to represent (a sub-pixel sliver) makes it constant. */
+static void ql__plane_init(ql__plane *p, const ql__geom *g, int32_t a0, int32_t a1, int32_t a2)
+{
+    int32_t d1 = a1 - a0, d2 = a2 - a0;
+    int64_t nx = ql__smul64(d1, g->dy2) - ql__smul64(d2, g->dy1);
+    int64_t ny = ql__smul64(d2, g->dx1) - ql__smul64(d1, g->dx2);
+    if (!ql__grad(g, nx, &p->gx) || !ql__grad(g, ny, &p->gy)) {
+        p->gx = p->gy = 0;
+        p->a = (uint32_t)a0;
+        return;
+    }
+    /* |g| < 2^27 and |o| <= 8: the products fit. */
+    p->a = (uint32_t)a0 + (uint32_t)ql__fl16(p->gx * g->ox + 8) +
+           (uint32_t)ql__fl16(p->gy * g->oy + 8);
+}
+
+QL_INLINE uint32_t ql__plane_at(const ql__plane *p, const ql__geom *g, int32_t col, int32_t row)
+{
+    return p->a + (uint32_t)(col - g->c0) * (uint32_t)p->gx +
+           (uint32_t)(row - g->r0) * (uint32_t)p->gy;
+}
+
+/* -------------------------------------------------------------- triangles */
+
+typedef struct {
+    const ql__bandv *v;
+    const ql_raster_state *st;
+    ql__geom g;
+    bool ztest, safe, little;
+    ql__plane z;
+    ql__plane ch[3];          /* Gouraud: levels << 16 (or I << 8 with gamma) */
+    uint32_t lev[3];
+    ql__plane ph[6];          /* Phong: normal, position, << fb */
+    unsigned fbn, fbp;
+    uint32_t flat[4];         /* Flat: packed value per x & 3 (one row) */
+} ql__tri;
+
+/* Per-pixel lighting for Phong: the one place ql_shade is called, so a
+ * prepared (faster) shading path can replace it without touching the loops. */
+static ql_rgb ql__shade_pixel(const ql_raster_state *st, ql_vec3 pos, ql_vec3 n)
+{
+    return ql_shade(st->scene, st->material, pos, n);
+}
+
+/* The 16-bit value to store for an RGB565(_BE) pixel value. */
+QL_INLINE uint16_t ql__px16(bool swap, uint32_t px)
+{
+    return (uint16_t)(swap ? ((px & 0xFFu) << 8) | (px >> 8) : px);
+}
+
+QL_INLINE uint32_t ql__dith(int32_t x, int32_t y)
+{
+    return 4096u * ql__bayer[((uint32_t)y & 3u) * 4u + ((uint32_t)x & 3u)] + 2048u;
+}
+
+static uint32_t ql__span_flat(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
+                              uint8_t *rowp, uint16_t *zp)
+{
+    const ql__bandv *v = t->v;
+    uint32_t z = ql__plane_at(&t->z, &t->g, xl, y), gz = (uint32_t)t->z.gx, n = 0;
+    int32_t x;
+    if (v->bpp == 2 && !v->dither) {
+        uint16_t *p = (uint16_t *)(void *)rowp;
+        uint16_t c = ql__px16(v->fmt == QL_FMT_RGB565_BE && t->little, t->flat[0]);
+        if (!t->ztest) {
+            for (x = xl; x < xr; x++)
+                p[x] = c;
+            return (uint32_t)(xr - xl);
+        }
+        for (x = xl; x < xr; x++, z += gz) {
+            uint32_t zz = z >> 8;
+            if (zz < zp[x]) {
+                zp[x] = (uint16_t)zz;
+                p[x] = c;
+                n++;
+            }
+        }
+        return n;
+    }
+    for (x = xl; x < xr; x++, z += gz) {
+        if (t->ztest) {
+            uint32_t zz = z >> 8;
+            if (zz >= zp[x])
+                continue;
+            zp[x] = (uint16_t)zz;
+        }
+        ql__store(v->fmt, rowp, x, t->flat[(uint32_t)x & 3u]);
+        n++;
+    }
+    return n;
+}
+
+/* Gouraud, RGB565(_BE), no dither or gamma, safe triangle: two packed words. */
+static uint32_t ql__span_g565(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
+                              uint8_t *rowp, uint16_t *zp)
+{
+    uint16_t *p = (uint16_t *)(void *)rowp;
+    bool swap = t->v->fmt == QL_FMT_RGB565_BE && t->little;
+    uint32_t r = ql__plane_at(&t->ch[0], &t->g, xl, y) + 32768u;
+    uint32_t g = ql__plane_at(&t->ch[1], &t->g, xl, y) + 32768u;
+    uint32_t b = ql__plane_at(&t->ch[2], &t->g, xl, y) + 32768u;
+    uint32_t z = ql__plane_at(&t->z, &t->g, xl, y);
+    int32_t gr = t->ch[0].gx, gg = t->ch[1].gx, gb = t->ch[2].gx;
+    uint32_t gz = (uint32_t)t->z.gx, n = 0;
+    /* R and B as 5.11 fields of one word, G as 6.26 in another. */
+    uint32_t grb = ((uint32_t)ql__sar(gr + 16, 5) << 16) + (uint32_t)ql__sar(gb + 16, 5);
+    uint32_t ggw = (uint32_t)gg << 10;
+    while (xl < xr) {
+        int32_t cnt = xr - xl < QL__CHUNK ? xr - xl : QL__CHUNK, x;
+        uint32_t rb = ((r >> 5) << 16) + (b >> 5), gw = g << 10;
+        if (!t->ztest) {
+            for (x = xl; x < xl + cnt; x++, rb += grb, gw += ggw) {
+                uint32_t c = (rb >> 27) << 11 | (gw >> 26) << 5 | (rb << 16) >> 27;
+                p[x] = ql__px16(swap, c);
+            }
+            n += (uint32_t)cnt;
+        } else if (swap) {
+            for (x = xl; x < xl + cnt; x++, rb += grb, gw += ggw, z += gz) {
+                uint32_t zz = z >> 8;
+                if (zz < zp[x]) {
+                    uint32_t c = (rb >> 27) << 11 | (gw >> 26) << 5 | (rb << 16) >> 27;
+                    zp[x] = (uint16_t)zz;
+                    p[x] = (uint16_t)((c & 0xFFu) << 8 | c >> 8);
+                    n++;
+                }
+            }
+        } else {
+            for (x = xl; x < xl + cnt; x++, rb += grb, gw += ggw, z += gz) {
+                uint32_t zz = z >> 8;
+                if (zz < zp[x]) {
+                    zp[x] = (uint16_t)zz;
+                    p[x] = (uint16_t)((rb >> 27) << 11 | (gw >> 26) << 5 | (rb << 16) >> 27);
+                    n++;
+                }
+            }
+        }
+        if (!t->ztest)
+            z += (uint32_t)cnt * gz;
+        r += (uint32_t)cnt * (uint32_t)gr;
+        g += (uint32_t)cnt * (uint32_t)gg;
+        b += (uint32_t)cnt * (uint32_t)gb;
+        xl += cnt;
+    }
+    return n;
+}
+
+/* Gouraud, RGB888, no gamma, safe triangle. */
+static uint32_t ql__span_g888(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
+                              uint8_t *rowp, uint16_t *zp)
+{
+    uint32_t r = ql__plane_at(&t->ch[0], &t->g, xl, y) + 32768u;
+    uint32_t g = ql__plane_at(&t->ch[1], &t->g, xl, y) + 32768u;
+    uint32_t b = ql__plane_at(&t->ch[2], &t->g, xl, y) + 32768u;
+    uint32_t z = ql__plane_at(&t->z, &t->g, xl, y);
+    uint32_t gr = (uint32_t)t->ch[0].gx, gg = (uint32_t)t->ch[1].gx, gb = (uint32_t)t->ch[2].gx;
+    uint32_t gz = (uint32_t)t->z.gx, n = 0;
+    uint8_t *p = rowp + 3 * xl;
+    int32_t x;
+    for (x = xl; x < xr; x++, p += 3, r += gr, g += gg, b += gb, z += gz) {
+        if (t->ztest) {
+            uint32_t zz = z >> 8;
+            if (zz >= zp[x])
+                continue;
+            zp[x] = (uint16_t)zz;
+        }
+        p[0] = (uint8_t)(r >> 16);
+        p[1] = (uint8_t)(g >> 16);
+        p[2] = (uint8_t)(b >> 16);
+        n++;
+    }
+    return n;
+}
+
+/* One interpolated Gouraud channel to its level, clamped. */
+QL_INLINE uint32_t ql__glevel(int32_t acc, uint32_t lev, uint32_t off, const uint16_t *gamma)
+{
+    int32_t q;
+    if (gamma) {
+        uint32_t i = acc <= 0 ? 0u : ((uint32_t)acc + 128u) >> 8;
+        return ql__quant(ql__gamma(gamma, i > 65536u ? 65536u : i), lev, off);
+    }
+    q = ql__sar(ql__adds(acc, (int32_t)off), 16);
+    return q < 0 ? 0u : (uint32_t)q > lev ? lev : (uint32_t)q;
+}
+
+/* Gouraud, any format, dither, gamma and clamping. */
+static uint32_t ql__span_gany(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
+                              uint8_t *rowp, uint16_t *zp)
+{
+    const ql__bandv *v = t->v;
+    uint32_t a[3], ga[3], z = ql__plane_at(&t->z, &t->g, xl, y), gz = (uint32_t)t->z.gx, n = 0;
+    unsigned nch = v->fmt == QL_FMT_GRAY8 ? 1u : 3u, k;
+    int32_t x;
+    for (k = 0; k < nch; k++) {
+        a[k] = ql__plane_at(&t->ch[k], &t->g, xl, y);
+        ga[k] = (uint32_t)t->ch[k].gx;
+    }
+    for (x = xl; x < xr; x++, z += gz) {
+        uint32_t off = v->dither ? ql__dith(x, y) : 32768u, px;
+        bool draw = true;
+        if (t->ztest) {
+            uint32_t zz = z >> 8;
+            if (zz >= zp[x])
+                draw = false;
+            else
+                zp[x] = (uint16_t)zz;
+        }
+        if (draw) {
+            if (nch == 1) {
+                px = ql__glevel((int32_t)a[0], 255u, off, v->gamma);
+            } else {
+                uint32_t l0 = ql__glevel((int32_t)a[0], t->lev[0], off, v->gamma);
+                uint32_t l1 = ql__glevel((int32_t)a[1], t->lev[1], off, v->gamma);
+                uint32_t l2 = ql__glevel((int32_t)a[2], t->lev[2], off, v->gamma);
+                px = v->bpp == 2 ? l0 << 11 | l1 << 5 | l2 : l0 << 16 | l1 << 8 | l2;
+            }
+            ql__store(v->fmt, rowp, x, px);
+            n++;
+        }
+        for (k = 0; k < nch; k++)
+            a[k] += ga[k];
+    }
+    return n;
+}
+
+/* round(acc / 2^fb) as Q16. */
+QL_INLINE ql_fix ql__unfb(uint32_t acc, unsigned fb)
+{
+    return fb ? ql__sar((int32_t)(acc + (1u << (fb - 1))), fb) : (ql_fix)acc;
+}
+
+static uint32_t ql__span_phong(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
+                               uint8_t *rowp, uint16_t *zp)
+{
+    uint32_t a[6], ga[6], z = ql__plane_at(&t->z, &t->g, xl, y), gz = (uint32_t)t->z.gx, n = 0;
+    int32_t x;
+    unsigned k;
+    for (k = 0; k < 6; k++) {
+        a[k] = ql__plane_at(&t->ph[k], &t->g, xl, y);
+        ga[k] = (uint32_t)t->ph[k].gx;
+    }
+    for (x = xl; x < xr; x++, z += gz) {
+        bool draw = true;
+        if (t->ztest) {
+            uint32_t zz = z >> 8;
+            if (zz >= zp[x])
+                draw = false;
+            else
+                zp[x] = (uint16_t)zz;
+        }
+        if (draw) {
+            ql_vec3 nn, pp;
+            ql_rgb c;
+            nn.x = ql__unfb(a[0], t->fbn);
+            nn.y = ql__unfb(a[1], t->fbn);
+            nn.z = ql__unfb(a[2], t->fbn);
+            pp.x = ql__unfb(a[3], t->fbp);
+            pp.y = ql__unfb(a[4], t->fbp);
+            pp.z = ql__unfb(a[5], t->fbp);
+            c = ql__shade_pixel(t->st, pp, nn);
+            ql__store(t->v->fmt, rowp, x, ql__pack(t->v, c, x, y));
+            n++;
+        }
+        for (k = 0; k < 6; k++)
+            a[k] += ga[k];
+    }
+    return n;
+}
+
+/* Extra fraction bits so that the largest |value| stays below 2^26. */
+static unsigned ql__fbits(const ql_fix *a, const ql_fix *b, const ql_fix *c)
+{
+    uint32_t m = 0;
+    unsigned k, fb = 12;
+    for (k = 0; k < 3; k++)
+        m |= ql__uabs(a[k]) | ql__uabs(b[k]) | ql__uabs(c[k]);
+    while (fb && (m >> (26 - fb)) != 0)
+        fb--;
+    return fb;
+}
+
+QL_INLINE const ql_fix *ql__v3(const ql_vec3 *v) { return &v->x; }
+
+/* Phong inputs are clamped to +-(2^26 - 1) LSB (about +-1024.0). */
+QL_INLINE int32_t ql__pclamp(ql_fix a, unsigned fb)
+{
+    const int32_t lim = (1 << 26) - 1;
+    return (a > lim ? lim : a < -lim ? -lim : a) * (1 << fb);
+}
+
+/*
+ * The exact path: every coordinate below QL__EXACT in magnitude.
+ * want: 0 = any winding, -1 / +1: draw only if the orientation
+ * (x1-x0)(y2-y0) - (x2-x0)(y1-y0) has that sign.
+ */
+static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
+                              const ql_raster_vertex *p0, const ql_raster_vertex *p1,
+                              const ql_raster_vertex *p2, int want)
+{
+    const ql_raster_vertex *s[3] = { p0, p1, p2 }, *tmp;
+    ql__tri t;
+    int64_t o;
+    bool flip = false, longleft;
+    int32_t ytop, ymid, ybot, ra, rm, rb, row, x0, y0;
+    uint32_t n = 0;
+    ql__edge el, es;
+    unsigned k;
+
+    /* Sort by y; track the permutation's parity for the winding. */
+    if (s[1]->y < s[0]->y) { tmp = s[0]; s[0] = s[1]; s[1] = tmp; flip = !flip; }
+    if (s[2]->y < s[1]->y) { tmp = s[1]; s[1] = s[2]; s[2] = tmp; flip = !flip; }
+    if (s[1]->y < s[0]->y) { tmp = s[0]; s[0] = s[1]; s[1] = tmp; flip = !flip; }
+    x0 = s[0]->x;
+    y0 = s[0]->y;
+    t.g.dx1 = s[1]->x - x0;
+    t.g.dy1 = s[1]->y - y0;
+    t.g.dx2 = s[2]->x - x0;
+    t.g.dy2 = s[2]->y - y0;
+    if (((ql__uabs(t.g.dx1) | ql__uabs(t.g.dy1) | ql__uabs(t.g.dx2) | ql__uabs(t.g.dy2)) >> 15) == 0)
+        o = (int64_t)(t.g.dx1 * t.g.dy2 - t.g.dx2 * t.g.dy1);
+    else
+        o = ql__smul64(t.g.dx1, t.g.dy2) - ql__smul64(t.g.dx2, t.g.dy1);
+    if (o == 0)
+        return 0;
+    if (want && ((o < 0) != flip) != (want < 0))
+        return 0;
+
+    ytop = y0;
+    ymid = s[1]->y;
+    ybot = s[2]->y;
+    ra = ql__rowc(ytop);
+    rm = ql__rowc(ymid);
+    rb = ql__rowc(ybot);
+    if (ra < v->r0) ra = v->r0;
+    if (rb > v->r1) rb = v->r1;
+    if (ra >= rb)
+        return 0;
+
+    t.v = v;
+    t.st = st;
+    t.ztest = st->depth_test && v->depth;
+    {
+        const uint16_t probe = 1;
+        t.little = *(const uint8_t *)&probe == 1;
+    }
+    {
+        int32_t xmin = x0, xmax = x0;
+        for (k = 1; k < 3; k++) {
+            if (s[k]->x < xmin) xmin = s[k]->x;
+            if (s[k]->x > xmax) xmax = s[k]->x;
+        }
+        t.safe = xmax - xmin <= QL__SAFE && ybot - ytop <= QL__SAFE;
+    }
+
+    /* Reciprocal of |o| and the anchor. */
+    {
+        uint64_t mag = o < 0 ? 0u - (uint64_t)o : (uint64_t)o;
+        uint32_t m = ql__norm64(mag, &t.g.e);
+        t.g.oneg = o < 0;
+        t.g.inv = (0xFFFFFFFFu / (m >> 16)) << 15;
+        t.g.c0 = ql__fl16(x0);
+        t.g.r0 = ql__fl16(y0);
+        t.g.ox = 16 * t.g.c0 + 8 - x0;
+        t.g.oy = 16 * t.g.r0 + 8 - y0;
+    }
+    if (t.ztest)
+        ql__plane_init(&t.z, &t.g, 256 * s[0]->z + 128, 256 * s[1]->z + 128, 256 * s[2]->z + 128);
+    else
+        t.z.a = 0, t.z.gx = t.z.gy = 0;
+
+    switch (st->shading) {
+    case QL_SHADE_GOURAUD: {
+        int32_t c[3][3];
+        bool gray = v->fmt == QL_FMT_GRAY8;
+        t.lev[0] = t.lev[1] = t.lev[2] = 255u;
+        if (v->bpp == 2)
+            t.lev[0] = t.lev[2] = 31u, t.lev[1] = 63u;
+        for (k = 0; k < 3; k++) {
+            uint32_t r = ql__chan(s[k]->color.r), g = ql__chan(s[k]->color.g),
+                     b = ql__chan(s[k]->color.b);
+            if (gray) {
+                uint32_t l = ql__luma(r, g, b);
+                c[k][0] = (int32_t)(v->gamma ? 256u * l : 255u * l);
+                c[k][1] = c[k][2] = 0;
+            } else if (v->gamma) {
+                c[k][0] = (int32_t)(256u * r);
+                c[k][1] = (int32_t)(256u * g);
+                c[k][2] = (int32_t)(256u * b);
+            } else {
+                c[k][0] = (int32_t)(t.lev[0] * r);
+                c[k][1] = (int32_t)(t.lev[1] * g);
+                c[k][2] = (int32_t)(t.lev[2] * b);
+            }
+        }
+        for (k = 0; k < (gray ? 1u : 3u); k++)
+            ql__plane_init(&t.ch[k], &t.g, c[0][k], c[1][k], c[2][k]);
+        break;
+    }
+    case QL_SHADE_PHONG: {
+        t.fbn = ql__fbits(ql__v3(&s[0]->normal), ql__v3(&s[1]->normal), ql__v3(&s[2]->normal));
+        t.fbp = ql__fbits(ql__v3(&s[0]->pos), ql__v3(&s[1]->pos), ql__v3(&s[2]->pos));
+        for (k = 0; k < 3; k++) {
+            ql__plane_init(&t.ph[k], &t.g, ql__pclamp(ql__v3(&s[0]->normal)[k], t.fbn),
+                           ql__pclamp(ql__v3(&s[1]->normal)[k], t.fbn),
+                           ql__pclamp(ql__v3(&s[2]->normal)[k], t.fbn));
+            ql__plane_init(&t.ph[3 + k], &t.g, ql__pclamp(ql__v3(&s[0]->pos)[k], t.fbp),
+                           ql__pclamp(ql__v3(&s[1]->pos)[k], t.fbp),
+                           ql__pclamp(ql__v3(&s[2]->pos)[k], t.fbp));
+        }
+        break;
+    }
+    default:
+        if (!v->dither) {
+            t.flat[0] = ql__pack(v, st->flat_color, 0, 0);
+            t.flat[1] = t.flat[2] = t.flat[3] = t.flat[0];
+        }
+        break;
+    }
+
+    /* Walk the rows: the long edge v0-v2 on one side, v0-v1 then v1-v2. */
+    longleft = o > 0;
+    ql__edge_init(&el, x0, ytop, s[2]->x, ybot, ra);
+    if (ra < rm)
+        ql__edge_init(&es, x0, ytop, s[1]->x, ymid, ra);
+    else
+        ql__edge_init(&es, s[1]->x, ymid, s[2]->x, ybot, ra);
+    for (row = ra; row < rb; row++) {
+        int32_t xl, xr;
+        if (row == rm && row != ra)
+            ql__edge_init(&es, s[1]->x, ymid, s[2]->x, ybot, row);
+        xl = longleft ? el.f : es.f;
+        xr = longleft ? es.f : el.f;
+        if (xl < 0) xl = 0;
+        if (xr > v->w) xr = v->w;
+        if (xl < xr) {
+            uint8_t *rowp = v->pix + (size_t)(row - v->y0) * v->stride;
+            uint16_t *zp = v->depth ? v->depth + (size_t)(row - v->y0) * (size_t)v->w : 0;
+            switch (st->shading) {
+            case QL_SHADE_GOURAUD:
+                if (t.safe && !v->dither && !v->gamma && v->bpp == 2)
+                    n += ql__span_g565(&t, row, xl, xr, rowp, zp);
+                else if (t.safe && !v->gamma && v->fmt == QL_FMT_RGB888)
+                    n += ql__span_g888(&t, row, xl, xr, rowp, zp);
+                else
+                    n += ql__span_gany(&t, row, xl, xr, rowp, zp);
+                break;
+            case QL_SHADE_PHONG:
+                n += ql__span_phong(&t, row, xl, xr, rowp, zp);
+                break;
+            default:
+                if (v->dither)
+                    for (k = 0; k < 4; k++)
+                        t.flat[(uint32_t)(xl + (int32_t)k) & 3u] =
+                            ql__pack(v, st->flat_color, xl + (int32_t)k, row);
+                n += ql__span_flat(&t, row, xl, xr, rowp, zp);
+                break;
+            }
+        }
+        if (row + 1 < rb) {
+            ql__edge_step(&el);
+            if (row + 1 != rm)
+                ql__edge_step(&es);
+        }
+    }
+    return n;
+}
+
+/* --------------------------------------------------- huge coordinates */
+
+typedef struct { int64_t x, y; ql_raster_vertex a; } ql__cv;
+
+/* a + (b - a) t / 2^32 for one Q16 value, t in [0, 2^32). */
+static ql_fix ql__lerp32(ql_fix a, ql_fix b, uint32_t t)
+{
+    /* a (1 - t) + b t, each term exact to within 1 LSB. */
+    uint32_t ta = 0u - t;  /* 2^32 - t */
+    int32_t pa, pb;
+    if (!t)
+        return a;
+    pa = (int32_t)ql__umulhi(ql__uabs(a), ta);   /* < 2^31 */
+    pb = (int32_t)ql__umulhi(ql__uabs(b), t);
+    return ql__adds(a < 0 ? -pa : pa, b < 0 ? -pb : pb);
+}
+
+/* The point where segment a-b crosses coordinate `lim` on axis `axis`
+ * (a inside, b outside), found by bisection: within 1 subpixel, inside. */
+static ql__cv ql__cross(const ql__cv *a, const ql__cv *b, int axis, int64_t lim, bool below)
+{
+    int64_t ix = a->x, iy = a->y, ox = b->x, oy = b->y;
+    uint32_t ti = 0, to = 0xFFFFFFFFu;
+    ql__cv r;
+    int i;
+    for (i = 0; i < 34; i++) {
+        /* floor of the mean; |coordinates| < 2^32 */
+        int64_t mx = (int64_t)(((uint64_t)(ix + ox) + ((uint64_t)1 << 40)) >> 1) - ((int64_t)1 << 39);
+        int64_t my = (int64_t)(((uint64_t)(iy + oy) + ((uint64_t)1 << 40)) >> 1) - ((int64_t)1 << 39);
+        uint32_t tm = ti + (to - ti) / 2;
+        int64_t c = axis ? my : mx;
+        bool in = below ? c <= lim : c >= lim;
+        if (in) { ix = mx; iy = my; ti = tm; }
+        else { ox = mx; oy = my; to = tm; }
+    }
+    r.x = ix;
+    r.y = iy;
+    r.a = a->a;
+    r.a.z = (uint16_t)ql__lerp32(a->a.z, b->a.z, ti);
+    r.a.color.r = ql__lerp32(a->a.color.r, b->a.color.r, ti);
+    r.a.color.g = ql__lerp32(a->a.color.g, b->a.color.g, ti);
+    r.a.color.b = ql__lerp32(a->a.color.b, b->a.color.b, ti);
+    r.a.normal.x = ql__lerp32(a->a.normal.x, b->a.normal.x, ti);
+    r.a.normal.y = ql__lerp32(a->a.normal.y, b->a.normal.y, ti);
+    r.a.normal.z = ql__lerp32(a->a.normal.z, b->a.normal.z, ti);
+    r.a.pos.x = ql__lerp32(a->a.pos.x, b->a.pos.x, ti);
+    r.a.pos.y = ql__lerp32(a->a.pos.y, b->a.pos.y, ti);
+    r.a.pos.z = ql__lerp32(a->a.pos.z, b->a.pos.z, ti);
+    return r;
+}
+
+static uint32_t ql__tri_clip(const ql__bandv *v, const ql_raster_state *st,
+                             const ql_raster_vertex *const p[3], int want)
+{
+    ql__cv buf[2][9];
+    unsigned n = 3, pass, i;
+    uint32_t drawn = 0;
+    for (i = 0; i < 3; i++) {
+        buf[0][i].x = p[i]->x;
+        buf[0][i].y = p[i]->y;
+        buf[0][i].a = *p[i];
+    }
+    for (pass = 0; pass < 4; pass++) {
+        const ql__cv *in = buf[pass & 1];
+        ql__cv *out = buf[(pass & 1) ^ 1];
+        int axis = (int)(pass >> 1);
+        bool below = (pass & 1) != 0;
+        int64_t lim = below ? QL__CLIPLIM : -QL__CLIPLIM;
+        unsigned m = 0;
+        for (i = 0; i < n; i++) {
+            const ql__cv *a = &in[i], *b = &in[(i + 1) % n];
+            int64_t ca = axis ? a->y : a->x, cb = axis ? b->y : b->x;
+            bool ina = below ? ca <= lim : ca >= lim, inb = below ? cb <= lim : cb >= lim;
+            if (ina)
+                out[m++] = *a;
+            if (ina != inb) {
+                /* From the inside end, whatever the edge's direction, so
+                 * triangles sharing the edge clip it alike. */
+                const ql__cv *pi = ina ? a : b, *po = ina ? b : a;
+                out[m++] = ql__cross(pi, po, axis, lim, below);
+            }
+        }
+        n = m;
+        if (n < 3)
+            return 0;
+    }
+    {
+        const ql__cv *q = buf[0];
+        ql_raster_vertex w[3];
+        w[0] = q[0].a;
+        w[0].x = (int32_t)q[0].x;
+        w[0].y = (int32_t)q[0].y;
+        for (i = 1; i + 1 < n; i++) {
+            w[1] = q[i].a;
+            w[1].x = (int32_t)q[i].x;
+            w[1].y = (int32_t)q[i].y;
+            w[2] = q[i + 1].a;
+            w[2].x = (int32_t)q[i + 1].x;
+            w[2].y = (int32_t)q[i + 1].y;
+            drawn += ql__tri_exact(v, st, &w[0], &w[1], &w[2], want);
+        }
+    }
+    return drawn;
+}
+
+/* ------------------------------------------------------------------ API */
+
+uint32_t ql_raster_triangle(const ql_band *band, const ql_raster_state *st,
+                            const ql_raster_vertex *v0, const ql_raster_vertex *v1,
+                            const ql_raster_vertex *v2)
+{
+    ql__bandv v;
+    const ql_raster_vertex *p[3];
+    uint32_t big = 0;
+    int want;
+    unsigned k;
+    if (!st || !v0 || !v1 || !v2 || !ql__band_view(band, &v) || v.r0 >= v.r1)
+        return 0;
+    if ((unsigned)st->shading > (unsigned)QL_SHADE_PHONG)
+        return 0;
+    p[0] = v0;
+    p[1] = v1;
+    p[2] = v2;
+    for (k = 0; k < 3; k++)
+        big |= (ql__uabs(p[k]->x) | ql__uabs(p[k]->y)) >= (uint32_t)QL__EXACT;
+    /* Front = negative orientation (counter-clockwise on a y-down screen). */
+    want = st->cull_back ? -1 : 0;
+    if (!big)
+        return ql__tri_exact(&v, st, v0, v1, v2, want);
+    if (want) {
+        /* Exact orientation sign with |differences| < 2^32. */
+        int64_t dx1 = (int64_t)v1->x - v0->x, dy1 = (int64_t)v1->y - v0->y;
+        int64_t dx2 = (int64_t)v2->x - v0->x, dy2 = (int64_t)v2->y - v0->y;
+        uint64_t a = ql__umul64((uint32_t)(dx1 < 0 ? -dx1 : dx1), (uint32_t)(dy2 < 0 ? -dy2 : dy2));
+        uint64_t b = ql__umul64((uint32_t)(dx2 < 0 ? -dx2 : dx2), (uint32_t)(dy1 < 0 ? -dy1 : dy1));
+        bool an = (dx1 < 0) != (dy2 < 0), bn = (dx2 < 0) != (dy1 < 0);
+        int sign; /* of a - b with signs */
+        if (a == 0) an = false;
+        if (b == 0) bn = false;
+        if (!an && bn) sign = (a == 0 && b == 0) ? 0 : 1;
+        else if (an && !bn) sign = -1;
+        else if (!an) sign = a > b ? 1 : a < b ? -1 : 0;
+        else sign = a > b ? -1 : a < b ? 1 : 0;
+        if (sign >= 0)
+            return 0;
+    }
+    return ql__tri_clip(&v, st, p, want);
+}
+
+void ql_raster_rows(const ql_raster_vertex *v0, const ql_raster_vertex *v1,
+                    const ql_raster_vertex *v2, int32_t height,
+                    int32_t *row0, int32_t *row1)
+{
+    int32_t lo, hi, a, b;
+    if (!row0 || !row1)
+        return;
+    *row0 = *row1 = 0;
+    if (!v0 || !v1 || !v2)
+        return;
+    lo = v0->y < v1->y ? v0->y : v1->y;
+    if (v2->y < lo) lo = v2->y;
+    hi = v0->y > v1->y ? v0->y : v1->y;
+    if (v2->y > hi) hi = v2->y;
+    /* Rows whose centre 16 r + 8 lies in [lo, hi); computed in 64 bits. */
+    a = (int32_t)((int64_t)(((uint64_t)((int64_t)lo + 7) + ((uint64_t)1 << 35)) >> 4) -
+                  ((int64_t)1 << 31));
+    b = (int32_t)((int64_t)(((uint64_t)((int64_t)hi + 7) + ((uint64_t)1 << 35)) >> 4) -
+                  ((int64_t)1 << 31));
+    if (a < 0) a = 0;
+    if (b > height) b = height;
+    if (b < a) b = a;
+    *row0 = a;
+    *row1 = b;
+}
