@@ -351,32 +351,36 @@ int main(int argc, char **argv)
                    qlsim_format_name(job.format), job.dither ? " dithered" : "",
                    o.reference ? " (double reference)" : "", (now_sec() - t1) * 1e3);
         if (o.diff) {
-            /* statistics over the pixels both pipelines covered */
+            /* statistics over the pixels both pipelines covered, and over
+             * those where both chose the same triangle */
             size_t i;
-            long n = 0, same = 0, differ = 0;
-            int maxd = 0, c;
-            double sum = 0, sse = 0;
+            long n = 0, same = 0;
+            int maxd = 0, maxs = 0, c;
+            double sum = 0, sse = 0, sums = 0, sses = 0;
             uint8_t *mask = cov;
             for (i = 0; i < npix; i++) {
-                int both = cov[i] && tri_r[i] >= 0;
-                if (!both) {
+                int d = 0;
+                if (!(cov[i] && tri_r[i] >= 0)) {
                     mask[i] = 0;
                     continue;
                 }
-                if (qlsim_has_tri_ids()) {
-                    if (tri_f[i] == tri_r[i])
-                        same++;
-                    else
-                        differ++;
-                }
+                mask[i] = 1;
                 n++;
                 for (c = 0; c < 3; c++) {
-                    int d = abs((int)img[3 * i + c] - (int)ref[3 * i + c]);
-                    maxd = d > maxd ? d : maxd;
-                    sum += d;
-                    sse += (double)d * d;
+                    int e = abs((int)img[3 * i + c] - (int)ref[3 * i + c]);
+                    d = e > d ? e : d;
+                    sum += e;
+                    sse += (double)e * e;
+                    if (tri_f[i] == tri_r[i]) {
+                        sums += e;
+                        sses += (double)e * e;
+                    }
                 }
-                mask[i] = 1;
+                maxd = d > maxd ? d : maxd;
+                if (tri_f[i] == tri_r[i]) {
+                    same++;
+                    maxs = d > maxs ? d : maxs;
+                }
             }
             ql_ppm_heatmap(job.width, job.height, img, ref, mask, 8, heat);
             frame_name(path, sizeof path, o.diff, frames, k);
@@ -388,17 +392,17 @@ int main(int argc, char **argv)
                 goto done;
             }
             if (n > 0) {
-                double mse = sse / (3.0 * (double)n);
+                double mse = sse / (3.0 * (double)n), mses = same ? sses / (3.0 * (double)same) : 0;
                 printf("wrote %s: |fixed - reference| over %ld covered pixels: max %d, mean %.4f, "
-                       "PSNR %.2f dB", path, n, maxd, sum / (3.0 * (double)n),
+                       "PSNR %.2f dB\n", path, n, maxd, sum / (3.0 * (double)n),
                        mse > 0 ? 10.0 * log10(255.0 * 255.0 / mse) : HUGE_VAL);
-                if (qlsim_has_tri_ids())
-                    printf(" (triangle differs at %ld)", differ);
-                printf("\n");
+                printf("  same triangle at %ld pixels: max %d, mean %.4f, PSNR %.2f dB; "
+                       "triangle differs at %ld\n", same, maxs,
+                       same ? sums / (3.0 * (double)same) : 0.0,
+                       mses > 0 ? 10.0 * log10(255.0 * 255.0 / mses) : HUGE_VAL, n - same);
             } else {
-                printf("%s: no pixel covered by both pipelines\n", path);
+                printf("wrote %s: no pixel covered by both pipelines\n", path);
             }
-            (void)same;
         }
     }
     if (frames > 1)

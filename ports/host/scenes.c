@@ -102,7 +102,7 @@ static const qls_scene_def scenes[QLS_SCENE_COUNT] = {
                       .ka = F(1), .kd = R(8, 10), .ks = R(4, 10), .shininess = 16 },
         .background = RGB(0, 0, 0),
         .geom = QLS_GEOM_CUBE, .a = F(1),
-        .rot_x = QL_ANGLE_DEG(25), .rot_y = QL_ANGLE_DEG(-30),
+        .rot_x = QL_ANGLE_DEG(25), .rot_y = QL_ANGLE_DEG(30),
         .scale = F(1),
         .shading = QLS_SHADE_FLAT, .width = 256, .height = 256,
     },
