@@ -97,11 +97,12 @@ $(FWB)/$(1)/librt-nofloat.a: $$(FW_RT_OBJS_$(1)) $(FWB)/$(1)/rt/printf-nofloat.o
 endef
 $(foreach m,$(FW_MACHINES),$(eval $(call fw_rt,$(m))))
 
-# fw_link MACHINE, ELF, OBJS/ARCHIVES (before the runtime), RUNTIME (librt or librt-nofloat)
+# fw_link MACHINE, ELF, OBJS/ARCHIVES (before the runtime), RUNTIME (librt or
+# librt-nofloat), extra libraries (after the runtime, so its mem* win)
 define fw_link_cmd
 	@mkdir -p $(dir $(2))
 	$(FW_CC_$(FW_T_$(1))) $(FW_ARCH_$(FW_T_$(1))) $(FW_LDFLAGS) $(FW_LDFLAGS_$(FW_T_$(1))) -T $(FW_LD_$(1)) \
-		-Wl,-Map=$(2:.elf=.map) $(3) $(FWB)/$(1)/$(4).a -lgcc -o $(2)
+		-Wl,-Map=$(2:.elf=.map) $(3) $(FWB)/$(1)/$(4).a $(5) -lgcc -o $(2)
 endef
 
 .PHONY: firmware test-mcu bench-mcu size fw-deps
@@ -185,3 +186,52 @@ test-mcu: fw-deps
 
 .PHONY: fw-test-build
 fw-test-build: $(FW_CORE_ELFS) $(FW_HOST_BINS)
+
+# ---------------------------------------------------------------- bench-mcu
+# The bench links libm for the float/double comparison code (newlib on Arm,
+# picolibc on RISC-V, whose riscv64-unknown-elf toolchain has no libc).
+FW_PICOLIBC := /usr/lib/picolibc/riscv64-unknown-elf/lib/rv32imac/ilp32
+FW_LIBM_m0plus := -lm
+FW_LIBM_m4 := -lm
+FW_LIBM_rv32 := -L$(FW_PICOLIBC) -lc
+
+define fw_bench
+$(FWB)/$(1)/bench-$(2)/bench.o: $(FW_DIR)/bench.c $(FW_DIR)/fw.h tests/bench/bench_shade.h
+	@mkdir -p $$(dir $$@)
+	$(FW_CC_$(FW_T_$(1))) $(FW_CFLAGS) $(FW_ARCH_$(FW_T_$(1))) -DQL_FW -Itests \
+		-DFW_MACHINE='"$(1)"' -DFW_LIB_OPT='"$(2)"' $$(FW_BENCH_DEFS) -MMD -MP -c $$< -o $$@
+$(FWB)/$(1)/bench-$(2).elf: $(FWB)/$(1)/bench-$(2)/bench.o $$(FW_BENCH_EXTRA_$(1)) \
+		$(FWB)/lib/$(FW_T_$(1))-$(2)/libqlight.a $(FWB)/$(1)/librt-nofloat.a
+	$$(call fw_link_cmd,$(1),$$@,$$< $$(FW_BENCH_EXTRA_$(1)) $(FWB)/lib/$(FW_T_$(1))-$(2)/libqlight.a,librt-nofloat,$(FW_LIBM_$(FW_T_$(1))))
+endef
+$(foreach m,$(FW_MACHINES),$(foreach o,$(FW_OPTS),$(eval $(call fw_bench,$(m),$(o)))))
+FW_BENCH_ELFS := $(foreach m,$(FW_MACHINES),$(foreach o,$(FW_OPTS),$(FWB)/$(m)/bench-$(o).elf))
+
+# ---------------------------------------------------------------- profile-mcu
+# Per-function instruction counts on cortex-m0plus code (qemu trace), for
+# the note on where the instructions go; not part of test-mcu or bench-mcu.
+$(FWB)/mps2-an385/profile/bench.o: $(FW_DIR)/bench.c $(FW_DIR)/fw.h tests/bench/bench_shade.h
+	@mkdir -p $(dir $@)
+	$(FW_CC_m0plus) $(FW_CFLAGS) $(FW_ARCH_m0plus) -DQL_FW -Itests -DFW_PROFILE \
+		-DFW_MACHINE='"mps2-an385"' $(FW_BENCH_DEFS) -c $< -o $@
+$(FWB)/mps2-an385/profile.elf: $(FWB)/mps2-an385/profile/bench.o $(FW_BENCH_EXTRA_mps2-an385) \
+		$(FWB)/lib/m0plus-O2/libqlight.a $(FWB)/mps2-an385/librt-nofloat.a
+	$(call fw_link_cmd,mps2-an385,$@,$< $(FW_BENCH_EXTRA_mps2-an385) $(FWB)/lib/m0plus-O2/libqlight.a,librt-nofloat,-lm)
+
+.PHONY: profile-mcu
+profile-mcu: fw-deps $(FWB)/mps2-an385/profile.elf
+	tests/mcu/profile.sh mps2-an385 $(FWB)/mps2-an385/profile.elf
+
+FW_BENCH_LOGS := $(FWB)/bench-logs
+# One qemu run a machine and library level; a failed run stops bench-mcu.
+define fw_bench_run
+	@tests/mcu/qemu.sh --icount $(FW_SHIFT_$(1)) --timeout 300 $(1) $(FWB)/$(1)/bench-$(2).elf \
+	  > $(FW_BENCH_LOGS)/bench-$(1)-$(2).txt 2>&1 || { echo "bench-mcu: $(1) -$(2) failed:"; \
+	  tail -5 $(FW_BENCH_LOGS)/bench-$(1)-$(2).txt; exit 1; }
+
+endef
+bench-mcu: fw-deps
+	@$(MAKE) --no-print-directory $(FW_BENCH_ELFS)
+	@rm -rf $(FW_BENCH_LOGS); mkdir -p $(FW_BENCH_LOGS)
+	$(foreach m,$(FW_MACHINES),$(foreach o,$(FW_OPTS),$(call fw_bench_run,$(m),$(o))))
+	@tests/mcu/bench_table.sh $(FW_BENCH_LOGS) | tee $(FW_BENCH_LOGS)/table.txt

@@ -1,0 +1,484 @@
+/*
+ * examples/firmware/bench.c - instruction counts of qlight on the target.
+ *
+ * Run by `make bench-mcu` under qemu -icount (see count.c).  Every figure
+ * is the instruction count of a loop over a fixed set of inputs minus the
+ * count of the same loop calling an empty function of the same signature
+ * (the calibration), divided by the number of calls: the cost of the call
+ * itself, repeatable to the instruction.
+ *
+ * ql_shade is set beside the same lighting equation written in plain C
+ * (tests/bench/bench_shade.h, shared with the host bench) compiled for
+ * `float` and for `double`: soft-float library calls on Cortex-M0+ and
+ * RV32, single-precision hardware on Cortex-M4F.  Powers x^n in those
+ * versions use square-and-multiply (cheaper than libm's pow), square roots
+ * libm's sqrtf/sqrt.
+ *
+ * Output: lines "@ KEY VALUE" (VALUE in tenths of an instruction) that
+ * tests/mcu/bench_table.sh turns into the tables; human-readable lines
+ * besides.  The sample points are those of the sphere scene (issue 3): a
+ * grid over the visible disc of the unit sphere, camera at (0, 0, 3),
+ * point light at (2, 2, 3) with c1 = 1, material (0.8, 0.3, 0.2) / 1,
+ * ka 1, kd 0.9, ks 0.6, shininess 32; the two-light cases add a
+ * directional light from (-1, 0.5, 1), intensity 0.5.
+ */
+#include "fw.h"
+#include <qlight/qlight.h>
+#include <stdbool.h>
+
+#ifdef FW_BENCH_RASTER
+#include "bench_raster.h"
+#endif
+
+#ifndef FW_LIB_OPT
+#define FW_LIB_OPT "O2"
+#endif
+
+#define NOINLINE __attribute__((noinline, noclone))
+
+float sqrtf(float x);
+double sqrt(double x);
+
+#if defined(__arm__)
+/* newlib's sqrt wrappers set errno for negative arguments (never here). */
+int *__errno(void);
+int *__errno(void)
+{
+    static int e;
+    return &e;
+}
+#endif
+
+/* ------------------------------------------------------- float, double */
+
+static float powi_f(float x, unsigned n)
+{
+    float r = 1.0f;
+    while (n) {
+        if (n & 1u)
+            r *= x;
+        x *= x;
+        n >>= 1;
+    }
+    return r;
+}
+
+static double powi_d(double x, unsigned n)
+{
+    double r = 1.0;
+    while (n) {
+        if (n & 1u)
+            r *= x;
+        x *= x;
+        n >>= 1;
+    }
+    return r;
+}
+
+#define BS_T float
+#define BS_(name) name##_f
+#define BS_ADD(a, b) ((a) + (b))
+#define BS_SUB(a, b) ((a) - (b))
+#define BS_MUL(a, b) ((a) * (b))
+#define BS_DIV(a, b) ((a) / (b))
+#define BS_SQRT(a) sqrtf(a)
+#define BS_POW(x, n) powi_f((x), (n))
+#define BS_ONE 1.0f
+#define BS_ZERO 0.0f
+#include "bench/bench_shade.h"
+
+#define BS_T double
+#define BS_(name) name##_d
+#define BS_ADD(a, b) ((a) + (b))
+#define BS_SUB(a, b) ((a) - (b))
+#define BS_MUL(a, b) ((a) * (b))
+#define BS_DIV(a, b) ((a) / (b))
+#define BS_SQRT(a) sqrt(a)
+#define BS_POW(x, n) powi_d((x), (n))
+#define BS_ONE 1.0
+#define BS_ZERO 0.0
+#include "bench/bench_shade.h"
+
+/* ------------------------------------------------------------ inputs */
+
+#define NPTS 52
+static ql_vec3 pts[NPTS];            /* on the unit sphere: point = normal */
+static vec_f pts_f[NPTS];
+static vec_d pts_d[NPTS];
+
+static void make_points(void)
+{
+    int i, j, n = 0;
+    /* an 8 x 8 grid over [-1, 1]^2, cells whose centre is on the disc */
+    for (j = 0; j < 8 && n < NPTS; j++)
+        for (i = 0; i < 8 && n < NPTS; i++) {
+            ql_fix x = (ql_fix)((2 * i - 7) * 65536 / 8), y = (ql_fix)((7 - 2 * j) * 65536 / 8);
+            ql_fix r2 = ql_fix_mul(x, x) + ql_fix_mul(y, y);
+            if (r2 >= 65536)
+                continue;
+            pts[n].x = x;
+            pts[n].y = y;
+            pts[n].z = ql_fix_sqrt(65536 - r2);
+            pts_f[n].x = (float)x / 65536.0f;
+            pts_f[n].y = (float)y / 65536.0f;
+            pts_f[n].z = (float)pts[n].z / 65536.0f;
+            pts_d[n].x = (double)x / 65536.0;
+            pts_d[n].y = (double)y / 65536.0;
+            pts_d[n].z = (double)pts[n].z / 65536.0;
+            n++;
+        }
+    while (n < NPTS) {      /* (the grid has 52 such cells) */
+        pts[n] = pts[n - 1];
+        pts_f[n] = pts_f[n - 1];
+        pts_d[n] = pts_d[n - 1];
+        n++;
+    }
+}
+
+#define Q(v) ((ql_fix)((v) * 65536.0 + ((v) < 0 ? -0.5 : 0.5)))
+
+static ql_light q_lights[2];
+static ql_material q_mat;
+static ql_scene q_scene;
+static light_f f_lights[2];
+static mat_f f_mat;
+static scene_f f_scene;
+static light_d d_lights[2];
+static mat_d d_mat;
+static scene_d d_scene;
+
+/* One point light (the sphere scene) or two; Phong or Blinn. */
+static void make_scene(unsigned nlights, int blinn)
+{
+    static const double lp[2][3] = { { 2, 2, 3 }, { -1, 0.5, 1 } };
+    static const double li[2] = { 1.0, 0.5 };
+    static const ql_light zero_light;
+    unsigned k;
+    for (k = 0; k < 2; k++) {
+        q_lights[k] = zero_light;
+        q_lights[k].type = k == 0 ? QL_LIGHT_POINT : QL_LIGHT_DIRECTIONAL;
+        q_lights[k].position.x = Q(lp[k][0]);
+        q_lights[k].position.y = Q(lp[k][1]);
+        q_lights[k].position.z = Q(lp[k][2]);
+        q_lights[k].intensity.r = q_lights[k].intensity.g = q_lights[k].intensity.b = Q(li[k]);
+        q_lights[k].c1 = k == 0 ? QL_FIX_ONE : 0;
+
+        f_lights[k].directional = d_lights[k].directional = k == 1;
+        f_lights[k].pos.x = (float)lp[k][0];
+        f_lights[k].pos.y = (float)lp[k][1];
+        f_lights[k].pos.z = (float)lp[k][2];
+        f_lights[k].ip.r = f_lights[k].ip.g = f_lights[k].ip.b = (float)li[k];
+        f_lights[k].c1 = k == 0 ? 1.0f : 0.0f;
+        f_lights[k].c2 = f_lights[k].c3 = 0.0f;
+        d_lights[k].pos.x = lp[k][0];
+        d_lights[k].pos.y = lp[k][1];
+        d_lights[k].pos.z = lp[k][2];
+        d_lights[k].ip.r = d_lights[k].ip.g = d_lights[k].ip.b = li[k];
+        d_lights[k].c1 = k == 0 ? 1.0 : 0.0;
+        d_lights[k].c2 = d_lights[k].c3 = 0.0;
+    }
+    q_mat.diffuse.r = Q(0.8);
+    q_mat.diffuse.g = Q(0.3);
+    q_mat.diffuse.b = Q(0.2);
+    q_mat.specular.r = q_mat.specular.g = q_mat.specular.b = QL_FIX_ONE;
+    q_mat.ka = QL_FIX_ONE;
+    q_mat.kd = Q(0.9);
+    q_mat.ks = Q(0.6);
+    q_mat.shininess = 32;
+    f_mat.od.r = 0.8f; f_mat.od.g = 0.3f; f_mat.od.b = 0.2f;
+    f_mat.os.r = f_mat.os.g = f_mat.os.b = 1.0f;
+    f_mat.ka = 1.0f; f_mat.kd = 0.9f; f_mat.ks = 0.6f; f_mat.n = 32;
+    d_mat.od.r = 0.8; d_mat.od.g = 0.3; d_mat.od.b = 0.2;
+    d_mat.os.r = d_mat.os.g = d_mat.os.b = 1.0;
+    d_mat.ka = 1.0; d_mat.kd = 0.9; d_mat.ks = 0.6; d_mat.n = 32;
+
+    q_scene.ambient.r = q_scene.ambient.g = q_scene.ambient.b = Q(0.1);
+    q_scene.lights = q_lights;
+    q_scene.light_count = nlights;
+    q_scene.viewer.x = q_scene.viewer.y = 0;
+    q_scene.viewer.z = QL_FIX_INT(3);
+    q_scene.local_viewer = 1;
+    q_scene.specular_model = blinn ? QL_SPECULAR_BLINN : QL_SPECULAR_PHONG;
+    f_scene.ia.r = f_scene.ia.g = f_scene.ia.b = 0.1f;
+    f_scene.lights = f_lights;
+    f_scene.count = nlights;
+    f_scene.viewer.x = f_scene.viewer.y = 0.0f;
+    f_scene.viewer.z = 3.0f;
+    f_scene.local = 1;
+    f_scene.blinn = blinn;
+    d_scene.ia.r = d_scene.ia.g = d_scene.ia.b = 0.1;
+    d_scene.lights = d_lights;
+    d_scene.count = nlights;
+    d_scene.viewer.x = d_scene.viewer.y = 0.0;
+    d_scene.viewer.z = 3.0;
+    d_scene.local = 1;
+    d_scene.blinn = blinn;
+}
+
+/* ------------------------------------------------------------ loops */
+
+static volatile int32_t sink_i;
+static volatile float sink_f;
+static volatile double sink_d;
+
+__attribute__((noipa)) static ql_rgb empty_q(const ql_scene *s, const ql_material *m,
+                                             ql_vec3 p, ql_vec3 n)
+{
+    ql_rgb c;
+    (void)s; (void)m; (void)p; (void)n;
+    c.r = c.g = c.b = 0;
+    return c;
+}
+__attribute__((noipa)) static rgb_f empty_f(const scene_f *s, const mat_f *m, vec_f p, vec_f n)
+{
+    rgb_f c;
+    (void)s; (void)m; (void)p; (void)n;
+    c.r = c.g = c.b = 0.0f;
+    return c;
+}
+__attribute__((noipa)) static rgb_d empty_d(const scene_d *s, const mat_d *m, vec_d p, vec_d n)
+{
+    rgb_d c;
+    (void)s; (void)m; (void)p; (void)n;
+    c.r = c.g = c.b = 0.0;
+    return c;
+}
+
+typedef ql_rgb (*shade_q_fn)(const ql_scene *, const ql_material *, ql_vec3, ql_vec3);
+typedef rgb_f (*shade_f_fn)(const scene_f *, const mat_f *, vec_f, vec_f);
+typedef rgb_d (*shade_d_fn)(const scene_d *, const mat_d *, vec_d, vec_d);
+
+__attribute__((noinline)) static uint64_t loop_q(shade_q_fn f)
+{
+    uint64_t t0 = fw_count(), t1;
+    int32_t acc = 0;
+    unsigned i;
+    for (i = 0; i < NPTS; i++) {
+        ql_rgb c = f(&q_scene, &q_mat, pts[i], pts[i]);
+        acc += c.r ^ c.g ^ c.b;
+    }
+    t1 = fw_count();
+    sink_i = acc;
+    return fw_count_insns(t1 - t0);
+}
+
+__attribute__((noinline)) static uint64_t loop_f(shade_f_fn f)
+{
+    uint64_t t0 = fw_count(), t1;
+    float acc = 0;
+    unsigned i;
+    for (i = 0; i < NPTS; i++) {
+        rgb_f c = f(&f_scene, &f_mat, pts_f[i], pts_f[i]);
+        acc += c.r + c.g + c.b;
+    }
+    t1 = fw_count();
+    sink_f = acc;
+    return fw_count_insns(t1 - t0);
+}
+
+__attribute__((noinline)) static uint64_t loop_d(shade_d_fn f)
+{
+    uint64_t t0 = fw_count(), t1;
+    double acc = 0;
+    unsigned i;
+    for (i = 0; i < NPTS; i++) {
+        rgb_d c = f(&d_scene, &d_mat, pts_d[i], pts_d[i]);
+        acc += c.r + c.g + c.b;
+    }
+    t1 = fw_count();
+    sink_d = acc;
+    return fw_count_insns(t1 - t0);
+}
+
+/* Tenths of an instruction per call. */
+static uint32_t per_call10(uint64_t total, uint64_t empty, uint32_t calls)
+{
+    uint64_t d = total > empty ? total - empty : 0;
+    return (uint32_t)((d * 10u + calls / 2u) / calls);
+}
+
+static void put10(const char *key, uint32_t v10)
+{
+    fw_printf("@ %s %lu\n", key, (unsigned long)v10);
+}
+
+static void show10(const char *label, uint32_t v10)
+{
+    fw_printf("  %-28s %8lu.%lu\n", label, (unsigned long)(v10 / 10u), (unsigned long)(v10 % 10u));
+}
+
+static void bench_shade(void)
+{
+    static const struct { const char *key, *label; unsigned nl; int blinn; } cases[] = {
+        { "1p_phong", "1 point light, Phong", 1, 0 },
+        { "1p_blinn", "1 point light, Blinn", 1, 1 },
+        { "2l_phong", "2 lights, Phong", 2, 0 },
+        { "2l_blinn", "2 lights, Blinn", 2, 1 },
+    };
+    unsigned c;
+    fw_printf("ql_shade: instructions per call (mean over %d sphere points)\n", NPTS);
+    for (c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+        char key[48];
+        uint32_t q, f, d;
+        make_scene(cases[c].nl, cases[c].blinn);
+        q = per_call10(loop_q(ql_shade), loop_q(empty_q), NPTS);
+        f = per_call10(loop_f(shade_f), loop_f(empty_f), NPTS);
+        d = per_call10(loop_d(shade_d), loop_d(empty_d), NPTS);
+        fw_snprintf(key, sizeof key, "shade.%s.fixed", cases[c].key);
+        put10(key, q);
+        fw_snprintf(key, sizeof key, "shade.%s.float", cases[c].key);
+        put10(key, f);
+        fw_snprintf(key, sizeof key, "shade.%s.double", cases[c].key);
+        put10(key, d);
+        fw_printf(" %s\n", cases[c].label);
+        show10("qlight (fixed)", q);
+        show10("float", f);
+        show10("double", d);
+    }
+}
+
+/* ------------------------------------------------- building blocks */
+
+/* Internal entry points of the library (src/ql_internal.h), measured to
+ * show where ql_shade's instructions go. */
+typedef struct { int32_t x, y, z; } bench_v30;
+bool ql__normalize30(ql_vec3 v, bench_v30 *out, ql_fix *len);
+int32_t ql__dot30(bench_v30 a, bench_v30 b);
+int32_t ql__pow30(int32_t x30, unsigned n);
+
+static ql_vec3 to_light[NPTS];
+static bench_v30 unit30[NPTS];
+
+__attribute__((noipa)) static int32_t e_ii(int32_t a, int32_t b) { (void)b; return a; }
+__attribute__((noipa)) static int32_t e_i(int32_t a) { return a; }
+__attribute__((noipa)) static int32_t e_vv(ql_vec3 a, ql_vec3 b) { (void)b; return a.x; }
+__attribute__((noipa)) static ql_vec3 e_v(ql_vec3 a) { return a; }
+__attribute__((noipa)) static int32_t e_iu(int32_t a, unsigned n) { (void)n; return a; }
+__attribute__((noipa)) static bool e_n30(ql_vec3 v, bench_v30 *o, ql_fix *l)
+{
+    (void)v; (void)o; (void)l;
+    return true;
+}
+__attribute__((noipa)) static int32_t e_d30(bench_v30 a, bench_v30 b) { (void)b; return a.x; }
+
+#define LOOP(name, T, call)                                                    \
+    __attribute__((noinline)) static uint64_t name(T f)                        \
+    {                                                                          \
+        uint64_t t0 = fw_count(), t1;                                          \
+        int32_t acc = 0;                                                       \
+        unsigned i;                                                            \
+        for (i = 0; i < NPTS; i++)                                             \
+            acc += call;                                                       \
+        t1 = fw_count();                                                       \
+        sink_i = acc;                                                          \
+        return fw_count_insns(t1 - t0);                                        \
+    }
+typedef int32_t (*fn_ii)(int32_t, int32_t);
+typedef int32_t (*fn_i)(int32_t);
+typedef int32_t (*fn_vv)(ql_vec3, ql_vec3);
+typedef ql_vec3 (*fn_v)(ql_vec3);
+typedef int32_t (*fn_iu)(int32_t, unsigned);
+typedef bool (*fn_n30)(ql_vec3, bench_v30 *, ql_fix *);
+typedef int32_t (*fn_d30)(bench_v30, bench_v30);
+LOOP(loop_ii, fn_ii, f(to_light[i].x, pts[i].z | 1))
+LOOP(loop_i, fn_i, f(to_light[i].x < 0 ? -to_light[i].x : to_light[i].x))
+LOOP(loop_vv, fn_vv, f(pts[i], pts[(i + 1) % NPTS]))
+LOOP(loop_v, fn_v, f(to_light[i]).x)
+LOOP(loop_iu, fn_iu, f(pts[i].z, 32u))
+LOOP(loop_n30, fn_n30, (int32_t)f(to_light[i], &unit30[i], 0))
+LOOP(loop_d30, fn_d30, f(unit30[i], unit30[(i + 1) % NPTS]))
+
+__attribute__((noipa)) static int32_t pow30_n32(int32_t x, unsigned n)
+{
+    (void)n;
+    return ql__pow30(x, 32);
+}
+
+static void bench_blocks(void)
+{
+    unsigned i;
+    for (i = 0; i < NPTS; i++) {
+        to_light[i] = ql_vec3_sub(q_lights[0].position, pts[i]);
+        ql__normalize30(to_light[i], &unit30[i], 0);
+    }
+    put10("fn.mul", per_call10(loop_ii(ql_fix_mul), loop_ii(e_ii), NPTS));
+    put10("fn.div", per_call10(loop_ii(ql_fix_div), loop_ii(e_ii), NPTS));
+    put10("fn.sqrt", per_call10(loop_i(ql_fix_sqrt), loop_i(e_i), NPTS));
+    put10("fn.rsqrt", per_call10(loop_i(ql_fix_rsqrt), loop_i(e_i), NPTS));
+    put10("fn.dot", per_call10(loop_vv(ql_vec3_dot), loop_vv(e_vv), NPTS));
+    put10("fn.normalize", per_call10(loop_v(ql_vec3_normalize), loop_v(e_v), NPTS));
+    put10("fn.spec_pow", per_call10(loop_iu(ql_spec_pow), loop_iu(e_iu), NPTS));
+    put10("fn.normalize30", per_call10(loop_n30(ql__normalize30), loop_n30(e_n30), NPTS));
+    put10("fn.dot30", per_call10(loop_d30(ql__dot30), loop_d30(e_d30), NPTS));
+    {   /* x30 = the Q2.30 cosines of the sphere points, n = 32 */
+        static int32_t x30[NPTS];
+        fn_iu f = pow30_n32;
+        uint64_t t0, t1, te;
+        int32_t acc = 0;
+        for (i = 0; i < NPTS; i++)
+            x30[i] = pts[i].z << 14;
+        t0 = fw_count();
+        for (i = 0; i < NPTS; i++)
+            acc += f(x30[i], 32u);
+        t1 = fw_count();
+        te = fw_count_insns(t1 - t0);
+        f = e_iu;
+        t0 = fw_count();
+        for (i = 0; i < NPTS; i++)
+            acc += f(x30[i], 32u);
+        t1 = fw_count();
+        sink_i = acc;
+        put10("fn.pow30", per_call10(te, fw_count_insns(t1 - t0), NPTS));
+    }
+}
+
+/* Profile mode (FW_PROFILE, `make profile-mcu`): each case once between
+ * two marker calls; tests/mcu/profile.sh counts the instructions of every
+ * function executed between them from qemu's execution trace. */
+__attribute__((noinline)) void fw_prof_begin(void);
+__attribute__((noinline)) void fw_prof_end(void);
+__attribute__((noinline)) void fw_prof_begin(void) { __asm__ volatile("" ::: "memory"); }
+__attribute__((noinline)) void fw_prof_end(void) { __asm__ volatile("" ::: "memory"); }
+
+#ifdef FW_PROFILE
+int main(void)
+{
+    static const struct { const char *label; unsigned nl; int blinn; } cases[] = {
+        { "ql_shade, 1 point light, Phong", 1, 0 },
+        { "ql_shade, 1 point light, Blinn", 1, 1 },
+        { "ql_shade, 2 lights, Phong", 2, 0 },
+        { "ql_shade, 2 lights, Blinn", 2, 1 },
+    };
+    unsigned c;
+    make_points();
+    for (c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+        fw_printf("profile %u: %s, %d calls\n", c + 1, cases[c].label, NPTS);
+        make_scene(cases[c].nl, cases[c].blinn);
+        fw_prof_begin();
+        (void)loop_q(ql_shade);
+        fw_prof_end();
+    }
+#ifdef FW_BENCH_RASTER
+    profile_raster();
+#endif
+    return 0;
+}
+#else
+int main(void)
+{
+    fw_count_init();
+    if (fw_count_check() != 0)
+        return 1;
+    fw_printf("bench-mcu: %s, library -%s\n", FW_MACHINE, FW_LIB_OPT);
+    fw_printf("@ machine %s\n@ opt %s\n", FW_MACHINE, FW_LIB_OPT);
+    make_points();
+    bench_shade();
+    make_scene(1, 0);
+    bench_blocks();
+#ifdef FW_BENCH_RASTER
+    bench_raster();
+#endif
+    fw_printf("@ end 0\n");
+    return 0;
+}
+#endif
