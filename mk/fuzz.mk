@@ -98,3 +98,5 @@ test-valgrind:
 	echo "test-valgrind: took $$(( $$(date +%s) - start )) s"
 	@awk '{p += $$1; f += $$2} END {printf "%d passed, %d failed\n", p, f; exit (f > 0)}' $(VALGRIND_TOTALS)
 TEST_BINS += $(BUILD)/tests/test_regress_panel
+TEST_BINS += $(BUILD)/tests/test_contract
+TEST_BINS += $(BUILD)/tests/test_regress_reflect
