@@ -29,11 +29,12 @@ demo:
 	@echo "demo: $(DEMO_OUT) (view it with any PPM viewer, or: pnmtopng $(DEMO_OUT) > demo.png)"
 
 # ---------------------------------------------------------------- tests
-# (registered once raster.c and frame.c are in the library: they link against them)
-#TEST_BINS += $(BUILD)/tests/test_ppm $(BUILD)/tests/test_sphere $(BUILD)/tests/test_pipeline
+TEST_BINS += $(BUILD)/tests/test_ppm $(BUILD)/tests/test_sphere
+# (test_pipeline and test_ppm.sh need the teapot mesh: registered when it lands)
+#TEST_BINS += $(BUILD)/tests/test_pipeline
 #TEST_CHECKS += "tests/test_ppm.sh $(SIM_BIN)"
 # test_ppm.sh runs the simulator of the same build.
-#test-bins: $(SIM_BIN)
+test-bins: $(SIM_BIN)
 
 # ---------------------------------------------------------------- docs
 # Small PNGs the README shows (committed; regenerate with make docs-images).

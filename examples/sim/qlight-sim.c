@@ -49,6 +49,9 @@ static const char usage_text[] =
     "  -o FILE               output file (default out/SCENE.ppm; '-' is stdout)\n"
     "  -h, --help            this text\n";
 
+#if defined(__GNUC__)
+__attribute__((format(printf, 1, 2)))
+#endif
 static int usage_error(const char *fmt, ...)
 {
     va_list ap;

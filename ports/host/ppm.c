@@ -171,11 +171,12 @@ int ql_ppm_read(const char *path, ql_ppm_image *img, char *err, size_t errlen)
     }
     for (i = 0; i < nbytes; i++) {
         if (data[i] > maxval) {
+            int sample = data[i];
             free(data);
             if (rgb != data)
                 free(rgb);
             return fail(err, errlen, QL_PPM_EFORMAT, path,
-                        "sample %d at byte %zu exceeds maxval %ld", data[i], i, maxval);
+                        "sample %d at byte %zu exceeds maxval %ld", sample, i, maxval);
         }
     }
     if (channels == 1) {
