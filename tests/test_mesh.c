@@ -205,13 +205,34 @@ static void test_teapot(void)
     const ql_mesh *m = &ql_teapot;
     uint32_t dup, open, degen, inward, bad;
     double wl;
-    qt_case("teapot: valid, welded (no duplicate positions), no degenerate triangles, consistent winding");
+    qt_case("teapot: valid, welded, no degenerate triangles, consistent winding, outward, open only at the data set's boundaries");
     QT_CHECK(ql_mesh_validate(m, &bad) == QL_MESH_OK, "validate (bad triangle %u)", bad);
     {
-        uint32_t *map = weld_map(m), v, dups = 0;
-        for (v = 0; v < m->vertex_count; v++) dups += map[v] != v;
-        free(map);
-        QT_CHECK(dups == 0, "%u vertices share a position with another (not welded)", dups);
+        /* Welded: two vertices may share a position only at a crease
+         * (normals more than 60 degrees apart: where the handle's end
+         * touches the body). */
+        uint32_t v, w, dups = 0, creases = 0, outward_bad = 0, side = 0;
+        for (v = 0; v < m->vertex_count; v++) {
+            const ql_vec3 *a = &m->positions[v], *na = &m->normals[v];
+            for (w = v + 1; w < m->vertex_count; w++)
+                if (memcmp(a, &m->positions[w], sizeof *a) == 0) {
+                    const ql_vec3 *nb = &m->normals[w];
+                    double d = (fx(na->x) * fx(nb->x) + fx(na->y) * fx(nb->y) + fx(na->z) * fx(nb->z));
+                    if (d > 0.5) dups++; else creases++;
+                }
+            /* The body's sides (|z| > 1: away from handle and spout, which
+             * lie within |z| < 0.7; radius > 1.45 and -1.3 < y < 0.7: below
+             * the rim's lip, above the bottom) must have outward radial normals. */
+            if (fabs(fx(a->z)) > 1.0 && fx(a->x) * fx(a->x) + fx(a->z) * fx(a->z) > 1.45 * 1.45 &&
+                fx(a->y) > -1.3 && fx(a->y) < 0.7) {
+                side++;
+                outward_bad += fx(na->x) * fx(a->x) + fx(na->z) * fx(a->z) <= 0;
+            }
+        }
+        QT_CHECK(dups == 0, "%u vertex pairs share position and normal (not welded)", dups);
+        QT_CHECK(creases <= 2, "%u crease splits (want only the handle's end)", creases);
+        QT_CHECK(side > 100 && outward_bad == 0, "%u of %u body-side vertices have inward normals", outward_bad, side);
+        printf("  teapot: %u crease split(s), %u body-side vertices all outward\n", creases, side);
     }
     edge_stats(m, &dup, &open, &degen);
     normal_stats(m, &wl, &inward);
@@ -219,14 +240,15 @@ static void test_teapot(void)
     QT_CHECK(degen == 0, "%u degenerate triangles", degen);
     QT_CHECK(inward == 0, "%u triangles wound against their normals", inward);
     QT_CHECK(wl <= 2.0, "normal length off by %.2f LSB", wl);
-    /* The 32-patch teapot is open only where the data set is: the spout's tip
-     * and the handle's and spout's ends against the body, and the lid rim gap.
-     * Every open edge belongs to a small number of boundary loops; the body
-     * (with the bottom) must be closed: checked by QL_TEAPOT_OPEN_EDGES from the generator. */
+    /* The 32-patch teapot is open only where the data set is: the rim's
+     * inner lip and the lid's edge (4 L edges each, L = level), and the two
+     * ends of the handle and of the spout (2 L each): 16 L in all.  Every
+     * other edge (the body with its bottom, the lid with its knob, the
+     * seams of handle and spout) is shared by exactly two triangles. */
     printf("  teapot: %u vertices, %u triangles, %u open (boundary) edges, |n|-1 <= %.2f LSB\n",
            m->vertex_count, m->triangle_count, open, wl);
-    QT_CHECK(open == QL_TEAPOT_OPEN_EDGES_EXPECTED, "open edges %u, want %u", open,
-             (unsigned)QL_TEAPOT_OPEN_EDGES_EXPECTED);
+    QT_CHECK(open == 16u * QL_TEAPOT_LEVEL, "open edges %u, want 16 * level = %u", open,
+             16u * QL_TEAPOT_LEVEL);
     qt_end();
 }
 #endif
