@@ -31,7 +31,7 @@ static void run(const char *scene, qls_shading shading)
     int32_t *tf, *tr;
     uint16_t *depth, *tdepth;
     long cov_f = 0, cov_r = 0, both = 0, same = 0, differ = 0, within1 = 0, beyond3 = 0;
-    long depth_mismatch = 0, clipped = 0, cov_mismatch = 0;
+    long depth_mismatch = 0, clipped = 0, cov_mismatch = 0, union_mismatch = 0;
     long hist[8] = { 0 };
     int maxd = 0, rc;
     double sse = 0, sum = 0;
@@ -76,6 +76,8 @@ static void run(const char *scene, qls_shading shading)
             clipped++;
         if ((tf[i] != -1) != (cov[i] != 0))
             cov_mismatch++;
+        if ((cov[i] != 0) != (tr[i] >= 0))
+            union_mismatch++;
         cov_f += cov[i] != 0;
         cov_r += tr[i] >= 0;
         if (!(cov[i] && tr[i] >= 0))
@@ -112,6 +114,9 @@ static void run(const char *scene, qls_shading shading)
     QT_CHECK(depth_mismatch == 0, "triangle-id pass depth differs from the frame's at %ld pixels "
              "(ids would not be the draw call's choice)", depth_mismatch);
     QT_CHECK(cov_mismatch == 0, "triangle-id pass coverage differs at %ld pixels", cov_mismatch);
+    /* same snapped vertices, same culling, same fill rule: the same pixels */
+    QT_CHECK(union_mismatch == 0, "the pipelines cover different pixels at %ld places "
+             "(fill rule or culling differ)", union_mismatch);
     QT_CHECK(clipped == 0, "%ld pixels from clipped triangles (not reproduced)", clipped);
     QT_CHECK(same >= 10000, "only %ld same-triangle pixels: the comparison would be empty", same);
     QT_CHECK(same >= (long)(0.97 * (double)both), "same triangle at only %ld of %ld pixels", same,
