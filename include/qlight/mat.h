@@ -138,8 +138,11 @@ unsigned ql_clip_triangle(const ql_vec4 v[3], unsigned planes, ql_fix g,
 
 /* ------------------------------------------------------------- viewport */
 
-/* Subpixel bits of screen coordinates produced by ql_viewport_map. */
+/* Subpixel bits of screen coordinates produced by ql_viewport_map (the
+ * same value as raster.h's, which defines it too). */
+#ifndef QL_SUBPIXEL_BITS
 #define QL_SUBPIXEL_BITS 4
+#endif
 
 /**
  * The screen a projection maps to: width x height pixels, y down.

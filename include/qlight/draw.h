@@ -1,0 +1,159 @@
+/*
+ * qlight/draw.h - the draw call: one mesh into one band.
+ *
+ *   mesh + model/view/projection + ql_scene + ql_material + shading -> band
+ *
+ * CONTRACT
+ *
+ * Spaces.  The mesh is in model space; model maps it to world space, view
+ *   to eye space, proj to clip space (mat.h's conventions).  LIGHTING IS IN
+ *   WORLD SPACE: the scene's light positions/directions and its viewer are
+ *   world coordinates (with local_viewer, viewer = the camera position).
+ *   Normals go through the inverse-transpose of the model matrix's upper
+ *   3x3 (ql_mat4_normal_matrix), so non-uniform scale is lit correctly.
+ * Shading.  FLAT: one ql_shade per triangle at the centroid of its world
+ *   positions with its geometric normal (p1 - p0) x (p2 - p0) (exact, then
+ *   scaled to 32 bits).  GOURAUD: ql_shade per vertex, colours interpolated.
+ *   PHONG: world positions and unit world normals interpolated, ql_shade per
+ *   pixel (in the rasterizer).  Interpolation is affine in screen space.
+ * Culling and depth.  Back faces (clockwise on screen; meshes are
+ *   counter-clockwise from outside) are culled unless QL_DRAW_NO_CULL; the
+ *   band's depth buffer (if any) is tested and written unless
+ *   QL_DRAW_NO_DEPTH.
+ * Clipping.  Triangles with a vertex outside the near or far plane, or
+ *   outside the guard band |x|, |y| <= QL_DRAW_GUARD w, are clipped in clip
+ *   space (ql_clip_triangle) into up to 9-gons, interpolating the vertex
+ *   attributes (Gouraud colours, Phong positions and normals) with the
+ *   clip's barycentric weights; the rest are drawn directly.
+ * Two ways to do the vertex work, same pixels bit for bit:
+ *   - a per-frame vertex pass (ql_draw_begin with buffers): every vertex
+ *     transformed, projected and (Gouraud) lit once per frame into a caller
+ *     buffer, and each triangle's screen row range stored, so a band only
+ *     rasterizes the triangles that touch it.  Vertices used only by culled
+ *     triangles are not lit.
+ *   - per-band vertex work (ql_draw_begin without buffers, for parts with
+ *     too little RAM): each band re-transforms the mesh, rejects the
+ *     triangles that cannot reach it with a division-free clip-space test
+ *     (conservative, 2 rows of margin), and does the full vertex work only
+ *     for the rest.
+ *   Whole-mesh rejection: the mesh's bounding sphere is tested against the
+ *   six frustum planes (in model space, exactly); a mesh entirely outside
+ *   draws nothing and costs nothing per band.
+ * Safety.  Every index is checked against vertex_count at draw time; a
+ *   triangle with a bad index is skipped.  Nothing reads outside the mesh's
+ *   arrays or the caller's buffers, whatever they hold; arithmetic saturates.
+ * Memory.  All caller-owned: the context (ql_draw_ctx), the optional vertex
+ *   buffer (sizeof(ql_draw_vertex) = 36 bytes per vertex) and triangle
+ *   buffer (sizeof(ql_draw_tri) = 4 bytes per triangle).
+ */
+#ifndef QLIGHT_DRAW_H
+#define QLIGHT_DRAW_H
+
+#include <stdint.h>
+#include <stdbool.h>
+#include <qlight/light.h>
+#include <qlight/mat.h>
+#include <qlight/mesh.h>
+#include <qlight/raster.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Guard band of the side clip planes, in units of w (NDC). */
+#define QL_DRAW_GUARD 64
+
+/* ql_draw_params.flags */
+#define QL_DRAW_NO_CULL  0x1u   /* draw back faces too */
+#define QL_DRAW_NO_DEPTH 0x2u   /* neither test nor write depth */
+
+typedef struct {
+    const ql_mesh     *mesh;
+    const ql_mat4     *model;      /* model -> world; NULL = identity */
+    const ql_mat4     *view;       /* world -> eye; NULL = identity */
+    const ql_mat4     *proj;       /* eye -> clip; NULL = identity */
+    const ql_scene    *scene;      /* world space; NULL = black */
+    const ql_material *material;   /* NULL = black */
+    ql_shading         shading;
+    unsigned           flags;      /* QL_DRAW_* */
+    /* Bounding sphere in model space (ql_mesh_bounds); radius 0: computed
+     * by ql_draw_begin (one pass over the positions); negative: no test. */
+    ql_vec3            bound_center;
+    ql_fix             bound_radius;
+} ql_draw_params;
+
+/* One vertex of the per-frame vertex buffer (36 bytes). */
+typedef struct {
+    int32_t  x, y;        /* screen, 1/16 px */
+    uint16_t z;           /* depth */
+    uint8_t  clip;        /* QL_CLIP_* outcode: non-zero takes the clipping path */
+    uint8_t  used;        /* internal: referenced by a visible triangle */
+    ql_vec3  a;           /* FLAT, PHONG: world position; GOURAUD: colour r, g, b */
+    ql_vec3  n;           /* PHONG: unit world normal */
+} ql_draw_vertex;
+
+/* One triangle's screen rows [row0, row1) (empty: culled or off-screen). */
+typedef struct {
+    int16_t row0, row1;
+} ql_draw_tri;
+
+/* The state of one mesh draw for one frame: caller-owned, filled by ql_draw_begin. */
+typedef struct {
+    ql_draw_params  p;
+    ql_mat4         mvp;          /* model -> clip */
+    ql_mat4         model;        /* model -> world */
+    ql_mat3         normal;       /* inverse-transpose of model's 3x3, scaled */
+    ql_viewport     vp;
+    ql_draw_vertex *verts;        /* NULL: per-band vertex work */
+    ql_draw_tri    *tris;
+    uint32_t        vertex_count, triangle_count;
+    bool            visible;      /* false: rejected whole, draws nothing */
+    bool            ready;        /* ql_draw_begin succeeded */
+    /* Figures of the vertex pass (for benchmarks and tests). */
+    uint32_t        tris_visible; /* triangles with a non-empty row range */
+    uint32_t        tris_clipped; /* triangles taking the clipping path */
+} ql_draw_ctx;
+
+/* ql_draw_begin results */
+#define QL_DRAW_OK         0
+#define QL_DRAW_ERR_PARAM -1    /* NULL ctx/params/mesh, bad screen size or shading */
+#define QL_DRAW_ERR_MESH  -2    /* counts beyond the index type, NULL arrays */
+#define QL_DRAW_ERR_SMALL -3    /* buffers smaller than the mesh: per-band work is used */
+
+/**
+ * Set up a mesh draw for a width x height screen: matrices, the normal
+ * matrix, whole-mesh rejection and (with buffers) the per-frame vertex pass.
+ * @param ctx     caller's context (overwritten)
+ * @param p       what to draw (copied; the mesh and scene must stay valid
+ *                until the last ql_draw_band of the frame)
+ * @param width, height  the screen, 1 .. QL_SCREEN_MAX
+ * @param verts   vertex buffer of vert_cap entries, or NULL for per-band work
+ * @param vert_cap  entries in verts (>= mesh vertex_count)
+ * @param tris    triangle buffer of tri_cap entries (>= triangle_count), or NULL
+ * @return QL_DRAW_OK; QL_DRAW_ERR_SMALL (ctx usable, per-band work);
+ *         QL_DRAW_ERR_PARAM / QL_DRAW_ERR_MESH (ctx draws nothing)
+ */
+int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int32_t height,
+                  ql_draw_vertex *verts, uint32_t vert_cap, ql_draw_tri *tris, uint32_t tri_cap);
+
+/**
+ * Draw the mesh set up by ql_draw_begin into one band (of the same screen
+ * size; another size draws nothing).  Bands may come in any order and any
+ * height: together they give the full frame's pixels bit for bit.
+ * @return pixels written
+ */
+uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band);
+
+/**
+ * Snapped screen position of vertex i from the vertex pass (for the
+ * double-precision reference).  Needs a context with a vertex buffer.
+ * @return 0, or -1 when unavailable (no buffer, i out of range, or the
+ *         vertex lies outside a clip plane: its triangles are clipped)
+ */
+int ql_draw_vertex_screen(const ql_draw_ctx *ctx, uint32_t i, ql_screen_pos *out);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* QLIGHT_DRAW_H */

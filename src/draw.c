@@ -1,0 +1,503 @@
+/*
+ * src/draw.c - the draw call (see qlight/draw.h).
+ *
+ * Both ways of doing the vertex work call the same two functions per
+ * vertex, ql__vpos (clip position, outcode, snapped screen position) and
+ * ql__vattr (world position, normal, Gouraud colour), and walk the
+ * triangles in index order, so the per-band path and the vertex-buffer
+ * path give the same pixels bit for bit, and so do bands of any height.
+ */
+#include <qlight/draw.h>
+#include "ql_geom.h"
+
+#define QL__GUARD_FIX ((ql_fix)QL_DRAW_GUARD * QL_FIX_ONE)
+
+/* Outcode against near, far and the guard band (exact; the same planes
+ * ql_clip_triangle uses). */
+static unsigned ql__outcode(ql_vec4 v)
+{
+    unsigned code = 0;
+    int64_t gw = (int64_t)v.w * QL_DRAW_GUARD;
+    if ((int64_t)v.z + v.w < 0) code |= QL_CLIP_NEAR;
+    if ((int64_t)v.w - v.z < 0) code |= QL_CLIP_FAR;
+    if (gw + v.x < 0) code |= QL_CLIP_LEFT;
+    if (gw - v.x < 0) code |= QL_CLIP_RIGHT;
+    if (gw + v.y < 0) code |= QL_CLIP_BOTTOM;
+    if (gw - v.y < 0) code |= QL_CLIP_TOP;
+    return code;
+}
+
+static void ql__vpos(const ql_draw_ctx *c, uint32_t vi, ql_vec4 *clip, ql_draw_vertex *out)
+{
+    ql_vec4 q = ql_mat4_transform(&c->mvp, c->p.mesh->positions[vi]);
+    out->clip = (uint8_t)ql__outcode(q);
+    if (out->clip == 0) {
+        ql_screen_pos s = ql_viewport_map(&c->vp, q);
+        out->x = s.x;
+        out->y = s.y;
+        out->z = (uint16_t)s.depth;
+    } else {
+        out->x = out->y = 0;
+        out->z = 0;
+    }
+    if (clip)
+        *clip = q;
+}
+
+static ql_vec3 ql__vnormal(const ql_draw_ctx *c, uint32_t vi)
+{
+    ql_vec3 zero = { 0, 0, 0 };
+    if (!c->p.mesh->normals)
+        return zero;
+    return ql_mat3_transform(&c->normal, c->p.mesh->normals[vi]);
+}
+
+static void ql__vattr(const ql_draw_ctx *c, uint32_t vi, ql_draw_vertex *out)
+{
+    ql_vec3 world = ql_mat4_transform_point(&c->model, c->p.mesh->positions[vi]);
+    switch (c->p.shading) {
+    case QL_SHADE_GOURAUD: {
+        ql_rgb rgb = ql_shade(c->p.scene, c->p.material, world, ql__vnormal(c, vi));
+        out->a.x = rgb.r;
+        out->a.y = rgb.g;
+        out->a.z = rgb.b;
+        break;
+    }
+    case QL_SHADE_PHONG:
+        out->a = world;
+        out->n = ql_vec3_normalize(ql__vnormal(c, vi));
+        break;
+    default:
+        out->a = world;
+        break;
+    }
+}
+
+static void ql__to_raster(const ql_draw_ctx *c, const ql_draw_vertex *d, ql_raster_vertex *r)
+{
+    r->x = d->x;
+    r->y = d->y;
+    r->z = d->z;
+    if (c->p.shading == QL_SHADE_GOURAUD) {
+        r->color.r = d->a.x;
+        r->color.g = d->a.y;
+        r->color.b = d->a.z;
+    } else {
+        r->color.r = r->color.g = r->color.b = 0;
+    }
+    if (c->p.shading == QL_SHADE_PHONG) {
+        r->pos = d->a;
+        r->normal = d->n;
+    } else {
+        r->pos.x = r->pos.y = r->pos.z = 0;
+        r->normal = r->pos;
+    }
+}
+
+/* Exact sign of the screen-space signed area (raster.h: < 0 is front). */
+static int ql__area_sign(const ql_draw_vertex *a, const ql_draw_vertex *b, const ql_draw_vertex *d)
+{
+    ql__acc acc = { 0, 0 };
+    bool neg;
+    uint64_t m;
+    int32_t x1 = ql__subs(b->x, a->x), y1 = ql__subs(b->y, a->y);
+    int32_t x2 = ql__subs(d->x, a->x), y2 = ql__subs(d->y, a->y);
+    ql__acc_mul(&acc, x1, y2);
+    ql__acc_mul(&acc, -ql__sat_mag32(ql__uabs_c(x2), x2 < 0), y1);
+    m = ql__acc_mag(&acc, &neg);
+    return m == 0 ? 0 : neg ? -1 : 1;
+}
+
+/* Whether the raster would draw the triangle at all (winding, culling). */
+static bool ql__keep(const ql_draw_ctx *c, const ql_draw_vertex *a, const ql_draw_vertex *b,
+                     const ql_draw_vertex *d)
+{
+    int s = ql__area_sign(a, b, d);
+    if (s == 0)
+        return false;
+    return s < 0 || (c->p.flags & QL_DRAW_NO_CULL);
+}
+
+/* Flat colour: centroid and geometric normal of the world triangle. */
+static ql_rgb ql__flat_color(const ql_draw_ctx *c, ql_vec3 p0, ql_vec3 p1, ql_vec3 p2)
+{
+    ql_fix e1[3] = { ql__subs(p1.x, p0.x), ql__subs(p1.y, p0.y), ql__subs(p1.z, p0.z) };
+    ql_fix e2[3] = { ql__subs(p2.x, p0.x), ql__subs(p2.y, p0.y), ql__subs(p2.z, p0.z) };
+    uint64_t mag[3];
+    bool neg[3];
+    unsigned k, bits = 0;
+    ql_vec3 n, centre;
+    ql_fix cc[3];
+    ql_fix q0[3] = { p0.x, p0.y, p0.z }, q1[3] = { p1.x, p1.y, p1.z }, q2[3] = { p2.x, p2.y, p2.z };
+    for (k = 0; k < 3; k++) {
+        static const unsigned char nx[3] = { 1, 2, 0 }, nn[3] = { 2, 0, 1 };
+        ql__acc acc = { 0, 0 };
+        unsigned i = nx[k], j = nn[k];
+        ql__acc_mul(&acc, e1[i], e2[j]);
+        ql__acc_mul(&acc, -ql__sat_mag32(ql__uabs_c(e1[j]), e1[j] < 0), e2[i]);
+        mag[k] = ql__acc_mag(&acc, &neg[k]);
+        if (ql__bits64(mag[k]) > bits)
+            bits = ql__bits64(mag[k]);
+    }
+    /* Keep 30 significant bits of the largest component (direction only). */
+    {
+        ql_fix r[3];
+        for (k = 0; k < 3; k++) {
+            uint64_t v = bits > 30u ? ql__shr64(mag[k], bits - 30u) : mag[k];
+            r[k] = neg[k] ? -(ql_fix)(uint32_t)v : (ql_fix)(uint32_t)v;
+        }
+        n.x = r[0]; n.y = r[1]; n.z = r[2];
+    }
+    /* Centroid: round(sum / 3) exactly. */
+    for (k = 0; k < 3; k++) {
+        int64_t s = (int64_t)q0[k] + q1[k] + q2[k];
+        bool sn = s < 0;
+        uint64_t m = (uint64_t)(sn ? -s : s) + 1u;          /* round(m/3) = floor((m+1)/3) */
+        uint32_t hi = (uint32_t)(m >> 32), lo = (uint32_t)m;  /* hi <= 1 */
+        /* lo / 3 exactly as a multiply-high (no division helper on armv6-m) */
+        uint32_t lq = ql__umulhi(lo, 0xAAAAAAABu) >> 1, lr = lo - 3u * lq;
+        uint32_t q = hi * 1431655765u + lq + (lr + hi >= 3u ? 1u : 0u);
+        cc[k] = ql__sat_mag32(q, sn);
+    }
+    centre.x = cc[0]; centre.y = cc[1]; centre.z = cc[2];
+    return ql_shade(c->p.scene, c->p.material, centre, n);
+}
+
+static ql_raster_state ql__state(const ql_draw_ctx *c)
+{
+    ql_raster_state st;
+    st.shading = c->p.shading;
+    st.depth_test = !(c->p.flags & QL_DRAW_NO_DEPTH);
+    st.cull_back = !(c->p.flags & QL_DRAW_NO_CULL);
+    st.flat_color.r = st.flat_color.g = st.flat_color.b = 0;
+    st.scene = c->p.scene;
+    st.material = c->p.material;
+    return st;
+}
+
+/* b0 a0 + b1 a1 + b2 a2, exact then rounded once. */
+static ql_fix ql__bary(const ql_fix b[3], ql_fix a0, ql_fix a1, ql_fix a2)
+{
+    ql__acc acc = { 0, 0 };
+    ql__acc_mul(&acc, b[0], a0);
+    ql__acc_mul(&acc, b[1], a1);
+    ql__acc_mul(&acc, b[2], a2);
+    return ql__acc_q16(&acc);
+}
+
+static void ql__clip_vertex(const ql_draw_ctx *c, const ql_clip_vertex *cv,
+                            const ql_draw_vertex d[3], ql_raster_vertex *r)
+{
+    ql_screen_pos s = ql_viewport_map(&c->vp, cv->pos);
+    ql_draw_vertex t;
+    t.x = s.x;
+    t.y = s.y;
+    t.z = (uint16_t)s.depth;
+    t.a.x = ql__bary(cv->b, d[0].a.x, d[1].a.x, d[2].a.x);
+    t.a.y = ql__bary(cv->b, d[0].a.y, d[1].a.y, d[2].a.y);
+    t.a.z = ql__bary(cv->b, d[0].a.z, d[1].a.z, d[2].a.z);
+    t.n.x = ql__bary(cv->b, d[0].n.x, d[1].n.x, d[2].n.x);
+    t.n.y = ql__bary(cv->b, d[0].n.y, d[1].n.y, d[2].n.y);
+    t.n.z = ql__bary(cv->b, d[0].n.z, d[1].n.z, d[2].n.z);
+    ql__to_raster(c, &t, r);
+}
+
+/* A triangle with a vertex outside a clip plane: recompute its vertices
+ * from the mesh, clip, and draw the polygon as a fan. */
+static uint32_t ql__draw_clipped(const ql_draw_ctx *c, const ql_band *band, ql_raster_state *st,
+                                 const uint32_t vi[3])
+{
+    ql_draw_vertex d[3];
+    ql_vec4 q[3];
+    ql_clip_vertex poly[QL_CLIP_MAX_VERTS];
+    ql_raster_vertex r0, r1, r2;
+    unsigned n, k;
+    uint32_t px = 0;
+    for (k = 0; k < 3; k++) {
+        ql__vpos(c, vi[k], &q[k], &d[k]);
+        d[k].n.x = d[k].n.y = d[k].n.z = 0;
+    }
+    if (d[0].clip & d[1].clip & d[2].clip)
+        return 0;                       /* all outside one plane */
+    for (k = 0; k < 3; k++)
+        ql__vattr(c, vi[k], &d[k]);
+    if (c->p.shading == QL_SHADE_FLAT)
+        st->flat_color = ql__flat_color(c, d[0].a, d[1].a, d[2].a);
+    n = ql_clip_triangle(q, QL_CLIP_ALL, QL__GUARD_FIX, poly);
+    if (n < 3)
+        return 0;
+    ql__clip_vertex(c, &poly[0], d, &r0);
+    ql__clip_vertex(c, &poly[1], d, &r1);
+    for (k = 2; k < n; k++) {
+        ql__clip_vertex(c, &poly[k], d, &r2);
+        px += ql_raster_triangle(band, st, &r0, &r1, &r2);
+        r1 = r2;
+    }
+    return px;
+}
+
+static bool ql__band_ok(const ql_draw_ctx *c, const ql_band *band)
+{
+    return c && c->ready && band && band->width == c->vp.width && band->height == c->vp.height;
+}
+
+/* Model-space frustum test of the bounding sphere: false when outside a plane. */
+static bool ql__sphere_visible(const ql_mat4 *m, ql_vec3 ctr, ql_fix radius)
+{
+    int plane;
+    if (radius < 0)
+        return true;
+    for (plane = 0; plane < 6; plane++) {
+        int row = plane >> 1;
+        ql_fix pl[4];
+        int k;
+        bool sat = false;
+        for (k = 0; k < 4; k++) {
+            int64_t v = (plane & 1) ? (int64_t)m->m[3][k] - m->m[row][k]
+                                    : (int64_t)m->m[3][k] + m->m[row][k];
+            if (v > INT32_MAX || v < -INT32_MAX)
+                sat = true;
+            pl[k] = ql__sat64(v);
+        }
+        if (sat)
+            continue;                   /* cannot judge exactly: keep */
+        {
+            ql__acc acc = { 0, 0 };
+            ql_vec3 nrm = { pl[0], pl[1], pl[2] };
+            ql_fix len = ql_vec3_length(nrm);
+            uint64_t reach, dist;
+            bool neg;
+            ql__acc_mul(&acc, pl[0], ctr.x);
+            ql__acc_mul(&acc, pl[1], ctr.y);
+            ql__acc_mul(&acc, pl[2], ctr.z);
+            ql__acc_add16(&acc, pl[3]);
+            dist = ql__acc_mag(&acc, &neg);     /* Q32 */
+            if (len >= QL_FIX_MAX - 2)
+                continue;
+            reach = ql__umul64((uint32_t)radius, (uint32_t)(len + 2));   /* Q32 */
+            if (neg && dist > reach)
+                return false;
+        }
+    }
+    return true;
+}
+
+int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int32_t height,
+                  ql_draw_vertex *verts, uint32_t vert_cap, ql_draw_tri *tris, uint32_t tri_cap)
+{
+    ql_mat4 vp;
+    const ql_mesh *mesh;
+    ql_vec3 bc;
+    ql_fix br;
+    int rc = QL_DRAW_OK;
+    uint32_t i, t;
+    if (!ctx)
+        return QL_DRAW_ERR_PARAM;
+    ctx->ready = false;
+    ctx->visible = false;
+    ctx->verts = 0;
+    ctx->tris = 0;
+    ctx->vertex_count = ctx->triangle_count = 0;
+    ctx->tris_visible = ctx->tris_clipped = 0;
+    if (!p || !p->mesh || width < 1 || height < 1 || width > QL_SCREEN_MAX || height > QL_SCREEN_MAX ||
+        (p->shading != QL_SHADE_FLAT && p->shading != QL_SHADE_GOURAUD && p->shading != QL_SHADE_PHONG))
+        return QL_DRAW_ERR_PARAM;
+    mesh = p->mesh;
+    if (mesh->vertex_count > QL_MESH_MAX_VERTICES || mesh->triangle_count > QL_MESH_MAX_TRIANGLES ||
+        (mesh->vertex_count && !mesh->positions) || (mesh->triangle_count && !mesh->indices))
+        return QL_DRAW_ERR_MESH;
+    ctx->p = *p;
+    ctx->vp.width = width;
+    ctx->vp.height = height;
+    ctx->vertex_count = mesh->vertex_count;
+    ctx->triangle_count = mesh->triangle_count;
+    if (p->model) ctx->model = *p->model; else ql_mat4_identity(&ctx->model);
+    if (p->proj) vp = *p->proj; else ql_mat4_identity(&vp);
+    if (p->view) ql_mat4_mul(&vp, &vp, p->view);
+    ql_mat4_mul(&ctx->mvp, &vp, &ctx->model);
+    (void)ql_mat4_normal_matrix(&ctx->normal, &ctx->model);
+    ctx->ready = true;
+
+    bc = p->bound_center;
+    br = p->bound_radius;
+    if (br == 0 && ql_mesh_bounds(mesh, &bc, &br) != 0)
+        return QL_DRAW_OK;              /* no vertices: nothing to draw */
+    ctx->visible = ql__sphere_visible(&ctx->mvp, bc, br);
+    if (!ctx->visible)
+        return QL_DRAW_OK;
+
+    if (!verts && !tris)
+        return QL_DRAW_OK;
+    if (!verts || !tris || vert_cap < mesh->vertex_count || tri_cap < mesh->triangle_count)
+        return QL_DRAW_ERR_SMALL;       /* per-band work */
+
+    /* The per-frame vertex pass: positions, then triangles, then the
+     * attributes of the vertices that visible triangles use. */
+    for (i = 0; i < mesh->vertex_count; i++) {
+        ql__vpos(ctx, i, 0, &verts[i]);
+        verts[i].used = 0;
+    }
+    for (t = 0; t < mesh->triangle_count; t++) {
+        const ql_index *ix = mesh->indices + 3u * t;
+        uint32_t a = ix[0], b = ix[1], d = ix[2];
+        tris[t].row0 = tris[t].row1 = 0;
+        if (a >= mesh->vertex_count || b >= mesh->vertex_count || d >= mesh->vertex_count)
+            continue;
+        if (verts[a].clip | verts[b].clip | verts[d].clip) {
+            if (verts[a].clip & verts[b].clip & verts[d].clip)
+                continue;
+            tris[t].row0 = 0;           /* clipped later, on every band */
+            tris[t].row1 = (int16_t)height;
+            ctx->tris_clipped++;
+            ctx->tris_visible++;
+            continue;
+        }
+        if (!ql__keep(ctx, &verts[a], &verts[b], &verts[d]))
+            continue;
+        {
+            ql_raster_vertex r[3];
+            int32_t r0, r1;
+            ql__to_raster(ctx, &verts[a], &r[0]);
+            ql__to_raster(ctx, &verts[b], &r[1]);
+            ql__to_raster(ctx, &verts[d], &r[2]);
+            ql_raster_rows(&r[0], &r[1], &r[2], height, &r0, &r1);
+            if (r0 >= r1)
+                continue;
+            tris[t].row0 = (int16_t)r0;
+            tris[t].row1 = (int16_t)r1;
+        }
+        ctx->tris_visible++;
+        verts[a].used = verts[b].used = verts[d].used = 1;
+    }
+    for (i = 0; i < mesh->vertex_count; i++)
+        if (verts[i].used)
+            ql__vattr(ctx, i, &verts[i]);
+    ctx->verts = verts;
+    ctx->tris = tris;
+    return rc;
+}
+
+/* Division-free test: 1 when the vertex projects at least 2 rows above
+ * band row y0, 2 when at least 2 rows below row y1, 0 otherwise (or w <= 0). */
+static unsigned ql__band_side(const ql_draw_ctx *c, ql_vec3 p, int32_t y0, int32_t y1)
+{
+    const ql_mat4 *m = &c->mvp;
+    ql__acc ay = { 0, 0 }, aw = { 0, 0 };
+    ql_fix yc, w;
+    int32_t H = c->vp.height;
+    ql__acc_mul(&ay, m->m[1][0], p.x); ql__acc_mul(&ay, m->m[1][1], p.y);
+    ql__acc_mul(&ay, m->m[1][2], p.z); ql__acc_add16(&ay, m->m[1][3]);
+    ql__acc_mul(&aw, m->m[3][0], p.x); ql__acc_mul(&aw, m->m[3][1], p.y);
+    ql__acc_mul(&aw, m->m[3][2], p.z); ql__acc_add16(&aw, m->m[3][3]);
+    yc = ql__acc_q16(&ay);
+    w = ql__acc_q16(&aw);
+    if (w <= 0 || yc == QL_FIX_MAX || yc == QL_FIX_MIN || w == QL_FIX_MAX)
+        return 0;
+    /* screen row sy = (1 - yc/w) H / 2:  sy < K  <=>  (w - yc) H - 2 K w < 0. */
+    {
+        ql__acc a = { 0, 0 };
+        bool neg;
+        uint64_t mag;
+        int32_t k2 = 2 * (y0 - 2);
+        ql__acc_mul(&a, w, H);
+        ql__acc_mul(&a, yc, -H);
+        ql__acc_mul(&a, w, -k2);
+        mag = ql__acc_mag(&a, &neg);
+        if (neg && mag)
+            return 1;
+        a.pos = a.neg = 0;
+        k2 = 2 * (y1 + 2);
+        ql__acc_mul(&a, w, H);
+        ql__acc_mul(&a, yc, -H);
+        ql__acc_mul(&a, w, -k2);
+        mag = ql__acc_mag(&a, &neg);
+        if (!neg && mag)
+            return 2;
+    }
+    return 0;
+}
+
+static uint32_t ql__draw_tri(const ql_draw_ctx *c, const ql_band *band, ql_raster_state *st,
+                             const ql_draw_vertex *a, const ql_draw_vertex *b, const ql_draw_vertex *d)
+{
+    ql_raster_vertex r0, r1, r2;
+    if (c->p.shading == QL_SHADE_FLAT)
+        st->flat_color = ql__flat_color(c, a->a, b->a, d->a);
+    ql__to_raster(c, a, &r0);
+    ql__to_raster(c, b, &r1);
+    ql__to_raster(c, d, &r2);
+    return ql_raster_triangle(band, st, &r0, &r1, &r2);
+}
+
+uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
+{
+    const ql_mesh *mesh;
+    ql_raster_state st;
+    uint32_t t, px = 0, nv;
+    int32_t y0, y1;
+    if (!ql__band_ok(ctx, band) || !ctx->visible || band->rows < 1)
+        return 0;
+    mesh = ctx->p.mesh;
+    nv = ctx->vertex_count;
+    if (nv > mesh->vertex_count)
+        nv = mesh->vertex_count;        /* the mesh shrank since begin: stay inside */
+    y0 = band->y0;
+    y1 = ql__adds(band->y0, band->rows);
+    if (y1 <= 0 || y0 >= ctx->vp.height)
+        return 0;
+    st = ql__state(ctx);
+    if (ctx->verts) {
+        const ql_draw_vertex *v = ctx->verts;
+        for (t = 0; t < ctx->triangle_count; t++) {
+            const ql_index *ix;
+            uint32_t vi[3];
+            if (ctx->tris[t].row1 <= y0 || ctx->tris[t].row0 >= y1)
+                continue;
+            ix = mesh->indices + 3u * t;
+            vi[0] = ix[0]; vi[1] = ix[1]; vi[2] = ix[2];
+            if (vi[0] >= nv || vi[1] >= nv || vi[2] >= nv)
+                continue;
+            if (v[vi[0]].clip | v[vi[1]].clip | v[vi[2]].clip)
+                px += ql__draw_clipped(ctx, band, &st, vi);
+            else if (v[vi[0]].used & v[vi[1]].used & v[vi[2]].used)
+                px += ql__draw_tri(ctx, band, &st, &v[vi[0]], &v[vi[1]], &v[vi[2]]);
+        }
+        return px;
+    }
+    /* Per-band vertex work. */
+    for (t = 0; t < ctx->triangle_count && t < mesh->triangle_count; t++) {
+        const ql_index *ix = mesh->indices + 3u * t;
+        uint32_t vi[3];
+        ql_draw_vertex d[3];
+        unsigned k, side = 3u;
+        vi[0] = ix[0]; vi[1] = ix[1]; vi[2] = ix[2];
+        if (vi[0] >= nv || vi[1] >= nv || vi[2] >= nv)
+            continue;
+        for (k = 0; k < 3 && side; k++)
+            side &= ql__band_side(ctx, mesh->positions[vi[k]], y0, y1);
+        if (side)
+            continue;                   /* wholly above or below the band */
+        for (k = 0; k < 3; k++)
+            ql__vpos(ctx, vi[k], 0, &d[k]);
+        if (d[0].clip | d[1].clip | d[2].clip) {
+            px += ql__draw_clipped(ctx, band, &st, vi);
+            continue;
+        }
+        if (!ql__keep(ctx, &d[0], &d[1], &d[2]))
+            continue;
+        for (k = 0; k < 3; k++)
+            ql__vattr(ctx, vi[k], &d[k]);
+        px += ql__draw_tri(ctx, band, &st, &d[0], &d[1], &d[2]);
+    }
+    return px;
+}
+
+int ql_draw_vertex_screen(const ql_draw_ctx *ctx, uint32_t i, ql_screen_pos *out)
+{
+    if (!ctx || !ctx->verts || i >= ctx->vertex_count || ctx->verts[i].clip || !out)
+        return -1;
+    out->x = ctx->verts[i].x;
+    out->y = ctx->verts[i].y;
+    out->depth = ctx->verts[i].z;
+    return 0;
+}
