@@ -426,20 +426,23 @@ static void test_errors(void)
 static uint8_t sent[300000];
 static size_t nsent;
 static unsigned long nmsgs, maxmsg, bad_msgs, empty_xfers;
-static size_t cur_bufsiz;
+static size_t cur_bufsiz, cur_align;
 
 static int collect(void *ctx, const qlp_seg *x, unsigned n)
 {
-    size_t sum = 0;
+    size_t sum = 0, aligned = 0;
     (void)ctx;
     if (n == 0 || n > QLP_MAX_XFERS) bad_msgs++;
     for (unsigned i = 0; i < n; i++) {
         if (x[i].len == 0) empty_xfers++;
+        /* what spidev adds up: each length rounded to the allocation alignment */
+        aligned += (x[i].len + cur_align - 1) / cur_align * cur_align;
         if (nsent + x[i].len <= sizeof sent) memcpy(sent + nsent, x[i].buf, x[i].len);
         nsent += x[i].len;
         sum += x[i].len;
     }
     if (sum > cur_bufsiz) bad_msgs++;
+    if (cur_align <= cur_bufsiz && aligned > cur_bufsiz) bad_msgs++;
     if (sum > maxmsg) maxmsg = sum;
     nmsgs++;
     return 0;
@@ -447,13 +450,15 @@ static int collect(void *ctx, const qlp_seg *x, unsigned n)
 
 static void test_chunking(void)
 {
-    static const size_t bufs[] = {4096, 4093, 1, 65536};
+    static const size_t bufs[] = {4096, 4093, 1, 65536, 4093, 200};
+    static const size_t aligns[] = {QLP_SPIDEV_ALIGN, QLP_SPIDEV_ALIGN, QLP_SPIDEV_ALIGN, QLP_SPIDEV_ALIGN, 1, 8};
     static uint8_t src[240 * 240 * 2 + 1000];
     qt_rng rng = {0x5eed1234u};
     for (size_t i = 0; i < sizeof src; i++) src[i] = (uint8_t)qt_u32(&rng);
     for (unsigned b = 0; b < sizeof bufs / sizeof bufs[0]; b++) {
         char name[96];
-        snprintf(name, sizeof name, "chunking: bufsiz %zu, every message <= bufsiz, bytes unchanged", bufs[b]);
+        snprintf(name, sizeof name, "chunking: bufsiz %zu align %zu, every message <= bufsiz, bytes unchanged",
+                 bufs[b], aligns[b]);
         qt_case(name);
         for (int trial = 0; trial < (int)qt_scaled(40); trial++) {
             qlp_seg segs[12];
@@ -478,7 +483,8 @@ static void test_chunking(void)
             }
             nsent = 0; nmsgs = 0; maxmsg = 0; bad_msgs = 0; empty_xfers = 0;
             cur_bufsiz = bufs[b];
-            r = qlp_send_chunked(segs, nseg, bufs[b], collect, NULL);
+            cur_align = aligns[b];
+            r = qlp_send_chunked(segs, nseg, bufs[b], aligns[b], collect, NULL);
             QT_CHECK(r == 0, "returned %d", r);
             QT_CHECK(bad_msgs == 0 && empty_xfers == 0, "trial %d: %lu bad messages, %lu empty transfers", trial,
                      bad_msgs, empty_xfers);
@@ -489,12 +495,16 @@ static void test_chunking(void)
         }
         qt_end();
     }
-    qt_case("chunking: a single frame segment uses ceil(n / bufsiz) messages; stop on error");
+    qt_case("chunking: one 240x240 frame: 29 messages at 4096, 30 of <= 3968 bytes at 4093 (128-byte rounding)");
     {
         qlp_seg s = {src, 240 * 240 * 2};
+        nsent = 0; nmsgs = 0; maxmsg = 0; bad_msgs = 0; cur_bufsiz = 4096; cur_align = QLP_SPIDEV_ALIGN;
+        QT_CHECK(qlp_send_chunked(&s, 1, 4096, QLP_SPIDEV_ALIGN, collect, NULL) == 0, "send");
+        QT_CHECK(nmsgs == 29 && maxmsg == 4096 && bad_msgs == 0, "bufsiz 4096: %lu messages, largest %lu", nmsgs, maxmsg);
         nsent = 0; nmsgs = 0; maxmsg = 0; bad_msgs = 0; cur_bufsiz = 4093;
-        QT_CHECK(qlp_send_chunked(&s, 1, 4093, collect, NULL) == 0, "send");
-        QT_CHECK(nmsgs == (115200 + 4092) / 4093 && maxmsg == 4093, "%lu messages, largest %lu", nmsgs, maxmsg);
+        QT_CHECK(qlp_send_chunked(&s, 1, 4093, QLP_SPIDEV_ALIGN, collect, NULL) == 0, "send");
+        QT_CHECK(nmsgs == 30 && maxmsg == 3968 && bad_msgs == 0, "bufsiz 4093: %lu messages, largest %lu", nmsgs, maxmsg);
+        QT_CHECK(nsent == 115200 && memcmp(sent, src, 115200) == 0, "bytes unchanged");
     }
     QT_CHECK(qlp_parse_bufsiz("4096\n") == 4096 && qlp_parse_bufsiz("65536") == 65536 &&
                  qlp_parse_bufsiz("") == 4096 && qlp_parse_bufsiz(NULL) == 4096 && qlp_parse_bufsiz("0") == 4096 &&

@@ -27,7 +27,7 @@
 #include "scene.h"
 
 typedef struct {
-    const char *spi, *chip, *emulate, *dump, *consumer;
+    const char *spi, *chip, *emulate, *dump, *dump_last, *consumer;
     int dc, reset, backlight, te, bl_active_low;
     ql_panel_model model;
     unsigned rotation, mode;
@@ -61,12 +61,14 @@ static void usage(FILE *f)
             "         [--rotation 0..3] [--speed HZ] [--mode 0|3] [--bgr] [--invert]\n"
             "         [--frames N] [--shading flat|gouraud|phong] [--band-lines N]\n"
             "         [--emulate FILE.ppm] [--keep-on] [--consumer NAME] [--no-dirty]\n"
-            "         [--dump-frame FILE] [--quiet]\n"
+            "         [--dump-frame FILE] [--dump-last FILE] [--quiet]\n"
             "defaults: --spi /dev/spidev0.0 --gpiochip gpiochip0 --panel st7789-240x240 --rotation 0\n"
             "          --speed 32000000 --mode 0 --frames 0 (until Ctrl-C) --shading phong --band-lines 16\n"
             "--bgr / --invert flip the module's usual colour order / inversion (colours wrong: try them).\n"
             "--emulate drives the panel emulator instead of hardware and writes the glass (native\n"
-            "orientation, so rotations 1-3 appear turned) to FILE.ppm.\n");
+            "orientation, so rotations 1-3 appear turned) to FILE.ppm.\n"
+            "--dump-frame / --dump-last write the first / the last picture sent (RGB565 big-endian,\n"
+            "rotated picture size, row after row) for tests.\n");
 }
 
 static int parse_int(const char *s, long lo, long hi, long *out)
@@ -154,6 +156,7 @@ static int parse(int argc, char **argv, opts *o)
         else if (!strcmp(a, "--band-lines")) { INT_ARG(1, 320); o->band_lines = (int)n; }
         else if (!strcmp(a, "--emulate")) { NEED_ARG(); o->emulate = v; }
         else if (!strcmp(a, "--dump-frame")) { NEED_ARG(); o->dump = v; }
+        else if (!strcmp(a, "--dump-last")) { NEED_ARG(); o->dump_last = v; }
         else if (!strcmp(a, "--consumer")) { NEED_ARG(); o->consumer = v; }
         else if (!strcmp(a, "--keep-on")) o->keep_on = 1;
         else if (!strcmp(a, "--no-dirty")) o->no_dirty = 1;
@@ -182,7 +185,8 @@ typedef struct {
     qlp_gpio *gpio;
     qlp_bus bus;
     int panel_up;
-    uint8_t *dump_buf;
+    uint8_t *dump_buf;              /* the first picture (--dump-frame) */
+    uint8_t *last_buf;              /* every band sent, so the last picture (--dump-last) */
     /* statistics */
     uint64_t flush_ns;
     unsigned long bands_sent, bands_skipped;
@@ -200,10 +204,12 @@ static int flush_band(void *user, int32_t x0, int32_t y0, int32_t x1, int32_t y1
     uint64_t t0 = qlp_now_ns();
     int e = ql_panel_write_rect(&r->panel, x0, y0, x1, y1, px);
     r->flush_ns += qlp_now_ns() - t0;
-    if (r->dump_buf) {
+    for (int k = 0; k < 2; k++) {
+        uint8_t *buf = k ? r->last_buf : r->dump_buf;
         size_t w = (size_t)r->panel.geo.width;
+        if (!buf || e) continue;
         for (int32_t y = y0; y <= y1; y++)
-            memcpy(r->dump_buf + ((size_t)y * w + (size_t)x0) * 2, px + (size_t)(y - y0) * (size_t)(x1 - x0 + 1) * 2,
+            memcpy(buf + ((size_t)y * w + (size_t)x0) * 2, px + (size_t)(y - y0) * (size_t)(x1 - x0 + 1) * 2,
                    (size_t)(x1 - x0 + 1) * 2);
     }
     r->bands_sent++;
@@ -218,13 +224,13 @@ static void report_error(run *r, const char *what, int e)
         fprintf(stderr, "qlight-panel: %s: %s\n", what, ql_panel_strerror(e));
 }
 
-static int write_dump(const run *r)
+static int write_dump(const run *r, const char *path, const uint8_t *buf)
 {
-    FILE *f = fopen(r->o.dump, "wb");
+    FILE *f = fopen(path, "wb");
     size_t n = (size_t)r->panel.geo.width * r->panel.geo.height * 2;
-    int ok = f && fwrite(r->dump_buf, 1, n, f) == n;
+    int ok = f && fwrite(buf, 1, n, f) == n;
     if (f && fclose(f) != 0) ok = 0;
-    if (!ok) fprintf(stderr, "qlight-panel: cannot write %s: %s\n", r->o.dump, strerror(errno));
+    if (!ok) fprintf(stderr, "qlight-panel: cannot write %s: %s\n", path, strerror(errno));
     return ok ? 0 : -1;
 }
 
@@ -242,6 +248,8 @@ static void shutdown_all(run *r)
     r->emu = NULL;
     free(r->dump_buf);
     r->dump_buf = NULL;
+    free(r->last_buf);
+    r->last_buf = NULL;
 }
 
 int main(int argc, char **argv)
@@ -318,9 +326,10 @@ int main(int argc, char **argv)
         if (r->o.reset < 0) bus.set_reset = NULL;
         if (r->o.backlight < 0) bus.set_backlight = NULL;
     }
-    if (r->o.dump) {
-        r->dump_buf = calloc((size_t)geo.width * geo.height, 2);
-        if (!r->dump_buf) {
+    if (r->o.dump) r->dump_buf = calloc((size_t)geo.width * geo.height, 2);
+    if (r->o.dump_last) r->last_buf = calloc((size_t)geo.width * geo.height, 2);
+    if (r->o.dump || r->o.dump_last) {
+        if ((r->o.dump && !r->dump_buf) || (r->o.dump_last && !r->last_buf)) {
             fprintf(stderr, "qlight-panel: out of memory\n");
             shutdown_all(r);
             return 1;
@@ -379,7 +388,7 @@ int main(int argc, char **argv)
             break;
         }
         if (frames_done == 0) {
-            if (r->dump_buf && write_dump(r)) {
+            if (r->dump_buf && write_dump(r, r->o.dump, r->dump_buf)) {
                 status = 1;
                 break;
             }
@@ -427,6 +436,7 @@ int main(int argc, char **argv)
                r->spi.ioctls, r->emu ? (unsigned long long)(r->panel.cmd_bytes + r->panel.data_bytes) : r->spi.bytes,
                stop_signal ? (stop_signal == SIGINT ? ", stopped by SIGINT" : ", stopped by SIGTERM") : "");
     }
+    if (r->last_buf && frames_done > 0 && write_dump(r, r->o.dump_last, r->last_buf)) status = 1;
     if (r->emu) {
         if (qle_write_ppm(r->emu, r->o.emulate)) {
             fprintf(stderr, "qlight-panel: cannot write %s: %s\n", r->o.emulate, strerror(errno));

@@ -1,24 +1,38 @@
 /* ports/linux/spi_chunk.c - see spi_chunk.h. */
 #include "spi_chunk.h"
 
-int qlp_send_chunked(const qlp_seg *segs, unsigned nseg, size_t bufsiz, qlp_msg_fn fn, void *ctx)
+/* Rounded up to a multiple of a (a >= 1, no overflow for our sizes). */
+static size_t round_up(size_t v, size_t a)
+{
+    return (v + a - 1) / a * a;
+}
+
+int qlp_send_chunked(const qlp_seg *segs, unsigned nseg, size_t bufsiz, size_t align, qlp_msg_fn fn,
+                     void *ctx)
 {
     qlp_seg msg[QLP_MAX_XFERS];
     unsigned n = 0;
-    size_t used = 0;
+    size_t used = 0; /* aligned bytes of the message so far */
     if (bufsiz == 0) bufsiz = 1;
+    if (align == 0 || align > bufsiz) align = 1;
     for (unsigned i = 0; i < nseg; i++) {
         const uint8_t *p = segs[i].buf;
         size_t left = segs[i].len;
         while (left > 0) {
-            size_t room = bufsiz - used, k = left < room ? left : room;
+            /* The largest k with round_up(k, align) <= bufsiz - used. */
+            size_t room = (bufsiz - used) / align * align, k;
+            if (room == 0) {
+                /* cannot happen: a full message is sent below */
+                room = align;
+            }
+            k = left < room ? left : room;
             msg[n].buf = p;
             msg[n].len = (uint32_t)k;
             n++;
-            used += k;
+            used += round_up(k, align);
             p += k;
             left -= k;
-            if (used == bufsiz || n == QLP_MAX_XFERS) {
+            if (bufsiz - used < align || n == QLP_MAX_XFERS) {
                 int r = fn(ctx, msg, n);
                 if (r) return r;
                 n = 0;

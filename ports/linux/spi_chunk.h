@@ -5,9 +5,14 @@
  * spidev copies a whole SPI_IOC_MESSAGE through one buffer of `bufsiz` bytes
  * (module parameter, /sys/module/spidev/parameters/bufsiz, 4096 by
  * default): the SUM of a message's transfer lengths must not exceed it, or
- * the ioctl fails with EMSGSIZE.  qlp_send_chunked packs a list of byte
- * segments, in order, into messages of at most QLP_MAX_XFERS transfers whose
- * lengths add up to at most bufsiz, splitting segments where needed.  Plain
+ * the ioctl fails with EMSGSIZE.  Since Linux 5.x spidev also rounds each
+ * transfer up to ARCH_KMALLOC_MINALIGN before adding it (8 bytes on x86-64,
+ * up to 128 on arm64), so with an odd bufsiz such as 4093 a 4093-byte
+ * transfer is refused (found by the VM test).  qlp_send_chunked therefore
+ * packs a list of byte segments, in order, into messages of at most
+ * QLP_MAX_XFERS transfers such that the sum of the lengths, each rounded up
+ * to `align`, is at most bufsiz (QLP_SPIDEV_ALIGN covers every
+ * architecture; when bufsiz < align it falls back to plain lengths).  Plain
  * C (no Linux header) so the host tests can run it.
  */
 #ifndef QLP_SPI_CHUNK_H
@@ -18,6 +23,7 @@
 
 #define QLP_MAX_XFERS 8
 #define QLP_DEFAULT_BUFSIZ 4096u
+#define QLP_SPIDEV_ALIGN 128u
 
 typedef struct qlp_seg {
     const uint8_t *buf;
@@ -29,8 +35,10 @@ typedef struct qlp_seg {
 typedef int (*qlp_msg_fn)(void *ctx, const qlp_seg *xfers, unsigned n);
 
 /* Send segs[0..nseg) as messages (see above).  Empty segments are skipped.
- * bufsiz 0 is taken as 1.  Returns 0, or fn's first non-zero return. */
-int qlp_send_chunked(const qlp_seg *segs, unsigned nseg, size_t bufsiz, qlp_msg_fn fn, void *ctx);
+ * bufsiz 0 is taken as 1, align 0 as 1.  Returns 0, or fn's first non-zero
+ * return. */
+int qlp_send_chunked(const qlp_seg *segs, unsigned nseg, size_t bufsiz, size_t align, qlp_msg_fn fn,
+                     void *ctx);
 
 /* Parse the text of /sys/module/spidev/parameters/bufsiz ("4096\n");
  * returns QLP_DEFAULT_BUFSIZ for NULL, empty, non-numeric or zero text. */

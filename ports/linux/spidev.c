@@ -129,7 +129,7 @@ int qlp_spi_write(qlp_spi *s, const uint8_t *b, size_t n, uint32_t speed_hz, cha
     c.hz = speed_hz ? speed_hz : s->max_hz;
     c.err = err;
     c.errlen = errlen;
-    return qlp_send_chunked(&seg, 1, s->bufsiz, send_msg, &c) ? -1 : 0;
+    return qlp_send_chunked(&seg, 1, s->bufsiz, QLP_SPIDEV_ALIGN, send_msg, &c) ? -1 : 0;
 }
 
 void qlp_spi_close(qlp_spi *s)
