@@ -12,9 +12,25 @@ HOST_SRCS += ports/host/ppm.c ports/host/scenes.c ports/host/ref/pipeline.c port
 SIM_BIN := $(BUILD)/qlight-sim
 DEMO_OUT := out/demo.ppm
 
-$(SIM_BIN): examples/sim/qlight-sim.c $(HOST_LIB) $(LIB)
+# scenes.c includes the generated teapot header (mk/scene.mk), so it has its
+# own compile rule, and everything that links it adds $(ASSETS_LIB).
+SIM_LINK = $(HOST_LIB) $(ASSETS_LIB) $(LIB) $(LDFLAGS) -lm
+
+$(BUILD)/obj/ports/host/scenes.o: ports/host/scenes.c $(TEAPOT_H)
 	@mkdir -p $(dir $@)
-	$(CC) $(QL_HOST_FLAGS) $(CFLAGS) $(SAN) -MMD -MP $< -o $@ $(HOST_LIB) $(LIB) $(LDFLAGS) -lm
+	$(CC) $(QL_HOST_FLAGS) -I$(TEAPOT_INC) $(CFLAGS) $(SAN) -MMD -MP -c $< -o $@
+
+$(SIM_BIN): examples/sim/qlight-sim.c $(HOST_LIB) $(LIB) $(ASSETS_LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(QL_HOST_FLAGS) $(CFLAGS) $(SAN) -MMD -MP $< -o $@ $(SIM_LINK)
+
+# The simulator's tests link the scenes, hence the asset library.
+define sim_test_rule
+$(BUILD)/tests/$(1): tests/$(1).c $(HOST_LIB) $(LIB) $(ASSETS_LIB)
+	@mkdir -p $$(dir $$@)
+	$$(CC) $$(QL_HOST_FLAGS) -Itests $$(CFLAGS) $$(SAN) -MMD -MP $$< -o $$@ $$(SIM_LINK)
+endef
+$(foreach t,test_ppm test_sphere test_pipeline,$(eval $(call sim_test_rule,$(t))))
 
 .PHONY: sim docs-images
 sim: $(SIM_BIN)
@@ -29,10 +45,8 @@ demo:
 	@echo "demo: $(DEMO_OUT) (view it with any PPM viewer, or: pnmtopng $(DEMO_OUT) > demo.png)"
 
 # ---------------------------------------------------------------- tests
-TEST_BINS += $(BUILD)/tests/test_ppm $(BUILD)/tests/test_sphere
-# (test_pipeline and test_ppm.sh need the teapot mesh: registered when it lands)
-#TEST_BINS += $(BUILD)/tests/test_pipeline
-#TEST_CHECKS += "tests/test_ppm.sh $(SIM_BIN)"
+TEST_BINS += $(BUILD)/tests/test_ppm $(BUILD)/tests/test_sphere $(BUILD)/tests/test_pipeline
+TEST_CHECKS += "tests/test_ppm.sh $(SIM_BIN)"
 # test_ppm.sh runs the simulator of the same build.
 test-bins: $(SIM_BIN)
 

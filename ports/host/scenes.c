@@ -3,6 +3,11 @@
  */
 #include "scenes.h"
 
+/* The generated const teapot (mk/scene.mk: $(TEAPOT_INC)/teapot.h, y up,
+ * y in [-1.575, 1.575], spout towards +x).  Compile this file with
+ * -I$(TEAPOT_INC) and link $(ASSETS_LIB) (or compile $(TEAPOT_C)). */
+#include "teapot.h"
+
 #define F(i)       QL_FIX_INT(i)
 #define R(n, d)    QL_FIX_RATIO(n, d)
 #define V3(x, y, z) { (x), (y), (z) }
@@ -40,13 +45,13 @@ static const qls_scene_def scenes[QLS_SCENE_COUNT] = {
     [QLS_SCENE_TEAPOT] = {
         .name = "teapot",
         .summary = "Utah teapot, warm key + blue fill point lights, Phong (R.V) n = 40",
-        .eye = V3(0, R(35, 10), F(8)), .target = V3(0, R(4, 10), 0), .up = V3(0, F(1), 0),
-        .fovy = QL_ANGLE_DEG(40), .znear = F(1), .zfar = F(20),
+        .eye = V3(0, R(32, 10), R(72, 10)), .target = V3(0, R(-1, 10), 0), .up = V3(0, F(1), 0),
+        .fovy = QL_ANGLE_DEG(40), .znear = F(1), .zfar = F(30),
         .ambient = RGB(R(8, 100), R(8, 100), R(10, 100)),
         .lights = {
-            { .type = QL_LIGHT_POINT, .position = V3(F(5), F(7), F(6)),
+            { .type = QL_LIGHT_POINT, .position = V3(F(6), F(8), F(7)),
               .intensity = RGB(F(1), R(78, 100), R(55, 100)) },
-            { .type = QL_LIGHT_POINT, .position = V3(F(-7), F(2), F(3)),
+            { .type = QL_LIGHT_POINT, .position = V3(F(-9), F(2), F(4)),
               .intensity = RGB(R(25, 100), R(45, 100), F(1)) },
         },
         .light_count = 2,
@@ -55,7 +60,7 @@ static const qls_scene_def scenes[QLS_SCENE_COUNT] = {
                       .specular = RGB(F(1), F(1), F(1)),
                       .ka = F(1), .kd = R(8, 10), .ks = R(5, 10), .shininess = 40 },
         .background = RGB(0, 0, 0),
-        .geom = QLS_GEOM_TEAPOT, .u = 8, .v = 8,
+        .geom = QLS_GEOM_TEAPOT, .u = QL_TEAPOT_LEVEL, .v = QL_TEAPOT_LEVEL,
         .rot_y = QL_ANGLE_DEG(-30),
         .scale = F(1),
         .shading = QLS_SHADE_PHONG, .width = 320, .height = 240,
@@ -221,7 +226,10 @@ int qls_build_mesh(const qls_scene_def *def, ql_mesh *out, ql_vec3 *pos, ql_vec3
         return ql_mesh_torus(out, pos, nrm, idx, vcap, tcap, def->u, def->v, def->a, def->b);
     case QLS_GEOM_CUBE:
         return ql_mesh_cube(out, pos, nrm, idx, vcap, tcap, def->a);
+    case QLS_GEOM_TEAPOT:
+        *out = ql_teapot;
+        return 0;
     default:
-        return -1;   /* the teapot arrives with the transforms helper's const mesh */
+        return -1;
     }
 }
