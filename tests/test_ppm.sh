@@ -60,7 +60,7 @@ if render "diff heat map" 50 50 --scene sphere --size 50x50 --diff "$tmp/heat.pp
   check_ppm "diff: image" "$tmp/e.ppm" 50 50
   check_ppm "diff: heat map" "$tmp/heat.ppm" 50 50
   if grep -Eq 'max [0-9]+, mean [0-9.]+, PSNR [0-9.inf]+ dB' "$tmp/out"; then
-    ok "diff prints max, mean and PSNR: $(grep -o 'max .*' "$tmp/out")"
+    ok "diff prints max, mean and PSNR: $(grep -o 'max .*' "$tmp/out" | head -n 1)"
   else
     bad "diff output lacks max/mean/PSNR: $(cat "$tmp/out")"
   fi
