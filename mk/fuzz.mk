@@ -100,3 +100,4 @@ test-valgrind:
 TEST_BINS += $(BUILD)/tests/test_regress_panel
 TEST_BINS += $(BUILD)/tests/test_contract
 TEST_BINS += $(BUILD)/tests/test_regress_reflect
+TEST_BINS += $(BUILD)/tests/test_regress_raster

@@ -101,3 +101,53 @@ static inline int32_t fz_q_range(fz_in *in, int32_t lo, int32_t hi)
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 #endif /* QL_FZ_H */
+
+/*
+ * Guarded buffers: GUARD bytes of a known value on both sides of n bytes,
+ * poisoned for ASan (a write there is reported at once, with its stack);
+ * fz_guard_free unpoisons, checks that no guard byte changed, frees.
+ */
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define FZ_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define FZ_ASAN 1
+#endif
+#ifdef FZ_ASAN
+#include <sanitizer/asan_interface.h>
+#define FZ_POISON(p, n) ASAN_POISON_MEMORY_REGION((p), (n))
+#define FZ_UNPOISON(p, n) ASAN_UNPOISON_MEMORY_REGION((p), (n))
+#else
+#define FZ_POISON(p, n) ((void)(p), (void)(n))
+#define FZ_UNPOISON(p, n) ((void)(p), (void)(n))
+#endif
+
+#define FZ_GUARD 64
+#define FZ_GUARD_BYTE 0xA5
+
+static inline void *fz_guard_alloc(size_t n, uint8_t fill)
+{
+    uint8_t *b = (uint8_t *)malloc(n + 2 * FZ_GUARD);
+    if (!b)
+        abort();
+    memset(b, FZ_GUARD_BYTE, FZ_GUARD);
+    memset(b + FZ_GUARD, fill, n);
+    memset(b + FZ_GUARD + n, FZ_GUARD_BYTE, FZ_GUARD);
+    FZ_POISON(b, FZ_GUARD);
+    FZ_POISON(b + FZ_GUARD + n, FZ_GUARD);
+    return b + FZ_GUARD;
+}
+
+static inline void fz_guard_free(void *p, size_t n)
+{
+    uint8_t *b = (uint8_t *)p - FZ_GUARD;
+    FZ_UNPOISON(b, FZ_GUARD);
+    FZ_UNPOISON(b + FZ_GUARD + n, FZ_GUARD);
+    for (size_t i = 0; i < FZ_GUARD; i++) {
+        FZ_CHECK(b[i] == FZ_GUARD_BYTE, "guard byte %d before the buffer changed", (int)(FZ_GUARD - i));
+        FZ_CHECK(b[FZ_GUARD + n + i] == FZ_GUARD_BYTE, "guard byte %d after the buffer changed", (int)i);
+    }
+    free(b);
+}
