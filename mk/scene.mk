@@ -1,6 +1,6 @@
 # mk/scene.mk - transforms, meshes, the teapot asset, the OBJ reader and the
 # draw call (issue 3, "scene" part).
-TEST_BINS += $(BUILD)/tests/test_mat
+TEST_CORE_BINS += $(BUILD)/tests/test_mat
 TEST_BINS += $(BUILD)/tests/test_mesh
 
 # ---------------------------------------------------------------- teapot
@@ -45,3 +45,8 @@ $(BUILD)/tests/test_mesh: tests/test_mesh.c $(HOST_LIB) $(LIB) $(ASSETS_LIB) $(T
 	@mkdir -p $(dir $@)
 	$(CC) $(QL_HOST_FLAGS) -Itests -I$(TEAPOT_INC) -DQL_TEST_TEAPOT $(CFLAGS) $(SAN) -MMD -MP $< -o $@ \
 	  $(ASSETS_LIB) $(HOST_LIB) $(LIB) $(LDFLAGS) -lm
+$(BUILD)/tests/test_draw: tests/test_draw.c $(HOST_LIB) $(LIB) $(ASSETS_LIB) $(TEAPOT_H)
+	@mkdir -p $(dir $@)
+	$(CC) $(QL_HOST_FLAGS) -Itests -I$(TEAPOT_INC) $(CFLAGS) $(SAN) -MMD -MP $< -o $@ \
+	  $(ASSETS_LIB) $(HOST_LIB) $(LIB) $(LDFLAGS) -lm
+TEST_BINS += $(BUILD)/tests/test_draw

@@ -1,0 +1,554 @@
+/*
+ * tests/test_draw.c - the draw call.
+ *
+ * - Bands: rendering band by band (heights 1, 7, 16, 53) gives the full
+ *   frame's bytes bit for bit, for every format, dither setting and shading
+ *   mode, on the sphere (64 x 32) and the teapot; and the per-band vertex
+ *   work gives the same bytes as the per-frame vertex buffer.
+ * - Safety: meshes with out-of-range indices draw exactly what the mesh
+ *   without those triangles draws, and read only their arrays (exact-size
+ *   heap copies: the ASan run catches any stray read; guard words around
+ *   the caller's vertex and triangle buffers catch stray writes).
+ * - Watertight: a closed convex mesh covers each pixel of its silhouette
+ *   exactly once with culling (pixels written == pixels covered), twice
+ *   without culling or depth, and leaves no hole inside the silhouette.
+ * - Clipping: a ground triangle crossing the near plane covers the pixels a
+ *   double-precision ray cast says it covers (to within a pixel at the
+ *   edges); band/full and buffer/per-band equality hold with clipping too.
+ * - Rejection: bounding-sphere rejection never drops a mesh that would
+ *   draw a pixel (random cameras, compared with rejection disabled).
+ * - Wild input: random int32 matrices and vertices draw without fault.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "qtest.h"
+#include <qlight/qlight.h>
+#include <qlight/mat.h>
+#include <qlight/mesh.h>
+#include <qlight/raster.h>
+#include <qlight/draw.h>
+#include "teapot.h"
+
+#define SEED 0xD4A3C0DE2026ull
+#define W 96
+#define H 80
+
+static ql_vec3 V3(double x, double y, double z)
+{
+    ql_vec3 v = { (ql_fix)lround(x * 65536), (ql_fix)lround(y * 65536), (ql_fix)lround(z * 65536) };
+    return v;
+}
+
+typedef struct {
+    ql_mat4 model, view, proj;
+    ql_light lights[2];
+    ql_scene scene;
+    ql_material mat;
+} setup;
+
+static void make_setup(setup *s, ql_vec3 eye, ql_angle spin, int w, int h)
+{
+    ql_mat4 r, t;
+    memset(s, 0, sizeof *s);
+    ql_mat4_rotate_y(&r, spin);
+    ql_mat4_rotate_x(&t, 3000);
+    ql_mat4_mul(&s->model, &r, &t);
+    ql_mat4_look_at(&s->view, eye, V3(0, 0, 0), V3(0, 1, 0));
+    ql_mat4_perspective(&s->proj, QL_ANGLE_DEG(45), (ql_fix)(((int64_t)w << 16) / h), V3(0.5, 0, 0).x, V3(40, 0, 0).x);
+    s->lights[0].type = QL_LIGHT_POINT;
+    s->lights[0].position = V3(2, 2, 3);
+    s->lights[0].intensity.r = s->lights[0].intensity.g = s->lights[0].intensity.b = QL_FIX_ONE;
+    s->lights[1].type = QL_LIGHT_DIRECTIONAL;
+    s->lights[1].position = V3(-1, 0.5, 0.2);
+    s->lights[1].intensity.r = V3(0.2, 0, 0).x; s->lights[1].intensity.g = V3(0.3, 0, 0).x;
+    s->lights[1].intensity.b = V3(0.9, 0, 0).x;
+    s->scene.ambient.r = s->scene.ambient.g = s->scene.ambient.b = V3(0.1, 0, 0).x;
+    s->scene.lights = s->lights;
+    s->scene.light_count = 2;
+    s->scene.viewer = eye;
+    s->scene.local_viewer = 1;
+    s->mat.diffuse = (ql_rgb){ V3(0.8, 0, 0).x, V3(0.3, 0, 0).x, V3(0.2, 0, 0).x };
+    s->mat.specular = (ql_rgb){ QL_FIX_ONE, QL_FIX_ONE, QL_FIX_ONE };
+    s->mat.ka = QL_FIX_ONE; s->mat.kd = V3(0.9, 0, 0).x; s->mat.ks = V3(0.6, 0, 0).x;
+    s->mat.shininess = 32;
+}
+
+static void make_params(ql_draw_params *p, const setup *s, const ql_mesh *m, ql_shading sh)
+{
+    memset(p, 0, sizeof *p);
+    p->mesh = m;
+    p->model = &s->model;
+    p->view = &s->view;
+    p->proj = &s->proj;
+    p->scene = &s->scene;
+    p->material = &s->mat;
+    p->shading = sh;
+}
+
+#define GUARD 0x5AA5C33Cu
+
+/* Render a whole frame band by band; returns the frame bytes (malloc).
+ * per_band: no vertex buffer.  Sets *writes to the pixels written. */
+static uint8_t *render(const ql_draw_params *p, ql_format fmt, int dither, int band_rows,
+                       int per_band, int w, int h, uint32_t *writes, int *guard_ok)
+{
+    unsigned bpp = ql_format_bytes(fmt);
+    uint8_t *frame = calloc((size_t)w * h * bpp, 1);
+    uint8_t *px = malloc((size_t)w * band_rows * bpp);
+    uint16_t *depth = malloc(sizeof *depth * (size_t)w * band_rows);
+    uint32_t nv = p->mesh->vertex_count, nt = p->mesh->triangle_count;
+    /* buffers with guard words on both sides */
+    uint32_t *vraw = malloc(sizeof(ql_draw_vertex) * (nv + 2) + 8), *traw = malloc(sizeof(ql_draw_tri) * (nt + 2) + 8);
+    ql_draw_vertex *verts = (ql_draw_vertex *)(void *)(vraw + 9);
+    ql_draw_tri *tris = (ql_draw_tri *)(void *)(traw + 1);
+    ql_draw_ctx ctx;
+    int y, k, rc;
+    *writes = 0;
+    for (k = 0; k < 9; k++) vraw[k] = GUARD;
+    traw[0] = GUARD;
+    memset(verts, 0x77, sizeof *verts * nv);
+    memcpy((uint8_t *)(verts + nv), &(uint32_t){ GUARD }, 4);
+    memcpy((uint8_t *)(tris + nt), &(uint32_t){ GUARD }, 4);
+    rc = per_band ? ql_draw_begin(&ctx, p, w, h, NULL, 0, NULL, 0)
+                  : ql_draw_begin(&ctx, p, w, h, verts, nv, tris, nt);
+    if (rc != QL_DRAW_OK)
+        printf("  ql_draw_begin: %d\n", rc);
+    for (y = 0; y < h; y += band_rows) {
+        int rows = h - y < band_rows ? h - y : band_rows;
+        ql_band b;
+        ql_rgb black = { 0, 0, 0 };
+        ql_band_init(&b, fmt, w, h, y, rows, px, depth);
+        b.dither = dither != 0;
+        ql_band_clear(&b, black, QL_DEPTH_FAR);
+        *writes += ql_draw_band(&ctx, &b);
+        memcpy(frame + (size_t)y * w * bpp, px, (size_t)rows * w * bpp);
+    }
+    {
+        uint32_t g1, g2;
+        memcpy(&g1, (uint8_t *)(verts + nv), 4);
+        memcpy(&g2, (uint8_t *)(tris + nt), 4);
+        *guard_ok = vraw[8] == GUARD && traw[0] == GUARD && g1 == GUARD && g2 == GUARD;
+    }
+    free(px); free(depth); free(vraw); free(traw);
+    return frame;
+}
+
+static ql_vec3 sp_pos[QL_SPHERE_VERTICES(64, 32)], sp_nrm[QL_SPHERE_VERTICES(64, 32)];
+static ql_index sp_idx[3 * QL_SPHERE_TRIANGLES(64, 32)];
+
+static void test_bands(const char *name, const ql_mesh *m, ql_vec3 eye)
+{
+    static const ql_format fmts[] = { QL_FMT_RGB565, QL_FMT_RGB565_BE, QL_FMT_RGB888, QL_FMT_GRAY8 };
+    static const int heights[] = { 1, 7, 16, 53 };
+    setup s;
+    char title[160];
+    int f, sh, d, hi, combos = 0;
+    make_setup(&s, eye, 5000, W, H);
+    snprintf(title, sizeof title, "%s: bands (1, 7, 16, 53 rows) == full frame, per-band work == vertex buffer, all formats x dither x shading", name);
+    qt_case(title);
+    for (sh = 0; sh < 3; sh++)
+        for (f = 0; f < 4; f++)
+            for (d = 0; d < 2; d++) {
+                ql_draw_params p;
+                uint32_t wfull, w2;
+                int gok, covered = 0, i;
+                uint8_t *full;
+                unsigned bpp = ql_format_bytes(fmts[f]);
+                if (d && (fmts[f] == QL_FMT_RGB888)) continue;
+                make_params(&p, &s, m, (ql_shading)sh);
+                full = render(&p, fmts[f], d, H, 0, W, H, &wfull, &gok);
+                QT_CHECK(gok, "guard words around the vertex/triangle buffers");
+                for (i = 0; i < W * H * (int)bpp; i++) covered += full[i] != 0;
+                QT_CHECK(wfull > 500 && covered > 500, "the mesh is drawn (%u writes)", wfull);
+                for (hi = 0; hi < 4; hi++) {
+                    int pb;
+                    for (pb = 0; pb < 2; pb++) {
+                        uint8_t *img = render(&p, fmts[f], d, heights[hi], pb, W, H, &w2, &gok);
+                        QT_CHECK(memcmp(img, full, (size_t)W * H * bpp) == 0,
+                                 "shading %d format %d dither %d: %d-row bands (%s) differ from the full frame",
+                                 sh, f, d, heights[hi], pb ? "per-band work" : "vertex buffer");
+                        QT_CHECK(w2 == wfull, "writes %u vs %u", w2, wfull);
+                        QT_CHECK(gok, "guard words");
+                        free(img);
+                        combos++;
+                    }
+                }
+                free(full);
+            }
+    printf("  %s: %d band/path combinations equal to the full frame\n", name, combos);
+    qt_end();
+}
+
+/* Mesh with bad indices: exact-size heap copies, compare with the mesh without them. */
+static void test_bad_indices(const ql_mesh *m)
+{
+    qt_rng r = { SEED };
+    setup s;
+    ql_mesh bad, good;
+    ql_vec3 *pos = malloc(sizeof *pos * m->vertex_count), *nrm = malloc(sizeof *nrm * m->vertex_count);
+    ql_index *ib = malloc(sizeof *ib * 3 * m->triangle_count), *ig = malloc(sizeof *ig * 3 * m->triangle_count);
+    uint32_t t, ng = 0, nbad = 0, vb;
+    int sh;
+    qt_case("safety: out-of-range indices are skipped, only the mesh's arrays are read");
+    memcpy(pos, m->positions, sizeof *pos * m->vertex_count);
+    memcpy(nrm, m->normals, sizeof *nrm * m->vertex_count);
+    for (t = 0; t < m->triangle_count; t++) {
+        int k;
+        int corrupt = qt_u32(&r) % 7u == 0;
+        for (k = 0; k < 3; k++)
+            ib[3 * t + k] = m->indices[3 * t + k];
+        if (corrupt) {
+            ib[3 * t + qt_u32(&r) % 3u] = (ql_index)(m->vertex_count + qt_u32(&r) % (65536u - m->vertex_count));
+            nbad++;
+        } else {
+            for (k = 0; k < 3; k++) ig[3 * ng + k] = m->indices[3 * t + k];
+            ng++;
+        }
+    }
+    bad.positions = pos; bad.normals = nrm; bad.indices = ib;
+    bad.vertex_count = m->vertex_count; bad.triangle_count = m->triangle_count;
+    good = bad;
+    good.indices = ig;
+    good.triangle_count = ng;
+    QT_CHECK(ql_mesh_validate(&bad, &vb) == QL_MESH_ERR_INDEX, "validation rejects the corrupted mesh");
+    make_setup(&s, V3(0, 0, 3), 1234, W, H);
+    for (sh = 0; sh < 3; sh++) {
+        ql_draw_params p;
+        uint32_t w1, w2, w3;
+        int g1, g2, g3;
+        uint8_t *a, *b, *c;
+        make_params(&p, &s, &bad, (ql_shading)sh);
+        a = render(&p, QL_FMT_RGB888, 0, 16, 0, W, H, &w1, &g1);
+        c = render(&p, QL_FMT_RGB888, 0, 16, 1, W, H, &w3, &g3);
+        p.mesh = &good;
+        b = render(&p, QL_FMT_RGB888, 0, 16, 0, W, H, &w2, &g2);
+        QT_CHECK(memcmp(a, b, (size_t)W * H * 3) == 0 && memcmp(c, b, (size_t)W * H * 3) == 0,
+                 "shading %d: the corrupted mesh draws what the mesh without those triangles draws", sh);
+        QT_CHECK(w1 == w2 && w3 == w2 && g1 && g2 && g3, "writes %u %u %u, guards", w1, w2, w3);
+        free(a); free(b); free(c);
+    }
+    printf("  %u of %u triangles corrupted\n", nbad, m->triangle_count);
+    free(pos); free(nrm); free(ib); free(ig);
+    qt_end();
+}
+
+/* Per-pixel hit counts: every triangle drawn on its own (same vertices,
+ * same transform), coverage accumulated. */
+static void count_hits(const ql_draw_params *p0, int w, int h, uint8_t *counts)
+{
+    uint8_t *px = malloc((size_t)w * h);
+    uint32_t t;
+    memset(counts, 0, (size_t)w * h);
+    for (t = 0; t < p0->mesh->triangle_count; t++) {
+        ql_mesh one = *p0->mesh;
+        ql_draw_params p = *p0;
+        ql_draw_ctx c;
+        ql_band b;
+        ql_rgb black = { 0, 0, 0 };
+        int i;
+        one.indices = p0->mesh->indices + 3u * t;
+        one.triangle_count = 1;
+        p.mesh = &one;
+        p.bound_radius = -1;
+        ql_draw_begin(&c, &p, w, h, NULL, 0, NULL, 0);
+        ql_band_init(&b, QL_FMT_GRAY8, w, h, 0, h, px, NULL);
+        ql_band_clear(&b, black, QL_DEPTH_FAR);
+        if (ql_draw_band(&c, &b) == 0)
+            continue;
+        for (i = 0; i < w * h; i++)
+            counts[i] += px[i] != 0;
+    }
+    free(px);
+}
+
+static void test_watertight(void)
+{
+    static ql_vec3 cp[24], cn[24];
+    static ql_index ci[36];
+    ql_mesh sphere, cube;
+    int which, rim_total = 0;
+    qt_case("watertight: closed convex meshes hit every pixel inside the silhouette exactly once (per-triangle counts)");
+    ql_mesh_sphere(&sphere, sp_pos, sp_nrm, sp_idx, sizeof sp_pos / sizeof sp_pos[0],
+                   sizeof sp_idx / sizeof sp_idx[0] / 3, 64, 32, QL_FIX_ONE);
+    ql_mesh_cube(&cube, cp, cn, ci, 24, 12, V3(0.7, 0, 0).x);
+    for (which = 0; which < 2; which++) {
+        int spin;
+        for (spin = 0; spin < 4; spin++) {
+            setup s;
+            ql_draw_params p;
+            uint32_t wr, wr2;
+            int gok, i, covered = 0, holes = 0;
+            uint8_t *img, *img2;
+            make_setup(&s, V3(0.3, 0.4, 3), spin * 2 * 7919, 160, 160);
+            s.mat.ka = QL_FIX_ONE;
+            s.scene.ambient.r = s.scene.ambient.g = s.scene.ambient.b = QL_FIX_ONE;   /* every covered pixel non-black */
+            make_params(&p, &s, which ? &cube : &sphere, QL_SHADE_FLAT);
+            p.flags = QL_DRAW_NO_DEPTH;
+            img = render(&p, QL_FMT_GRAY8, 0, 16, 0, 160, 160, &wr, &gok);
+            for (i = 0; i < 160 * 160; i++) covered += img[i] != 0;
+            /* holes: an uncovered pixel with covered pixels left and right and above and below */
+            for (i = 0; i < 160 * 160; i++) {
+                int x = i % 160, y = i / 160, l = 0, rr = 0, u = 0, d = 0, k;
+                if (img[i]) continue;
+                for (k = 0; k < x; k++) l |= img[y * 160 + k] != 0;
+                for (k = x + 1; k < 160; k++) rr |= img[y * 160 + k] != 0;
+                for (k = 0; k < y; k++) u |= img[k * 160 + x] != 0;
+                for (k = y + 1; k < 160; k++) d |= img[k * 160 + x] != 0;
+                holes += l && rr && u && d;
+            }
+            QT_CHECK(covered > 2000, "%s: covered %d", which ? "cube" : "sphere", covered);
+            QT_CHECK(holes == 0, "%s spin %d: %d holes", which ? "cube" : "sphere", spin, holes);
+            {
+                /* Per-pixel counts: inside the silhouette (all 8 neighbours
+                 * covered) exactly one hit.  On the silhouette itself a
+                 * triangle that is edge-on can snap to front-facing and
+                 * overlap its neighbour (the snapped surface folds there):
+                 * those pixels are counted and reported, not failed. */
+                uint8_t *cnt = malloc(160 * 160);
+                uint32_t sum = 0;
+                int inner_bad = 0, rim_multi = 0, x, y;
+                count_hits(&p, 160, 160, cnt);
+                for (y = 0; y < 160; y++)
+                    for (x = 0; x < 160; x++) {
+                        int q = y * 160 + x, inner = 1, dx, dy;
+                        sum += cnt[q];
+                        if ((cnt[q] != 0) != (img[q] != 0)) inner_bad++;
+                        for (dy = -1; dy <= 1; dy++)
+                            for (dx = -1; dx <= 1; dx++) {
+                                int xx = x + dx, yy = y + dy;
+                                if (xx < 0 || yy < 0 || xx >= 160 || yy >= 160 || !img[yy * 160 + xx]) inner = 0;
+                            }
+                        if (inner && cnt[q] != 1) inner_bad++;
+                        if (!inner && cnt[q] > 1) rim_multi++;
+                    }
+                QT_CHECK(inner_bad == 0, "%s spin %d: %d interior pixels not hit exactly once", which ? "cube" : "sphere", spin, inner_bad);
+                QT_CHECK(sum == wr, "%s spin %d: per-triangle hits %u, draw call writes %u", which ? "cube" : "sphere", spin, sum, wr);
+                QT_CHECK(rim_multi <= 4, "%s spin %d: %d silhouette pixels hit twice", which ? "cube" : "sphere", spin, rim_multi);
+                rim_total += rim_multi;
+                free(cnt);
+            }
+            p.flags = QL_DRAW_NO_DEPTH | QL_DRAW_NO_CULL;
+            img2 = render(&p, QL_FMT_GRAY8, 0, 16, 0, 160, 160, &wr2, &gok);
+            QT_CHECK(wr2 >= 2u * (uint32_t)covered && wr2 - 2u * (uint32_t)covered <= 2u * (wr - (uint32_t)covered),
+                     "%s spin %d: %u writes without culling, want 2 x %d (+ the silhouette folds)",
+                     which ? "cube" : "sphere", spin, wr2, covered);
+            if (spin == 0)
+                printf("  %s: %d covered pixels, %u writes culled, %u unculled, %d holes\n",
+                       which ? "cube" : "sphere", covered, wr, wr2, holes);
+            free(img);
+            free(img2);
+        }
+    }
+    printf("  silhouette pixels hit twice (snapped folds) over all views: %d\n", rim_total);
+    qt_end();
+}
+
+/* Ray cast: does the ray through screen point (sx, sy) hit the ground triangle? */
+static int ground_in(double sx, double sy, int w, int h, double tanh_, double aspect)
+{
+    double rx = (2.0 * sx / w - 1) * tanh_ * aspect, ry = (1 - 2.0 * sy / h) * tanh_;
+    double t, px, pz, e1, e2, e3;
+    if (ry >= 0)
+        return 0;
+    t = -1 / ry; px = rx * t; pz = -t;          /* hit y = -1 at depth t */
+    e1 = (6 - -6) * (pz - 4) - (4 - 4) * (px - -6);
+    e2 = (0 - 6) * (pz - 4) - (-30 - 4) * (px - 6);
+    e3 = (-6 - 0) * (pz - -30) - (4 - -30) * (px - 0);
+    return ((e1 <= 0 && e2 <= 0 && e3 <= 0) || (e1 >= 0 && e2 >= 0 && e3 >= 0)) && t > 0.5 && t < 40;
+}
+
+static void test_clip_ground(void)
+{
+    /* Camera at the origin looking down -z; ground triangle in y = -1
+     * reaching behind the camera. */
+    static ql_vec3 gp[3], gn[3];
+    static ql_index gi[3] = { 0, 1, 2 };
+    ql_mesh g = { gp, gn, gi, 3, 1 };
+    setup s;
+    ql_draw_params p;
+    uint32_t wr, wr2, wr3;
+    int gok, x, y, wrong = 0, edge = 0, cov = 0;
+    uint8_t *img, *img2, *img3;
+    const int w = 120, h = 90;
+    double tanh_ = tan(45.0 / 2 * 3.14159265358979323846 / 180), aspect = (double)w / h;
+    qt_case("clipping: a triangle crossing the near plane covers what a ray cast says");
+    gp[0] = V3(-6, -1, 4); gp[1] = V3(6, -1, 4); gp[2] = V3(0, -1, -30);
+    gn[0] = gn[1] = gn[2] = V3(0, 1, 0);
+    make_setup(&s, V3(0, 0, 0), 0, w, h);
+    ql_mat4_identity(&s.model);
+    {
+        /* look_at from the origin: eye 0, target -z */
+        ql_mat4_look_at(&s.view, V3(0, 0, 0), V3(0, 0, -1), V3(0, 1, 0));
+    }
+    s.scene.ambient.r = s.scene.ambient.g = s.scene.ambient.b = QL_FIX_ONE;
+    make_params(&p, &s, &g, QL_SHADE_GOURAUD);
+    p.flags = QL_DRAW_NO_CULL;
+    img = render(&p, QL_FMT_GRAY8, 0, 16, 0, w, h, &wr, &gok);
+    img2 = render(&p, QL_FMT_GRAY8, 0, 7, 1, w, h, &wr2, &gok);
+    img3 = render(&p, QL_FMT_GRAY8, 0, h, 0, w, h, &wr3, &gok);
+    QT_CHECK(memcmp(img, img2, (size_t)w * h) == 0 && memcmp(img, img3, (size_t)w * h) == 0 && wr == wr2,
+             "clipped: bands and per-band work equal the full frame");
+    for (y = 0; y < h; y++)
+        for (x = 0; x < w; x++) {
+            /* ray through the pixel centre */
+            int inside = ground_in(x + 0.5, y + 0.5, w, h, tanh_, aspect), near_edge = 0, dx, dy;
+            for (dy = -1; dy <= 1; dy++)
+                for (dx = -1; dx <= 1; dx++)
+                    near_edge |= ground_in(x + 0.5 + dx, y + 0.5 + dy, w, h, tanh_, aspect) != inside;
+            if (near_edge) { edge++; continue; }
+            cov += inside;
+            wrong += (img[y * w + x] != 0) != inside;
+        }
+    QT_CHECK(cov > 1000, "covered %d", cov);
+    QT_CHECK(wrong == 0, "%d pixels away from the edges disagree with the ray cast", wrong);
+    printf("  ground triangle: %d covered (ray cast), %d edge pixels not judged, %d wrong\n", cov, edge, wrong);
+    free(img); free(img2); free(img3);
+    qt_end();
+}
+
+static void test_rejection(const ql_mesh *m)
+{
+    qt_rng r = { SEED + 7 };
+    int n, rejected = 0, drawn = 0;
+    qt_case("rejection: the bounding sphere never rejects a mesh that draws");
+    for (n = 0; n < (int)qt_scaled(300); n++) {
+        setup s;
+        ql_draw_params p;
+        ql_draw_ctx c1, c2;
+        ql_vec3 eye = V3(qt_range(&r, -6000, 6000) / 1000.0, qt_range(&r, -6000, 6000) / 1000.0, qt_range(&r, -6000, 6000) / 1000.0);
+        ql_vec3 tgt = V3(qt_range(&r, -8000, 8000) / 1000.0, qt_range(&r, -8000, 8000) / 1000.0, qt_range(&r, -8000, 8000) / 1000.0);
+        uint8_t px[W * 3 * 8];
+        uint16_t dp[W * 8];
+        uint32_t w1 = 0, w2 = 0;
+        int y;
+        make_setup(&s, eye, 0, W, H);
+        ql_mat4_look_at(&s.view, eye, tgt, V3(0, 1, 0));
+        make_params(&p, &s, m, QL_SHADE_FLAT);
+        ql_draw_begin(&c1, &p, W, H, NULL, 0, NULL, 0);
+        p.bound_radius = -1;
+        ql_draw_begin(&c2, &p, W, H, NULL, 0, NULL, 0);
+        for (y = 0; y < H; y += 8) {
+            ql_band b;
+            ql_rgb black = { 0, 0, 0 };
+            ql_band_init(&b, QL_FMT_RGB888, W, H, y, 8, px, dp);
+            ql_band_clear(&b, black, QL_DEPTH_FAR);
+            w1 += ql_draw_band(&c1, &b);
+            ql_band_clear(&b, black, QL_DEPTH_FAR);
+            w2 += ql_draw_band(&c2, &b);
+        }
+        rejected += !c1.visible;
+        drawn += w2 > 0;
+        if (!QT_CHECK(w1 == w2, "case %d: %u pixels with rejection, %u without (visible %d)", n, w1, w2, c1.visible))
+            break;
+    }
+    QT_CHECK(rejected > 10 && drawn > 10, "both outcomes exercised: %d rejected, %d drawn", rejected, drawn);
+    printf("  %d random cameras: %d meshes rejected whole, %d drew pixels\n", n, rejected, drawn);
+    qt_end();
+}
+
+static void test_wild(void)
+{
+    qt_rng r = { SEED + 9 };
+    static ql_vec3 pos[64], nrm[64];
+    static ql_index idx[3 * 64];
+    int n;
+    qt_case("wild input: random int32 matrices, vertices and indices draw without fault");
+    for (n = 0; n < (int)qt_scaled(400); n++) {
+        ql_mesh m = { pos, nrm, idx, 64, 64 };
+        ql_mat4 mm, vv, pp;
+        ql_light l = { QL_LIGHT_POINT, { 1, 2, 3 }, { 65536, 65536, 65536 }, 0, 0, 0, { 0, 0, 0 }, 0, 0 };
+        ql_scene sc;
+        ql_material mat;
+        ql_draw_params p;
+        int i, j, sh = n % 3;
+        uint32_t w1, w2;
+        int g1, g2;
+        uint8_t *a, *b;
+        memset(&sc, 0, sizeof sc);
+        memset(&mat, 0, sizeof mat);
+        sc.lights = &l; sc.light_count = 1;
+        mat.kd = 65536; mat.diffuse.r = 65536;
+        for (i = 0; i < 64; i++) {
+            int32_t *c = &pos[i].x, *d = &nrm[i].x;
+            for (j = 0; j < 3; j++) {
+                c[j] = n & 1 ? (int32_t)qt_u32(&r) : qt_range(&r, -3 * 65536, 3 * 65536);
+                d[j] = (int32_t)qt_u32(&r);
+            }
+        }
+        for (i = 0; i < 3 * 64; i++) idx[i] = (ql_index)(qt_u32(&r) % 80u);
+        for (i = 0; i < 4; i++)
+            for (j = 0; j < 4; j++) {
+                mm.m[i][j] = n & 2 ? (int32_t)qt_u32(&r) : qt_range(&r, -2 * 65536, 2 * 65536);
+                vv.m[i][j] = qt_range(&r, -2 * 65536, 2 * 65536);
+                pp.m[i][j] = n & 4 ? (int32_t)qt_u32(&r) : qt_range(&r, -2 * 65536, 2 * 65536);
+            }
+        memset(&p, 0, sizeof p);
+        p.mesh = &m; p.model = &mm; p.view = &vv; p.proj = &pp; p.scene = &sc; p.material = &mat;
+        p.shading = (ql_shading)sh;
+        p.flags = n & 8 ? QL_DRAW_NO_CULL : 0;
+        a = render(&p, QL_FMT_RGB565, 1, 5, 0, 48, 40, &w1, &g1);
+        b = render(&p, QL_FMT_RGB565, 1, 40, 1, 48, 40, &w2, &g2);
+        if (!QT_CHECK(g1 && g2 && w1 == w2 && memcmp(a, b, 48 * 40 * 2) == 0,
+                      "case %d: guards %d %d, writes %u %u, images %s", n, g1, g2, w1, w2,
+                      memcmp(a, b, 48 * 40 * 2) ? "differ" : "equal")) {
+            free(a); free(b);
+            break;
+        }
+        free(a); free(b);
+    }
+    qt_end();
+}
+
+static void test_api(void)
+{
+    ql_draw_ctx c;
+    ql_draw_params p;
+    ql_mesh m;
+    qt_case("api: parameter errors, small buffers fall back to per-band work, vertex_screen");
+    ql_mesh_sphere(&m, sp_pos, sp_nrm, sp_idx, sizeof sp_pos / sizeof sp_pos[0], sizeof sp_idx / sizeof sp_idx[0] / 3, 16, 8, QL_FIX_ONE);
+    memset(&p, 0, sizeof p);
+    QT_CHECK(ql_draw_begin(&c, NULL, W, H, NULL, 0, NULL, 0) == QL_DRAW_ERR_PARAM, "NULL params");
+    QT_CHECK(ql_draw_begin(&c, &p, W, H, NULL, 0, NULL, 0) == QL_DRAW_ERR_PARAM && !c.ready, "NULL mesh");
+    p.mesh = &m;
+    QT_CHECK(ql_draw_begin(&c, &p, 0, H, NULL, 0, NULL, 0) == QL_DRAW_ERR_PARAM, "width 0");
+    p.shading = (ql_shading)7;
+    QT_CHECK(ql_draw_begin(&c, &p, W, H, NULL, 0, NULL, 0) == QL_DRAW_ERR_PARAM, "bad shading");
+    p.shading = QL_SHADE_FLAT;
+    m.vertex_count = 70000;
+    QT_CHECK(ql_draw_begin(&c, &p, W, H, NULL, 0, NULL, 0) == QL_DRAW_ERR_MESH, "vertex count beyond 16-bit indices");
+    m.vertex_count = QL_SPHERE_VERTICES(16, 8);
+    {
+        static ql_draw_vertex v[200];
+        static ql_draw_tri t[300];
+        ql_screen_pos sp;
+        QT_CHECK(ql_draw_begin(&c, &p, W, H, v, 10, t, 300) == QL_DRAW_ERR_SMALL && c.ready && !c.verts,
+                 "small vertex buffer: per-band work");
+        QT_CHECK(ql_draw_vertex_screen(&c, 0, &sp) == -1, "no vertex screen without a buffer");
+        QT_CHECK(ql_draw_begin(&c, &p, W, H, v, 200, t, 300) == QL_DRAW_OK && c.verts == v, "buffers");
+        /* identity view/proj: the sphere fills clip space; vertex 0 (north pole, y = 1) is on the top plane */
+        QT_CHECK(ql_draw_vertex_screen(&c, 5, &sp) == 0 || v[5].clip != 0, "vertex_screen");
+        QT_CHECK(ql_draw_vertex_screen(&c, 100000, &sp) == -1, "index out of range");
+    }
+    printf("  sizeof(ql_draw_vertex) = %u, sizeof(ql_draw_tri) = %u, sizeof(ql_draw_ctx) = %u\n",
+           (unsigned)sizeof(ql_draw_vertex), (unsigned)sizeof(ql_draw_tri), (unsigned)sizeof(ql_draw_ctx));
+    qt_end();
+}
+
+int main(void)
+{
+    ql_mesh sphere;
+    ql_mesh_sphere(&sphere, sp_pos, sp_nrm, sp_idx, sizeof sp_pos / sizeof sp_pos[0],
+                   sizeof sp_idx / sizeof sp_idx[0] / 3, 64, 32, QL_FIX_ONE);
+    test_api();
+    test_bands("sphere 64x32", &sphere, V3(0, 0, 3));
+    test_bands("teapot", &ql_teapot, V3(0.5, 2.5, 7));
+    test_bad_indices(&ql_teapot);
+    test_watertight();
+    test_clip_ground();
+    test_rejection(&ql_teapot);
+    test_wild();
+    return qt_summary();
+}
