@@ -12,7 +12,7 @@
 # `pkg-config --atleast-version=2.0 libgpiod` (gpio_v2.c, else gpio_v1.c).
 
 LINUX_PORT_SRCS := ports/linux/spidev.c ports/linux/panel_bus.c ports/linux/errmsg.c ports/linux/gpio_common.c
-PANEL_DEMO_SRCS := examples/linux/qlight-panel.c examples/linux/scene_pattern.c
+PANEL_DEMO_SRCS := examples/linux/qlight-panel.c examples/linux/scene_teapot.c
 GPIOD2_DIR := $(BUILD)/gpiod2
 
 # One variant of the port and demo.
@@ -32,10 +32,10 @@ $(BUILD)/linux/$(1)/gpio.o: ports/linux/gpio_v1.c ports/linux/gpio_v2.c ports/li
 	src=ports/linux/gpio_v$$$$($$(QLL_$(1)_PC) pkg-config --atleast-version=2.0 libgpiod && echo 2 || echo 1).c; \
 	echo "$(4): $$$$src (libgpiod $$$$($$(QLL_$(1)_PC) pkg-config --modversion libgpiod))"; \
 	$$(CC) $$(QL_HOST_FLAGS) -Iports/linux $$$$($$(QLL_$(1)_PC) pkg-config --cflags libgpiod) $$(CFLAGS) $$(SAN) -MMD -MP -c $$$$src -o $$@
-$(4): $$(QLL_$(1)_OBJS) $$(HOST_LIB) $$(LIB)
+$(4): $$(QLL_$(1)_OBJS) $$(HOST_LIB) $$(LIB) $$(ASSETS_LIB)
 	@mkdir -p $$(dir $$@)
-	$$(CC) $(3) $$(CFLAGS) $$(SAN) -o $$@ $$(QLL_$(1)_OBJS) $$(HOST_LIB) $$(LIB) \
-	  $(if $(filter a,$(6)),$$$$($$(QLL_$(1)_PC) pkg-config --variable=libdir libgpiod)/libgpiod.a,$$$$($$(QLL_$(1)_PC) pkg-config $(if $(3),--static) --libs libgpiod)) $$(LDFLAGS)
+	$$(CC) $(3) $$(CFLAGS) $$(SAN) -o $$@ $$(QLL_$(1)_OBJS) $$(HOST_LIB) $$(ASSETS_LIB) $$(LIB) \
+	  $(if $(filter a,$(6)),$$$$($$(QLL_$(1)_PC) pkg-config --variable=libdir libgpiod)/libgpiod.a,$$$$($$(QLL_$(1)_PC) pkg-config $(if $(3),--static) --libs libgpiod)) $$(LDFLAGS) -lm
 endef
 
 $(GPIOD2_DIR)/.complete: tools/fetch-gpiod2.sh

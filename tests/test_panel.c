@@ -17,14 +17,8 @@
 #include "../ports/linux/spi_chunk.h"
 #include "qtest.h"
 
-#if defined(__has_include)
-#if __has_include(<qlight/frame.h>) && __has_include(<qlight/raster.h>)
-#define HAVE_FRAME 1
-#endif
-#endif
-#ifndef HAVE_FRAME
-#define HAVE_FRAME 0
-#endif
+#include <qlight/frame.h>
+#include <qlight/raster.h>
 
 static const struct { ql_panel_model m; const char *name; int gw, gh; } panels[] = {
     {QL_PANEL_ST7789_240X240, "st7789-240x240", 240, 240},
@@ -538,6 +532,103 @@ static void test_frame_bytes(void)
     qt_end();
 }
 
+/* ------------------------------------------------------------ frame helper */
+/* A picture drawn with raster.h into RGB565_BE bands: dithered gradient
+ * rectangles whose position depends on the frame number. */
+static int frame_no;
+static void frame_render(void *user, const ql_band *band)
+{
+    (void)user;
+    for (int k = 0; k < 6; k++) {
+        ql_rgb c = {(ql_fix)(k * 11000), (ql_fix)(65536 - k * 9000), (ql_fix)((k * 23456 + frame_no * 7000) & 0xFFFF)};
+        int32_t x0 = (k * 37 + frame_no * 5) % 200, y0 = (k * 53) % 260;
+        ql_band_fill_rect(band, x0, y0, x0 + 40 + k * 7, y0 + 30 + k * 5, c);
+    }
+}
+
+/* Flush seam under test: the panel, plus a copy of the full picture. */
+static uint8_t captured[320 * 240 * 2];
+static ql_panel *flush_panel;
+static int flush_calls;
+static void capture_flush(void *user, int32_t x0, int32_t y0, int32_t x1, int32_t y1, const void *px)
+{
+    int w = flush_panel->geo.width;
+    (void)user;
+    flush_calls++;
+    for (int32_t y = y0; y <= y1; y++)
+        memcpy(captured + ((size_t)y * w + x0) * 2, (const uint8_t *)px + (size_t)(y - y0) * (x1 - x0 + 1) * 2,
+               (size_t)(x1 - x0 + 1) * 2);
+    ql_panel_flush(flush_panel, x0, y0, x1, y1, px);
+}
+
+static void test_frame_seam(void)
+{
+    for (unsigned i = 0; i < NPANELS; i++)
+        for (int r = 0; r < 4; r += 1) {
+            static uint8_t bandpx[2][16 * 320 * 2];
+            static ql_frame_band bands[64];
+            char name[128];
+            ql_panel p;
+            ql_panel_bus bus;
+            ql_panel_config cfg = {0};
+            ql_frame_config fc;
+            ql_frame f;
+            long bad = 0, unwritten = 0;
+            unsigned long bytes_before;
+            snprintf(name, sizeof name, "frame helper -> ql_panel_flush -> emulator: %s rotation %d, dirty bands",
+                     panels[i].name, r);
+            qt_case(name);
+            qle_init(&emu, qle_module_for(panels[i].m));
+            bus = qle_bus(&emu);
+            cfg.model = panels[i].m;
+            cfg.rotation = (uint32_t)r;
+            QT_CHECK(ql_panel_init(&p, &bus, &cfg) == 0, "init");
+            memset(&fc, 0, sizeof fc);
+            memset(bands, 0, sizeof bands);
+            fc.format = QL_FMT_RGB565_BE;
+            fc.width = p.geo.width;
+            fc.height = p.geo.height;
+            fc.band_rows = 16;
+            fc.pixels[0] = bandpx[0];
+            fc.dither = true;
+            fc.clear_color.r = 9000;
+            fc.clear_color.b = 30000;
+            fc.bands = bands;
+            fc.render = frame_render;
+            fc.flush = capture_flush;
+            flush_panel = &p;
+            QT_CHECK(ql_frame_init(&f, &fc) == 0, "frame init");
+            for (frame_no = 0; frame_no < 3; frame_no++) {
+                flush_calls = 0;
+                QT_CHECK(ql_frame_render(&f) == 0, "render");
+                QT_CHECK(p.err == 0, "flush error %d", (int)p.err);
+                if (frame_no == 0)
+                    QT_CHECK(flush_calls == f.stats.bands, "first frame: %d of %d bands sent", flush_calls,
+                             (int)f.stats.bands);
+            }
+            /* the glass shows the last picture (all bands ever sent, composed) */
+            for (int gy = 0; gy < panels[i].gh; gy++)
+                for (int gx = 0; gx < panels[i].gw; gx++) {
+                    int x, y;
+                    uint16_t got, want;
+                    glass_to_picture(r, panels[i].gw, panels[i].gh, gx, gy, &x, &y);
+                    want = (uint16_t)(captured[((size_t)y * p.geo.width + x) * 2] << 8 |
+                                      captured[((size_t)y * p.geo.width + x) * 2 + 1]);
+                    if (!qle_glass(&emu, gx, gy, &got)) unwritten++;
+                    else if (got != want) bad++;
+                }
+            QT_CHECK(bad == 0 && unwritten == 0, "%ld glass pixels differ, %ld unwritten", bad, unwritten);
+            /* an unchanged picture sends nothing */
+            frame_no = 2;
+            bytes_before = emu.cmd_bytes + emu.data_bytes;
+            QT_CHECK(ql_frame_render(&f) == 0 && f.stats.flushed == 0 && f.stats.unchanged == f.stats.bands,
+                     "same picture again: %d flushed, %d unchanged", (int)f.stats.flushed, (int)f.stats.unchanged);
+            QT_CHECK(emu.cmd_bytes + emu.data_bytes == bytes_before, "no bytes sent for an unchanged picture");
+            QT_CHECK(emu.violations == 0 && emu.overruns == 0 && emu.outside == 0, "protocol: %s", emu.first_violation);
+            qt_end();
+        }
+}
+
 int main(void)
 {
     test_emulator_mapping();
@@ -549,5 +640,6 @@ int main(void)
     test_errors();
     test_chunking();
     test_frame_bytes();
+    test_frame_seam();
     return qt_summary();
 }

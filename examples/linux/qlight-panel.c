@@ -1,6 +1,8 @@
 /*
  * examples/linux/qlight-panel.c - drive an ST7789 / ILI9341 SPI panel from
- * Linux: spidev for the bytes, libgpiod for DC, RESET and backlight.
+ * Linux: spidev for the bytes, libgpiod for DC, RESET and backlight.  It
+ * shows the teapot (or another named scene) turning, lit per pixel, drawn
+ * with the draw call through the frame helper (scene_teapot.c).
  *
  *   qlight-panel --spi /dev/spidev0.0 --gpiochip gpiochip0 --dc 25 --reset 27 \
  *       --backlight 18 --panel st7789-240x240 --rotation 0 --speed 32000000 \
@@ -27,7 +29,7 @@
 #include "scene.h"
 
 typedef struct {
-    const char *spi, *chip, *emulate, *dump, *dump_last, *consumer;
+    const char *spi, *chip, *emulate, *dump, *dump_last, *consumer, *scene;
     int dc, reset, backlight, te, bl_active_low;
     ql_panel_model model;
     unsigned rotation, mode;
@@ -61,6 +63,7 @@ static void usage(FILE *f)
             "         [--rotation 0..3] [--speed HZ] [--mode 0|3] [--bgr] [--invert]\n"
             "         [--frames N] [--shading flat|gouraud|phong] [--band-lines N]\n"
             "         [--emulate FILE.ppm] [--keep-on] [--consumer NAME] [--no-dirty]\n"
+            "         [--scene teapot|sphere|torus|cube]\n"
             "         [--dump-frame FILE] [--dump-last FILE] [--quiet]\n"
             "defaults: --spi /dev/spidev0.0 --gpiochip gpiochip0 --panel st7789-240x240 --rotation 0\n"
             "          --speed 32000000 --mode 0 --frames 0 (until Ctrl-C) --shading phong --band-lines 16\n"
@@ -158,6 +161,7 @@ static int parse(int argc, char **argv, opts *o)
         else if (!strcmp(a, "--dump-frame")) { NEED_ARG(); o->dump = v; }
         else if (!strcmp(a, "--dump-last")) { NEED_ARG(); o->dump_last = v; }
         else if (!strcmp(a, "--consumer")) { NEED_ARG(); o->consumer = v; }
+        else if (!strcmp(a, "--scene")) { NEED_ARG(); o->scene = v; }
         else if (!strcmp(a, "--keep-on")) o->keep_on = 1;
         else if (!strcmp(a, "--no-dirty")) o->no_dirty = 1;
         else if (!strcmp(a, "--quiet")) o->quiet = 1;
@@ -353,7 +357,7 @@ int main(int argc, char **argv)
     }
     if (!r->o.emulate) qlp_bus_pixel_speed(&r->bus);
 
-    scene = qld_scene_new(geo.width, geo.height, r->o.band_lines, r->o.shading, !r->o.no_dirty, err, sizeof err);
+    scene = qld_scene_new(r->o.scene, geo.width, geo.height, r->o.band_lines, r->o.shading, !r->o.no_dirty, err, sizeof err);
     if (!scene) {
         fprintf(stderr, "qlight-panel: %s\n", err);
         shutdown_all(r);
