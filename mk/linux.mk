@@ -70,8 +70,12 @@ test-linux-vm:
 	@$(MAKE) --no-print-directory linux-vm-bins
 	@tests/linux-vm/run.sh $(BUILD)/linux-vm
 
-bench-panel: linux-port
-	@tests/bench_panel.sh $(BUILD)/qlight-panel
+$(BUILD)/tests/bench_panel: tests/bench_panel.c examples/linux/scene_teapot.c $(HOST_LIB) $(LIB) $(ASSETS_LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(QL_HOST_FLAGS) -Iexamples/linux $(CFLAGS) -o $@ tests/bench_panel.c examples/linux/scene_teapot.c \
+	  $(HOST_LIB) $(ASSETS_LIB) $(LIB) $(LDFLAGS) -lm
+bench-panel: $(BUILD)/tests/bench_panel
+	@$(BUILD)/tests/bench_panel
 
 # make test: the port builds with both libgpiod APIs, and the demo drives the
 # emulator for every panel and rotation.
