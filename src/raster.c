@@ -27,7 +27,6 @@
 
 #define QL__EXACT   (1L << 26)            /* |x|, |y| below: exact path */
 #define QL__CLIPLIM (1L << 25)            /* bigger triangles are clipped to this */
-#define QL__GMAX    (1L << 27)            /* |gradient| per pixel, LSB */
 #define QL__SAFE    (2048L * QL_SUBPIXEL) /* bbox extent for the unclamped loops */
 #define QL__CHUNK   1024                  /* packed RGB565 spans re-anchor this often */
 
@@ -135,7 +134,8 @@ typedef struct {
 
 typedef struct {
     uint32_t a;                    /* value at the anchor pixel's centre */
-    int32_t  gx, gy;               /* per pixel */
+    uint32_t gx, gy;               /* per pixel, modulo 2^32 */
+    uint32_t gx5;                  /* round(gx / 32) modulo 2^32 (packed RGB565) */
 } ql__plane;
 
 /* |x| = m 2^e with m in [2^31, 2^32) (truncated); x != 0. */
@@ -153,53 +153,69 @@ static uint32_t ql__norm64(uint64_t x, int32_t *e)
     return lo << s;
 }
 
-/* round(16 num / o) per pixel; false if |result| would reach QL__GMAX. */
-static bool ql__grad(const ql__geom *g, int64_t num, int32_t *out)
+/*
+ * 16 num / o per pixel, rounded, as a 64-bit value (only its low bits are
+ * used: every attribute value is computed modulo 2^32 and is in range where
+ * it is used, so a gradient may be far beyond int32 on a thin sliver).
+ * False if it reaches 2^62 (a sliver thinner than 2^-36 pixel).
+ */
+static bool ql__grad(const ql__geom *g, int64_t num, int64_t *out)
 {
-    uint64_t mag;
-    uint32_t m, hi, q;
+    uint64_t mag, q;
+    uint32_t m, hi;
     int32_t e, sh;
-    bool neg;
     *out = 0;
     if (num == 0)
         return true;
-    neg = (num < 0) != g->oneg;
     mag = num < 0 ? 0u - (uint64_t)num : (uint64_t)num;
     m = ql__norm64(mag, &e);
     hi = ql__umulhi(m, g->inv);            /* (m / m_o) 2^31, in (2^30, 2^32) */
-    sh = e - g->e - 27;
-    if (sh >= -3)
+    sh = e - g->e - 27;                    /* result = hi 2^sh */
+    if (sh > 29)
         return false;
     if (sh <= -33)
         return true;
-    q = ((hi >> (unsigned)(-sh - 1)) + 1u) >> 1;
-    if (q >= (uint32_t)QL__GMAX)
-        return false;
-    *out = neg ? -(int32_t)q : (int32_t)q;
+    if (sh >= 0)
+        q = (sh ? (uint64_t)(hi >> (32 - sh)) << 32 : 0u) | (uint32_t)(hi << sh);
+    else
+        q = ((hi >> (unsigned)(-sh - 1)) + 1u) >> 1;
+    *out = ((num < 0) != g->oneg) ? -(int64_t)q : (int64_t)q;
     return true;
 }
 
+/* round(G o / 16) modulo 2^32 for |o| <= 8, |G| < 2^62. */
+static uint32_t ql__goff(int64_t G, int32_t o)
+{
+    uint64_t mg = G < 0 ? 0u - (uint64_t)G : (uint64_t)G;
+    uint32_t mo = ql__uabs(o);
+    uint64_t p = ql__umul64((uint32_t)mg, mo) + ((uint64_t)((uint32_t)(mg >> 32) * mo) << 32);
+    bool neg = (G < 0) != (o < 0);
+    uint64_t sp = neg ? 0u - p : p;        /* G o modulo 2^64 */
+    return (uint32_t)((sp + 8u) >> 4);     /* floor((G o + 8) / 16) modulo 2^32 */
+}
+
 /* Plane through values a0, a1, a2 (|a| < 2^28) at the sorted vertices.  A
- * gradient too steep to represent (a sub-pixel sliver) makes it constant. */
+ * gradient too steep to represent even so makes the attribute constant. */
 static void ql__plane_init(ql__plane *p, const ql__geom *g, int32_t a0, int32_t a1, int32_t a2)
 {
     int32_t d1 = a1 - a0, d2 = a2 - a0;
     int64_t nx = ql__smul64(d1, g->dy2) - ql__smul64(d2, g->dy1);
     int64_t ny = ql__smul64(d2, g->dx1) - ql__smul64(d1, g->dx2);
-    if (!ql__grad(g, nx, &p->gx) || !ql__grad(g, ny, &p->gy)) {
-        p->gx = p->gy = 0;
+    int64_t gx, gy;
+    if (!ql__grad(g, nx, &gx) || !ql__grad(g, ny, &gy)) {
+        p->gx = p->gy = p->gx5 = 0;
         p->a = (uint32_t)a0;
         return;
     }
-    /* |g| < 2^27 and |o| <= 8: the products fit. */
-    p->a = (uint32_t)a0 + (uint32_t)ql__fl16(p->gx * g->ox + 8) +
-           (uint32_t)ql__fl16(p->gy * g->oy + 8);
+    p->gx = (uint32_t)gx;
+    p->gy = (uint32_t)gy;
+    p->gx5 = (uint32_t)(((uint64_t)gx + 16u) >> 5);  /* floor((gx + 16) / 32) mod 2^32 */
+    p->a = (uint32_t)a0 + ql__goff(gx, g->ox) + ql__goff(gy, g->oy);
 }
 
 QL_INLINE uint32_t ql__plane_at(const ql__plane *p, const ql__geom *g, int32_t col, int32_t row)
 {
-    return p->a + (uint32_t)(col - g->c0) * (uint32_t)p->gx +
-           (uint32_t)(row - g->r0) * (uint32_t)p->gy;
+    return p->a + (uint32_t)(col - g->c0) * p->gx + (uint32_t)(row - g->r0) * p->gy;
 }
 
 /* -------------------------------------------------------------- triangles */
@@ -239,7 +255,7 @@ static uint32_t ql__span_flat(const ql__tri *t, int32_t y, int32_t xl, int32_t x
                               uint8_t *rowp, uint16_t *zp)
 {
     const ql__bandv *v = t->v;
-    uint32_t z = ql__plane_at(&t->z, &t->g, xl, y), gz = (uint32_t)t->z.gx, n = 0;
+    uint32_t z = ql__plane_at(&t->z, &t->g, xl, y), gz = t->z.gx, n = 0;
     int32_t x;
     if (v->bpp == 2 && !v->dither) {
         uint16_t *p = (uint16_t *)(void *)rowp;
@@ -282,11 +298,11 @@ static uint32_t ql__span_g565(const ql__tri *t, int32_t y, int32_t xl, int32_t x
     uint32_t g = ql__plane_at(&t->ch[1], &t->g, xl, y) + 32768u;
     uint32_t b = ql__plane_at(&t->ch[2], &t->g, xl, y) + 32768u;
     uint32_t z = ql__plane_at(&t->z, &t->g, xl, y);
-    int32_t gr = t->ch[0].gx, gg = t->ch[1].gx, gb = t->ch[2].gx;
-    uint32_t gz = (uint32_t)t->z.gx, n = 0;
+    uint32_t gr = t->ch[0].gx, gg = t->ch[1].gx, gb = t->ch[2].gx;
+    uint32_t gz = t->z.gx, n = 0;
     /* R and B as 5.11 fields of one word, G as 6.26 in another. */
-    uint32_t grb = ((uint32_t)ql__sar(gr + 16, 5) << 16) + (uint32_t)ql__sar(gb + 16, 5);
-    uint32_t ggw = (uint32_t)gg << 10;
+    uint32_t grb = (t->ch[0].gx5 << 16) + t->ch[2].gx5;
+    uint32_t ggw = gg << 10;
     while (xl < xr) {
         int32_t cnt = xr - xl < QL__CHUNK ? xr - xl : QL__CHUNK, x;
         uint32_t rb = ((r >> 5) << 16) + (b >> 5), gw = g << 10;
@@ -318,9 +334,9 @@ static uint32_t ql__span_g565(const ql__tri *t, int32_t y, int32_t xl, int32_t x
         }
         if (!t->ztest)
             z += (uint32_t)cnt * gz;
-        r += (uint32_t)cnt * (uint32_t)gr;
-        g += (uint32_t)cnt * (uint32_t)gg;
-        b += (uint32_t)cnt * (uint32_t)gb;
+        r += (uint32_t)cnt * gr;
+        g += (uint32_t)cnt * gg;
+        b += (uint32_t)cnt * gb;
         xl += cnt;
     }
     return n;
@@ -334,8 +350,8 @@ static uint32_t ql__span_g888(const ql__tri *t, int32_t y, int32_t xl, int32_t x
     uint32_t g = ql__plane_at(&t->ch[1], &t->g, xl, y) + 32768u;
     uint32_t b = ql__plane_at(&t->ch[2], &t->g, xl, y) + 32768u;
     uint32_t z = ql__plane_at(&t->z, &t->g, xl, y);
-    uint32_t gr = (uint32_t)t->ch[0].gx, gg = (uint32_t)t->ch[1].gx, gb = (uint32_t)t->ch[2].gx;
-    uint32_t gz = (uint32_t)t->z.gx, n = 0;
+    uint32_t gr = t->ch[0].gx, gg = t->ch[1].gx, gb = t->ch[2].gx;
+    uint32_t gz = t->z.gx, n = 0;
     uint8_t *p = rowp + 3 * xl;
     int32_t x;
     for (x = xl; x < xr; x++, p += 3, r += gr, g += gg, b += gb, z += gz) {
@@ -370,12 +386,12 @@ static uint32_t ql__span_gany(const ql__tri *t, int32_t y, int32_t xl, int32_t x
                               uint8_t *rowp, uint16_t *zp)
 {
     const ql__bandv *v = t->v;
-    uint32_t a[3], ga[3], z = ql__plane_at(&t->z, &t->g, xl, y), gz = (uint32_t)t->z.gx, n = 0;
+    uint32_t a[3], ga[3], z = ql__plane_at(&t->z, &t->g, xl, y), gz = t->z.gx, n = 0;
     unsigned nch = v->fmt == QL_FMT_GRAY8 ? 1u : 3u, k;
     int32_t x;
     for (k = 0; k < nch; k++) {
         a[k] = ql__plane_at(&t->ch[k], &t->g, xl, y);
-        ga[k] = (uint32_t)t->ch[k].gx;
+        ga[k] = t->ch[k].gx;
     }
     for (x = xl; x < xr; x++, z += gz) {
         uint32_t off = v->dither ? ql__dith(x, y) : 32768u, px;
@@ -414,12 +430,12 @@ QL_INLINE ql_fix ql__unfb(uint32_t acc, unsigned fb)
 static uint32_t ql__span_phong(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
                                uint8_t *rowp, uint16_t *zp)
 {
-    uint32_t a[6], ga[6], z = ql__plane_at(&t->z, &t->g, xl, y), gz = (uint32_t)t->z.gx, n = 0;
+    uint32_t a[6], ga[6], z = ql__plane_at(&t->z, &t->g, xl, y), gz = t->z.gx, n = 0;
     int32_t x;
     unsigned k;
     for (k = 0; k < 6; k++) {
         a[k] = ql__plane_at(&t->ph[k], &t->g, xl, y);
-        ga[k] = (uint32_t)t->ph[k].gx;
+        ga[k] = t->ph[k].gx;
     }
     for (x = xl; x < xr; x++, z += gz) {
         bool draw = true;
@@ -548,7 +564,7 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
     if (t.ztest)
         ql__plane_init(&t.z, &t.g, 256 * s[0]->z + 128, 256 * s[1]->z + 128, 256 * s[2]->z + 128);
     else
-        t.z.a = 0, t.z.gx = t.z.gy = 0;
+        t.z.a = 0, t.z.gx = t.z.gy = t.z.gx5 = 0;
 
     switch (st->shading) {
     case QL_SHADE_GOURAUD: {
