@@ -70,6 +70,12 @@ if render "turntable" 20 20 --scene torus --size 20x20 --frames 3 -o "$tmp/spin-
   if cmp -s "$tmp/spin-00.ppm" "$tmp/spin-01.ppm"; then bad "turntable: frames 0 and 1 are identical"
   else ok "turntable: frames differ"; fi
 fi
+# an OBJ file (quads, CRLF line ends, no normals) drawn in the teapot's frame
+printf 'v -1 -1 -1\r\nv 1 -1 -1\r\nv 1 1 -1\r\nv -1 1 -1\r\nv -1 -1 1\r\nv 1 -1 1\r\nv 1 1 1\r\nv -1 1 1\r\nf 1 4 3 2\r\nf 5 6 7 8\r\nf 1 2 6 5\r\nf 3 4 8 7\r\nf 2 3 7 6\r\nf 1 5 8 4\r\n' > "$tmp/cube.obj"
+render "obj cube" 40 30 --obj "$tmp/cube.obj" --size 40x30 --shading flat -o "$tmp/o.ppm" &&
+  check_ppm "obj cube" "$tmp/o.ppm" 40 30
+printf 'v 0 0 0\nv 1 0 0\nf 1 2 3\n' > "$tmp/bad.obj"
+
 # band height must not change a pixel
 if render "bands 1" 30 20 --scene teapot --size 30x20 --band-lines 1 -o "$tmp/b1.ppm" &&
    render "bands 64" 30 20 --scene teapot --size 30x20 --band-lines 64 -o "$tmp/b64.ppm"; then
@@ -103,6 +109,7 @@ expect_err 2 "unknown option '--bogus'" --bogus
 expect_err 2 "unexpected argument 'teapot'" teapot
 expect_err 1 "cannot create: No such file or directory" --size 8x8 -o /nonexistent-dir/x/y.ppm
 expect_err 1 "$tmp/none.obj" --obj "$tmp/none.obj"
+expect_err 1 "$tmp/bad.obj:3: face index 3 out of range" --obj "$tmp/bad.obj"
 "$SIM" --help > "$tmp/out" 2>&1 && grep -q -- "--band-lines N" "$tmp/out" && ok "--help lists the options" || bad "--help"
 
 echo "qtest: $pass passed, $fail failed"

@@ -11,6 +11,7 @@
 #include <qlight/draw.h>
 #include <qlight/frame.h>
 
+#include "obj.h"
 #include "ppm.h"
 
 /* ------------------------------------------------------------------ job */
@@ -81,9 +82,34 @@ int qlsim_job_init(qlsim_job *job, const char *scene, const char *obj,
         return -1;
     }
     if (obj) {
-        set_err(err, errlen, ": --obj: the OBJ reader is not available in this build", obj);
-        qlsim_job_free(job);
-        return -1;
+        /* framed like the scene: the file's mesh is centred and scaled to
+         * the bounding sphere of the scene's own mesh, then put where it is */
+        ql_vec3 c = { 0, 0, 0 };
+        ql_fix r = QL_FIX_ONE;
+        ql_obj_options opt;
+        ql_obj *o = calloc(1, sizeof *o);
+        if (!o) {
+            set_err(err, errlen, ": out of memory", obj);
+            qlsim_job_free(job);
+            return -1;
+        }
+        if (ql_mesh_bounds(&job->mesh, &c, &r) != 0 || r <= 0)
+            r = QL_FIX_ONE;
+        memset(&opt, 0, sizeof opt);
+        opt.fit_radius = ql_ref_d(r);
+        if (ql_obj_load(obj, &opt, o, err, errlen) != 0) {
+            free(o);
+            qlsim_job_free(job);
+            return -1;
+        }
+        free(job->storage);
+        job->storage = NULL;
+        job->obj = o;
+        job->mesh = o->mesh;
+        job->fit_scale = QL_FIX_ONE;
+        job->fit_center.x = -c.x;
+        job->fit_center.y = -c.y;
+        job->fit_center.z = -c.z;
     }
     return 0;
 }
@@ -94,6 +120,11 @@ void qlsim_job_free(qlsim_job *job)
         return;
     free(job->storage);
     job->storage = NULL;
+    if (job->obj) {
+        ql_obj_free(job->obj);
+        free(job->obj);
+        job->obj = NULL;
+    }
     memset(&job->mesh, 0, sizeof job->mesh);
 }
 

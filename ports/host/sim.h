@@ -41,15 +41,16 @@ typedef struct {
     /* geometry */
     ql_mesh      mesh;
     ql_vec3      fit_center;    /* OBJ: model = scene model * S(fit_scale) * T(-fit_center) */
-    ql_fix       fit_scale;     /* 0: no fit (the named scenes) */
+    ql_fix       fit_scale;     /* 0: no fit (the named scenes); OBJ: 1, the reader scales */
     void        *storage;       /* heap arrays behind mesh (NULL for const meshes) */
     void        *obj;           /* loaded OBJ (host reader), or NULL */
 } qlsim_job;
 
 /**
  * Set up a job for a named scene, or for an OBJ file lit and framed like
- * the scene (the file's mesh is centred and scaled to the bounding sphere
- * of the scene's own mesh).  Defaults: the scene's shading, specular
+ * the scene: the OBJ reader centres the file's mesh on its bounding box
+ * and scales it to the radius of the scene mesh's bounding sphere
+ * (ql_mesh_bounds), and the model matrix moves it to that sphere's centre.  Defaults: the scene's shading, specular
  * model and size, 16-line bands, RGB888, no dither, back faces culled.
  * @param scene  a scene name, or NULL for the default (teapot)
  * @param obj    an OBJ file name, or NULL
