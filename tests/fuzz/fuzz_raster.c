@@ -269,8 +269,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             /* 2D: put, fill_rect, band_pixel */
             int32_t x = (op & 8u) ? fz_i32(&in) : (int32_t)fz_u8(&in) % (SMAX + 4) - 2;
             int32_t y = (op & 8u) ? fz_i32(&in) : (int32_t)fz_u8(&in) % (SMAX + 4) - 2;
-            int32_t x1 = (op & 16u) ? fz_i32(&in) : x + fz_u8(&in) % 16;
-            int32_t y1 = (op & 16u) ? fz_i32(&in) : y + fz_u8(&in) % 16;
+            int32_t x1 = (op & 16u) ? fz_i32(&in) : (int32_t)(x > INT32_MAX - 16 ? INT32_MAX : x + fz_u8(&in) % 16);
+            int32_t y1 = (op & 16u) ? fz_i32(&in) : (int32_t)(y > INT32_MAX - 16 ? INT32_MAX : y + fz_u8(&in) % 16);
             ql_rgb c = { fz_i32(&in), fz_i32(&in), fz_i32(&in) };
             if (op & 32u) {
                 ql_band_fill_rect(&t.b, x, y, x1, y1, c);
