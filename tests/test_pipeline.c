@@ -1,7 +1,8 @@
 /*
  * tests/test_pipeline.c - the fixed-point pipeline against the double one.
  *
- * For the teapot and torus scenes, Gouraud and Phong, RGB888: the fixed
+ * For the teapot and torus scenes, Gouraud and Phong (and flat on the
+ * teapot and the cube), RGB888: the fixed
  * pipeline (frame.h + draw.h, band by band, as qlight-sim renders) and the
  * double-precision pipeline of ports/host/ref/pipeline.c, fed the fixed
  * pipeline's snapped vertex positions (ql_draw_vertex_screen) and doing
@@ -142,5 +143,8 @@ int main(void)
     run("teapot", QLS_SHADE_PHONG);
     run("torus", QLS_SHADE_GOURAUD);
     run("torus", QLS_SHADE_PHONG);
+    /* not asked by the issue, same bounds: flat lights the centroid */
+    run("teapot", QLS_SHADE_FLAT);
+    run("cube", QLS_SHADE_FLAT);
     return qt_summary();
 }

@@ -26,7 +26,7 @@
 #include "sim.h"
 
 #define PROG "qlight-sim"
-#define MAX_SIZE 8192
+#define MAX_SIZE 4096
 #define MAX_FRAMES 100000
 
 static const char usage_text[] =
@@ -36,7 +36,7 @@ static const char usage_text[] =
     "  --scene NAME          sphere | teapot | torus | cube (default teapot)\n"
     "  --obj FILE            draw the mesh of an OBJ file, lit and framed like the scene\n"
     "  --shading MODE        flat | gouraud | phong (default: the scene's)\n"
-    "  --size WxH            image size, 1..8192 each (default: the scene's)\n"
+    "  --size WxH            image size, 1..4096 each (default: the scene's)\n"
     "  --band-lines N        rows per band, N >= 1 (default 16)\n"
     "  --format FMT          rgb565 | rgb888 | gray8 (default rgb888)\n"
     "  --dither              4x4 ordered dither (rgb565, gray8)\n"
