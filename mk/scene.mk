@@ -50,3 +50,17 @@ $(BUILD)/tests/test_draw: tests/test_draw.c $(HOST_LIB) $(LIB) $(ASSETS_LIB) $(T
 	$(CC) $(QL_HOST_FLAGS) -Itests -I$(TEAPOT_INC) $(CFLAGS) $(SAN) -MMD -MP $< -o $@ \
 	  $(ASSETS_LIB) $(HOST_LIB) $(LIB) $(LDFLAGS) -lm
 TEST_BINS += $(BUILD)/tests/test_draw
+HOST_SRCS += ports/host/obj.c
+
+# ---------------------------------------------------------------- OBJ
+# obj2c: OBJ -> const C mesh (16-bit indices) for firmware.
+OBJ2C := $(BUILD)/obj2c
+$(OBJ2C): tools/obj2c.c $(HOST_LIB) $(LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(QL_HOST_FLAGS) $(CFLAGS) $(SAN) -MMD -MP $< -o $@ $(HOST_LIB) $(LIB) $(LDFLAGS) -lm
+.PHONY: obj2c
+obj2c: $(OBJ2C)
+all: $(OBJ2C)
+TEST_BINS += $(BUILD)/tests/test_obj
+# test_obj runs BUILD/obj2c: build it first.
+$(BUILD)/tests/test_obj: $(OBJ2C)

@@ -1,0 +1,463 @@
+/*
+ * ports/host/obj.c - Wavefront OBJ reader (see obj.h).
+ */
+#include "obj.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct { double x, y, z; } dv3;
+
+typedef struct {
+    void  *data;
+    size_t count, cap, size;
+} vec;
+
+static int vec_push(vec *v, const void *item)
+{
+    if (v->count == v->cap) {
+        size_t nc = v->cap ? v->cap * 2 : 256;
+        void *nd = realloc(v->data, nc * v->size);
+        if (!nd)
+            return -1;
+        v->data = nd;
+        v->cap = nc;
+    }
+    memcpy((char *)v->data + v->count * v->size, item, v->size);
+    v->count++;
+    return 0;
+}
+
+/* A face corner: position index, normal index (-1: none), both 0-based. */
+typedef struct { long v, n; } corner;
+
+typedef struct {
+    const char *name;
+    char *err;
+    size_t errlen;
+    long line;
+} ctx;
+
+#if defined(__GNUC__)
+__attribute__((format(printf, 2, 3)))
+#endif
+static int fail(ctx *c, const char *fmt, ...)
+{
+    char msg[256];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    if (c->err && c->errlen) {
+        if (c->line > 0)
+            snprintf(c->err, c->errlen, "%s:%ld: %s", c->name, c->line, msg);
+        else
+            snprintf(c->err, c->errlen, "%s: %s", c->name, msg);
+    }
+    return -1;
+}
+
+static const char *const ignored[] = {
+    "o", "g", "s", "usemtl", "mtllib", "vt", "vp", "l", "p", "cstype", "deg", "bmat", "step",
+    "curv", "curv2", "surf", "parm", "trim", "hole", "scrv", "sp", "end", "con", "mg",
+    "bevel", "c_interp", "d_interp", "lod", "maplib", "usemap", "shadow_obj", "trace_obj",
+    "ctech", "stech", 0
+};
+
+/* Parse up to 3 doubles (v and vn); returns how many. */
+static int parse_numbers(ctx *c, char **p, double out[3], int want, const char *what)
+{
+    int n = 0;
+    while (n < want) {
+        char *end;
+        double d;
+        while (**p == ' ' || **p == '\t') (*p)++;
+        if (!**p)
+            break;
+        errno = 0;
+        d = strtod(*p, &end);
+        if (end == *p || (*end && !isspace((unsigned char)*end)))
+            return fail(c, "%s: '%.*s' is not a number", what, (int)strcspn(*p, " \t"), *p), -1;
+        if (!isfinite(d) || errno == ERANGE)
+            return fail(c, "%s: number out of range", what), -1;
+        out[n++] = d;
+        *p = end;
+    }
+    if (n < want)
+        return fail(c, "%s needs %d coordinates, found %d", what, want, n), -1;
+    return n;
+}
+
+/* Resolve a 1-based or negative OBJ index against count items so far. */
+static int resolve(ctx *c, long i, size_t count, const char *what, long *out)
+{
+    if (i == 0)
+        return fail(c, "%s index 0 (OBJ indices start at 1)", what);
+    if (i > 0) {
+        if ((size_t)i > count)
+            return fail(c, "%s index %ld out of range (%zu defined so far)", what, i, count);
+        *out = i - 1;
+    } else {
+        if ((size_t)(-i) > count)
+            return fail(c, "%s index %ld out of range (%zu defined so far)", what, i, count);
+        *out = (long)count + i;
+    }
+    return 0;
+}
+
+static int parse_corner(ctx *c, const char *tok, size_t len, size_t nv, size_t nn, corner *out)
+{
+    char buf[96];
+    char *p, *end;
+    long vi, ti = 0, ni = 0;
+    int have_n = 0;
+    if (len >= sizeof buf)
+        return fail(c, "face vertex '%.*s' too long", (int)len, tok);
+    memcpy(buf, tok, len);
+    buf[len] = 0;
+    p = buf;
+    errno = 0;
+    vi = strtol(p, &end, 10);
+    if (end == p || errno)
+        return fail(c, "bad face vertex '%s' (want v, v/vt, v//vn or v/vt/vn)", buf);
+    p = end;
+    if (*p == '/') {
+        p++;
+        if (*p != '/') {
+            ti = strtol(p, &end, 10);
+            if (end == p)
+                return fail(c, "bad face vertex '%s' (want v, v/vt, v//vn or v/vt/vn)", buf);
+            p = end;
+        }
+        if (*p == '/') {
+            p++;
+            ni = strtol(p, &end, 10);
+            if (end == p)
+                return fail(c, "bad face vertex '%s' (want v, v/vt, v//vn or v/vt/vn)", buf);
+            p = end;
+            have_n = 1;
+        }
+    }
+    if (*p)
+        return fail(c, "bad face vertex '%s' (want v, v/vt, v//vn or v/vt/vn)", buf);
+    (void)ti;   /* texture coordinates are ignored (their range is not checked) */
+    if (resolve(c, vi, nv, "face", &out->v))
+        return -1;
+    out->n = -1;
+    if (have_n && resolve(c, ni, nn, "face normal", &out->n))
+        return -1;
+    return 0;
+}
+
+/* Open-addressing map (v, n) -> mesh vertex. */
+typedef struct { long v, n; uint32_t id; int used; } slot;
+
+static uint32_t hash2(long v, long n)
+{
+    uint64_t h = (uint64_t)(v + 1) * 0x9E3779B97F4A7C15ull ^ (uint64_t)(n + 2) * 0xC2B2AE3D27D4EB4Full;
+    return (uint32_t)(h >> 32);
+}
+
+void ql_obj_free(ql_obj *obj)
+{
+    if (!obj)
+        return;
+    free(obj->positions);
+    free(obj->normals);
+    free(obj->indices);
+    memset(obj, 0, sizeof *obj);
+}
+
+int ql_obj_parse(const char *text, size_t len, const char *name, const ql_obj_options *opt,
+                 ql_obj *out, char *err, size_t errlen)
+{
+    ctx c = { name ? name : "<obj>", err, errlen, 0 };
+    vec pos = { 0, 0, 0, sizeof(dv3) }, nrm = { 0, 0, 0, sizeof(dv3) }, tris = { 0, 0, 0, sizeof(corner) };
+    vec facev = { 0, 0, 0, sizeof(corner) };
+    size_t off = 0, i;
+    char *line = NULL;
+    size_t linecap = 0;
+    int rc = -1;
+    slot *map = NULL;
+    size_t mapcap = 0;
+    uint32_t nverts = 0, ntris = 0;
+    long *vkey = NULL, *nkey = NULL;
+    dv3 *acc = NULL;
+    double ctr[3] = { 0, 0, 0 }, scale = 1;
+
+    if (!out)
+        return fail(&c, "no output");
+    memset(out, 0, sizeof *out);
+    if (err && errlen)
+        err[0] = 0;
+    while (off < len) {
+        size_t e = off, l;
+        char *p, *kw;
+        c.line++;
+        while (e < len && text[e] != '\n') e++;
+        l = e - off;
+        if (l + 1 > linecap) {
+            char *nl = realloc(line, l + 1);
+            if (!nl) { fail(&c, "out of memory"); goto done; }
+            line = nl;
+            linecap = l + 1;
+        }
+        memcpy(line, text + off, l);
+        line[l] = 0;
+        off = e + 1;
+        if (memchr(line, 0, l)) { fail(&c, "NUL byte: not a text file"); goto done; }
+        if (l && line[l - 1] == '\r') line[--l] = 0;
+        { char *h = strchr(line, '#'); if (h) *h = 0; }
+        p = line;
+        while (*p == ' ' || *p == '\t') p++;
+        if (!*p) continue;
+        kw = p;
+        while (*p && !isspace((unsigned char)*p)) p++;
+        if (*p) *p++ = 0;
+        if (strcmp(kw, "v") == 0 || strcmp(kw, "vn") == 0) {
+            double d[3];
+            int isv = kw[1] == 0;
+            if (parse_numbers(&c, &p, d, 3, isv ? "v" : "vn") < 0) goto done;
+            if (isv) {
+                /* an optional w (and colour extensions) may follow: ignored */
+                dv3 q = { d[0], d[1], d[2] };
+                if (!(opt && opt->fit_radius > 0) &&
+                    (fabs(q.x) >= 32767.5 || fabs(q.y) >= 32767.5 || fabs(q.z) >= 32767.5)) {
+                    fail(&c, "v (%g, %g, %g) outside the Q16 range |c| < 32768 (use a fit radius)", q.x, q.y, q.z);
+                    goto done;
+                }
+                if (vec_push(&pos, &q)) { fail(&c, "out of memory"); goto done; }
+            } else {
+                while (*p == ' ' || *p == '\t') p++;
+                if (*p) { fail(&c, "vn has more than 3 coordinates"); goto done; }
+                {
+                    dv3 q = { d[0], d[1], d[2] };
+                    if (vec_push(&nrm, &q)) { fail(&c, "out of memory"); goto done; }
+                }
+            }
+        } else if (strcmp(kw, "f") == 0) {
+            facev.count = 0;
+            for (;;) {
+                size_t tl;
+                corner cn;
+                while (*p == ' ' || *p == '\t') p++;
+                if (!*p) break;
+                tl = strcspn(p, " \t");
+                if (parse_corner(&c, p, tl, pos.count, nrm.count, &cn)) goto done;
+                if (vec_push(&facev, &cn)) { fail(&c, "out of memory"); goto done; }
+                p += tl;
+            }
+            if (facev.count < 3) { fail(&c, "face with %zu vertices (need at least 3)", facev.count); goto done; }
+            out->file_faces++;
+            for (i = 1; i + 1 < facev.count; i++) {
+                const corner *f = facev.data;
+                if (f[0].v == f[i].v || f[i].v == f[i + 1].v || f[0].v == f[i + 1].v) {
+                    out->dropped_triangles++;
+                    continue;
+                }
+                if (vec_push(&tris, &f[0]) || vec_push(&tris, &f[i]) || vec_push(&tris, &f[i + 1])) {
+                    fail(&c, "out of memory");
+                    goto done;
+                }
+            }
+        } else {
+            int k, known = 0;
+            for (k = 0; ignored[k]; k++)
+                if (strcmp(kw, ignored[k]) == 0) known = 1;
+            if (!known) { fail(&c, "unknown statement '%s'", kw); goto done; }
+        }
+    }
+    c.line = 0;
+    out->file_positions = (uint32_t)pos.count;
+    out->file_normals = (uint32_t)nrm.count;
+    if (tris.count == 0) { fail(&c, "no faces"); goto done; }
+    if (tris.count / 3 > QL_MESH_MAX_TRIANGLES) { fail(&c, "%zu triangles: too many", tris.count / 3); goto done; }
+
+    /* Fit: centre on the bounding box of the used positions, scale to fit_radius. */
+    {
+        const dv3 *P = pos.data;
+        double lo[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL }, hi[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL }, r2 = 0;
+        const corner *t = tris.data;
+        for (i = 0; i < tris.count; i++) {
+            const double *q = &P[t[i].v].x;
+            int k;
+            for (k = 0; k < 3; k++) {
+                if (q[k] < lo[k]) lo[k] = q[k];
+                if (q[k] > hi[k]) hi[k] = q[k];
+            }
+        }
+        if (opt && opt->fit_radius > 0) {
+            int k;
+            for (k = 0; k < 3; k++) ctr[k] = (lo[k] + hi[k]) / 2;
+            for (i = 0; i < tris.count; i++) {
+                const double *q = &P[t[i].v].x;
+                double d = (q[0] - ctr[0]) * (q[0] - ctr[0]) + (q[1] - ctr[1]) * (q[1] - ctr[1]) +
+                           (q[2] - ctr[2]) * (q[2] - ctr[2]);
+                if (d > r2) r2 = d;
+            }
+            scale = r2 > 0 ? opt->fit_radius / sqrt(r2) : 1;
+            if (opt->fit_radius >= 32767) { fail(&c, "fit radius %g does not fit Q16", opt->fit_radius); goto done; }
+            memcpy(out->fit_center, ctr, sizeof ctr);
+            out->fit_scale = scale;
+        } else {
+            /* (every v was checked against the Q16 range on its line) */
+            out->fit_scale = 0;
+        }
+    }
+
+    /* Distinct (v, vn) pairs -> mesh vertices. */
+    mapcap = 1;
+    while (mapcap < tris.count * 2) mapcap <<= 1;
+    map = calloc(mapcap, sizeof *map);
+    vkey = malloc(sizeof *vkey * tris.count);
+    nkey = malloc(sizeof *nkey * tris.count);
+    out->indices = malloc(sizeof *out->indices * tris.count);
+    if (!map || !vkey || !nkey || !out->indices) { fail(&c, "out of memory"); goto done; }
+    {
+        const corner *t = tris.data;
+        for (i = 0; i < tris.count; i++) {
+            uint32_t h = hash2(t[i].v, t[i].n) & (uint32_t)(mapcap - 1);
+            while (map[h].used && (map[h].v != t[i].v || map[h].n != t[i].n))
+                h = (h + 1) & (uint32_t)(mapcap - 1);
+            if (!map[h].used) {
+                if (nverts >= QL_MESH_MAX_VERTICES) {
+                    fail(&c, "more than %u distinct vertices: too many for 16-bit indices", QL_MESH_MAX_VERTICES);
+                    goto done;
+                }
+                map[h].used = 1;
+                map[h].v = t[i].v;
+                map[h].n = t[i].n;
+                map[h].id = nverts;
+                vkey[nverts] = t[i].v;
+                nkey[nverts] = t[i].n;
+                nverts++;
+            }
+            out->indices[i] = (ql_index)map[h].id;
+        }
+        ntris = (uint32_t)(tris.count / 3);
+    }
+    /* Face normals accumulated per file position (area-weighted). */
+    acc = calloc(pos.count, sizeof *acc);
+    out->positions = malloc(sizeof *out->positions * nverts);
+    out->normals = malloc(sizeof *out->normals * nverts);
+    if (!acc || !out->positions || !out->normals) { fail(&c, "out of memory"); goto done; }
+    {
+        const corner *t = tris.data;
+        const dv3 *P = pos.data;
+        for (i = 0; i < tris.count; i += 3) {
+            dv3 a = P[t[i].v], b = P[t[i + 1].v], d = P[t[i + 2].v];
+            dv3 e1 = { b.x - a.x, b.y - a.y, b.z - a.z }, e2 = { d.x - a.x, d.y - a.y, d.z - a.z };
+            dv3 n = { e1.y * e2.z - e1.z * e2.y, e1.z * e2.x - e1.x * e2.z, e1.x * e2.y - e1.y * e2.x };
+            int k;
+            for (k = 0; k < 3; k++) {
+                acc[t[i + k].v].x += n.x;
+                acc[t[i + k].v].y += n.y;
+                acc[t[i + k].v].z += n.z;
+            }
+        }
+    }
+    {
+        const dv3 *P = pos.data, *N = nrm.data;
+        uint32_t v;
+        for (v = 0; v < nverts; v++) {
+            const dv3 *p = &P[vkey[v]];
+            dv3 n = { 0, 0, 0 };
+            double l;
+            double q[3] = { (p->x - ctr[0]) * scale, (p->y - ctr[1]) * scale, (p->z - ctr[2]) * scale };
+            out->positions[v].x = (ql_fix)lround(q[0] * 65536);
+            out->positions[v].y = (ql_fix)lround(q[1] * 65536);
+            out->positions[v].z = (ql_fix)lround(q[2] * 65536);
+            if (nkey[v] >= 0)
+                n = N[nkey[v]];
+            l = sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+            if (!(l > 1e-30)) {
+                n = acc[vkey[v]];
+                l = sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+                out->computed_normals++;
+            }
+            if (l > 0) {
+                out->normals[v].x = (ql_fix)lround(n.x / l * 65536);
+                out->normals[v].y = (ql_fix)lround(n.y / l * 65536);
+                out->normals[v].z = (ql_fix)lround(n.z / l * 65536);
+            } else {
+                out->normals[v].x = out->normals[v].y = out->normals[v].z = 0;
+            }
+        }
+    }
+    out->mesh.positions = out->positions;
+    out->mesh.normals = out->normals;
+    out->mesh.indices = out->indices;
+    out->mesh.vertex_count = nverts;
+    out->mesh.triangle_count = ntris;
+    {
+        uint32_t bad;
+        if (ql_mesh_validate(&out->mesh, &bad) != QL_MESH_OK) { fail(&c, "internal: mesh does not validate"); goto done; }
+    }
+    rc = 0;
+done:
+    free(line);
+    free(pos.data);
+    free(nrm.data);
+    free(tris.data);
+    free(facev.data);
+    free(map);
+    free(vkey);
+    free(nkey);
+    free(acc);
+    if (rc)
+        ql_obj_free(out);
+    return rc;
+}
+
+int ql_obj_load(const char *path, const ql_obj_options *opt, ql_obj *out, char *err, size_t errlen)
+{
+    FILE *f;
+    char *buf = NULL;
+    size_t n = 0, cap = 0;
+    int rc;
+    if (out)
+        memset(out, 0, sizeof *out);
+    if (!path) {
+        if (err && errlen) snprintf(err, errlen, "<obj>: no file name");
+        return -1;
+    }
+    f = fopen(path, "rb");
+    if (!f) {
+        if (err && errlen) snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+        return -1;
+    }
+    for (;;) {
+        size_t got;
+        if (n == cap) {
+            size_t nc = cap ? cap * 2 : 65536;
+            char *nb = realloc(buf, nc);
+            if (!nb) {
+                free(buf);
+                fclose(f);
+                if (err && errlen) snprintf(err, errlen, "%s: out of memory", path);
+                return -1;
+            }
+            buf = nb;
+            cap = nc;
+        }
+        got = fread(buf + n, 1, cap - n, f);
+        n += got;
+        if (got == 0)
+            break;
+    }
+    if (ferror(f)) {
+        free(buf);
+        fclose(f);
+        if (err && errlen) snprintf(err, errlen, "%s: read error", path);
+        return -1;
+    }
+    fclose(f);
+    rc = ql_obj_parse(buf ? buf : "", n, path, opt, out, err, errlen);
+    free(buf);
+    return rc;
+}
