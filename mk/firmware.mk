@@ -66,7 +66,7 @@ define fw_lib
 FW_LIB_OBJS_$(1)-$(2) := $$(LIB_SRCS:src/%.c=$(FWB)/lib/$(1)-$(2)/%.o)
 $(FWB)/lib/$(1)-$(2)/%.o: src/%.c
 	@mkdir -p $$(dir $$@)
-	$(FW_CC_$(1)) $$(QL_LIB_FLAGS) $(FW_ARCH_$(1)) -$(2) -g -fstack-usage -c $$< -o $$@
+	$(FW_CC_$(1)) $$(QL_LIB_FLAGS) $(FW_ARCH_$(1)) -$(2) -g -fstack-usage -fcallgraph-info=su -MMD -MP -c $$< -o $$@
 $(FWB)/lib/$(1)-$(2)/libqlight.a: $$(FW_LIB_OBJS_$(1)-$(2))
 	rm -f $$@
 	$(patsubst %gcc,%ar,$(FW_CC_$(1))) rcs $$@ $$^
@@ -173,20 +173,6 @@ fw-check-pedantic:
 	    { echo "fw-check-pedantic: FAIL $$s for $$t -$$o"; exit 1; }; n=$$((n + 1)); \
 	done; done; done; echo "fw-check-pedantic: ok, $$n compiles (-std=c99 -pedantic -Werror, QL_WARN) for $(FW_TARGETS) at -O2 and -Os"
 
-# ---------------------------------------------------------------- test-mcu
-FW_LOGS := $(FWB)/logs
-FW_TEST_CMDS = $(foreach m,$(FW_MACHINES),"tests/mcu/qemu.sh --log $(FW_LOGS)/core-$(m).txt $(m) $(FWB)/$(m)/test_mcu_core.elf") \
-	$(foreach c,$(FW_HOST_CCS),"set -o pipefail; $(FWB)/host-$(c)/test_mcu_core | tee $(FW_LOGS)/core-host-$(c).txt") \
-	"tests/mcu/same_digests.sh $(foreach c,$(FW_HOST_CCS),$(FW_LOGS)/core-host-$(c).txt) $(foreach m,$(FW_MACHINES),$(FW_LOGS)/core-$(m).txt)"
-
-test-mcu: fw-deps
-	@$(MAKE) --no-print-directory fw-test-build
-	@rm -rf $(FW_LOGS); mkdir -p $(FW_LOGS)
-	@tests/run.sh $(FW_TEST_CMDS)
-
-.PHONY: fw-test-build
-fw-test-build: $(FW_CORE_ELFS) $(FW_HOST_BINS)
-
 # ---------------------------------------------------------------- bench-mcu
 # The bench links libm for the float/double comparison code (newlib on Arm,
 # picolibc on RISC-V, whose riscv64-unknown-elf toolchain has no libc).
@@ -235,3 +221,96 @@ bench-mcu: fw-deps
 	@rm -rf $(FW_BENCH_LOGS); mkdir -p $(FW_BENCH_LOGS)
 	$(foreach m,$(FW_MACHINES),$(foreach o,$(FW_OPTS),$(call fw_bench_run,$(m),$(o))))
 	@tests/mcu/bench_table.sh $(FW_BENCH_LOGS) | tee $(FW_BENCH_LOGS)/table.txt
+
+# ---------------------------------------------------------------- example firmware
+# The sphere scene's mesh as a const C array (generated on the host by the
+# library itself; the 16 KB microbit keeps meshes in flash), the teapot
+# from mk/scene.mk ($(TEAPOT_C)), the scene definitions from ports/host/scenes.c.
+FW_GEN := $(FWB)/gen
+# mk/scene.mk is read after this file: its TEAPOT_C/TEAPOT_H/TEAPOT_INC are
+# taken here by their documented values (checked against scene.mk's own
+# when the teapot object is built, so a change there fails loudly).
+FW_TEAPOT_INC := $(BUILD)/gen
+FW_TEAPOT_C := $(FW_TEAPOT_INC)/teapot.c
+FW_TEAPOT_H := $(FW_TEAPOT_INC)/teapot.h
+FW_GEN_MESH := $(FWB)/tools/gen_mesh
+$(FW_GEN_MESH): $(FW_DIR)/gen_mesh.c ports/host/scenes.c ports/host/scenes.h $(FW_TEAPOT_C) $(LIB_SRCS)
+	@mkdir -p $(dir $@)
+	$(HOSTCC) $(QL_HOST_FLAGS) -O2 -Iports/host -I$(FW_TEAPOT_INC) $< ports/host/scenes.c $(FW_TEAPOT_C) $(LIB_SRCS) -o $@ -lm
+$(FW_GEN)/fw_sphere.c: $(FW_GEN_MESH)
+	@mkdir -p $(dir $@)
+	$(FW_GEN_MESH) sphere fw_sphere $@ $(FW_GEN)/fw_sphere.h
+$(FW_GEN)/fw_sphere.h: $(FW_GEN)/fw_sphere.c
+
+FW_SCENE_SRCS := ports/host/scenes.c $(FW_TEAPOT_C) $(FW_GEN)/fw_sphere.c
+FW_SCENE_INC := -Iports/host -I$(FW_TEAPOT_INC) -I$(FW_GEN)
+# Band height and vertex work per machine (see main.c).
+FW_MAIN_DEFS_microbit := -DFW_BAND_ROWS=8 -DFW_VERTEX_BUFFER=0
+FW_MAIN_DEFS_mps2-an385 := -DFW_BAND_ROWS=16 -DFW_VERTEX_BUFFER=1
+FW_MAIN_DEFS_mps2-an386 := -DFW_BAND_ROWS=16 -DFW_VERTEX_BUFFER=1
+FW_MAIN_DEFS_virt := -DFW_BAND_ROWS=16 -DFW_VERTEX_BUFFER=1
+
+define fw_main
+$(FWB)/$(1)/main/main.o: $(FW_DIR)/main.c $(FW_DIR)/fw.h $(FW_TEAPOT_H) $(FW_GEN)/fw_sphere.h
+	@mkdir -p $$(dir $$@)
+	$(FW_CC_$(FW_T_$(1))) $(FW_CFLAGS) $(FW_ARCH_$(FW_T_$(1))) -DQL_FW $(FW_SCENE_INC) \
+		$(FW_MAIN_DEFS_$(1)) -MMD -MP -c $$< -o $$@
+$(FWB)/$(1)/main/scenes.o: ports/host/scenes.c ports/host/scenes.h
+	@mkdir -p $$(dir $$@)
+	$(FW_CC_$(FW_T_$(1))) $$(QL_LIB_FLAGS) $(FW_ARCH_$(FW_T_$(1))) -O2 $(FW_SCENE_INC) -c $$< -o $$@
+$(FWB)/$(1)/main/teapot.o: $(FW_TEAPOT_C) $(FW_TEAPOT_H)
+	@mkdir -p $$(dir $$@)
+	@test "$$(TEAPOT_C)" = "$(FW_TEAPOT_C)" || { echo "firmware.mk: TEAPOT_C moved to $$(TEAPOT_C)"; exit 1; }
+	$(FW_CC_$(FW_T_$(1))) $$(QL_LIB_FLAGS) $(FW_ARCH_$(FW_T_$(1))) -O2 $(FW_SCENE_INC) -c $$< -o $$@
+$(FWB)/$(1)/main/fw_sphere.o: $(FW_GEN)/fw_sphere.c $(FW_GEN)/fw_sphere.h
+	@mkdir -p $$(dir $$@)
+	$(FW_CC_$(FW_T_$(1))) $$(QL_LIB_FLAGS) $(FW_ARCH_$(FW_T_$(1))) -O2 $(FW_SCENE_INC) -c $$< -o $$@
+FW_MAIN_OBJS_$(1) := $(addprefix $(FWB)/$(1)/main/,main.o scenes.o teapot.o fw_sphere.o)
+endef
+$(foreach m,$(FW_MACHINES),$(eval $(call fw_main,$(m))))
+
+define fw_main_link
+$(FWB)/$(1)/main-$(2).elf: $$(FW_MAIN_OBJS_$(1)) $(FWB)/lib/$(FW_T_$(1))-$(2)/libqlight.a $(FWB)/$(1)/librt-nofloat.a
+	$$(call fw_link_cmd,$(1),$$@,$$(FW_MAIN_OBJS_$(1)) $(FWB)/lib/$(FW_T_$(1))-$(2)/libqlight.a,librt-nofloat)
+endef
+$(foreach m,$(FW_MACHINES),$(foreach o,$(FW_OPTS),$(eval $(call fw_main_link,$(m),$(o)))))
+
+# The same example on the host (gcc, clang): the CRCs every target must match.
+define fw_host_main
+$(FWB)/host-$(1)/main: $(FW_DIR)/main.c $$(FW_SCENE_SRCS) $(FW_GEN)/fw_sphere.h $(FW_TEAPOT_H) $$(LIB_SRCS)
+	@mkdir -p $$(dir $$@)
+	$(1) $$(QL_HOST_FLAGS) -O2 $(FW_SCENE_INC) $$< $$(FW_SCENE_SRCS) $$(LIB_SRCS) -o $$@
+endef
+$(foreach c,$(FW_HOST_CCS),$(eval $(call fw_host_main,$(c))))
+
+FW_MAIN_ELFS := $(foreach m,$(FW_MACHINES),$(foreach o,$(FW_OPTS),$(FWB)/$(m)/main-$(o).elf))
+FW_HOST_MAINS := $(foreach c,$(FW_HOST_CCS),$(FWB)/host-$(c)/main)
+
+firmware: fw-deps
+	@$(MAKE) --no-print-directory $(foreach t,$(FW_TARGETS),$(foreach o,$(FW_OPTS),$(FWB)/lib/$(t)-$(o)/libqlight.a)) $(FW_MAIN_ELFS)
+	@for e in $(FW_MAIN_ELFS); do echo "firmware: $$e"; done
+
+# ---------------------------------------------------------------- test-mcu
+# 1. tests/mcu/test_mcu_core.c on every machine and on the host (gcc,
+#    clang); its digests must be equal everywhere;
+# 2. the example firmware (main.c, library -O2) on every machine, under
+#    -icount (so its instruction counts are the real ones), and on the host:
+#    the six frame CRCs must be equal everywhere, the microbit rendering
+#    8-line bands with per-band vertex work, the others 16-line bands with
+#    the per-frame vertex buffer.
+FW_LOGS := $(FWB)/logs
+FW_TEST_CMDS = \
+	$(foreach m,$(FW_MACHINES),"tests/mcu/qemu.sh --log $(FW_LOGS)/core-$(m).txt $(m) $(FWB)/$(m)/test_mcu_core.elf") \
+	$(foreach c,$(FW_HOST_CCS),"set -o pipefail; $(FWB)/host-$(c)/test_mcu_core | tee $(FW_LOGS)/core-host-$(c).txt") \
+	"tests/mcu/same_digests.sh $(foreach c,$(FW_HOST_CCS),$(FW_LOGS)/core-host-$(c).txt) $(foreach m,$(FW_MACHINES),$(FW_LOGS)/core-$(m).txt)" \
+	$(foreach m,$(FW_MACHINES),"tests/mcu/qemu.sh --icount $(FW_SHIFT_$(m)) --log $(FW_LOGS)/frames-$(m).txt $(m) $(FWB)/$(m)/main-O2.elf") \
+	$(foreach c,$(FW_HOST_CCS),"set -o pipefail; $(FWB)/host-$(c)/main | tee $(FW_LOGS)/frames-host-$(c).txt") \
+	"tests/mcu/same_digests.sh $(foreach c,$(FW_HOST_CCS),$(FW_LOGS)/frames-host-$(c).txt) $(foreach m,$(FW_MACHINES),$(FW_LOGS)/frames-$(m).txt)"
+
+.PHONY: fw-test-build
+fw-test-build: $(FW_CORE_ELFS) $(FW_HOST_BINS) $(foreach m,$(FW_MACHINES),$(FWB)/$(m)/main-O2.elf) $(FW_HOST_MAINS)
+
+test-mcu: fw-deps
+	@$(MAKE) --no-print-directory fw-test-build
+	@rm -rf $(FW_LOGS); mkdir -p $(FW_LOGS)
+	@tests/run.sh $(FW_TEST_CMDS)
