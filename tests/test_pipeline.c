@@ -23,7 +23,7 @@
 #include "qtest.h"
 #include "sim.h"
 
-static void run(const char *scene, qls_shading shading)
+static void run(const char *scene, qls_shading shading, unsigned frame, unsigned frames)
 {
     char name[160], err[256];
     qlsim_job job;
@@ -37,8 +37,8 @@ static void run(const char *scene, qls_shading shading)
     int maxd = 0, rc;
     double sse = 0, sum = 0;
 
-    snprintf(name, sizeof name, "pipeline: %s %s, fixed vs double over same-triangle pixels",
-             scene, qlsim_shading_name(shading));
+    snprintf(name, sizeof name, "pipeline: %s %s frame %u/%u, fixed vs double over same-triangle "
+             "pixels", scene, qlsim_shading_name(shading), frame, frames);
     qt_case(name);
     rc = qlsim_job_init(&job, scene, NULL, err, sizeof err);
     QT_CHECK(rc == 0, "job: %s", err);
@@ -60,10 +60,10 @@ static void run(const char *scene, qls_shading shading)
         QT_CHECK(0, "out of memory");
         goto out;
     }
-    rc = qlsim_render_fixed_ex(&job, 0, 1, fx, cov, tf, depth, tdepth, err, sizeof err);
+    rc = qlsim_render_fixed_ex(&job, frame, frames, fx, cov, tf, depth, tdepth, err, sizeof err);
     QT_CHECK(rc == 0, "fixed: %s", err);
     if (rc == 0) {
-        rc = qlsim_render_reference(&job, 0, 1, rf, tr, err, sizeof err);
+        rc = qlsim_render_reference(&job, frame, frames, rf, tr, err, sizeof err);
         QT_CHECK(rc == 0, "reference: %s", err);
     }
     if (rc != 0)
@@ -102,12 +102,12 @@ static void run(const char *scene, qls_shading shading)
     }
     {
         double mse = same ? sse / (3.0 * (double)same) : 0;
-        printf("%-7s %-7s %dx%d: covered fixed %ld, double %ld, both %ld; same triangle %ld, "
-               "differs %ld\n", scene, qlsim_shading_name(shading), job.width, job.height,
+        printf("%-7s %-7s %u/%u %dx%d: covered fixed %ld, double %ld, both %ld; same triangle %ld, "
+               "differs %ld\n", scene, qlsim_shading_name(shading), frame, frames, job.width, job.height,
                cov_f, cov_r, both, same, differ);
-        printf("%-7s %-7s within 1 level %.3f%% (bound >= 99%%), beyond 3: %ld (bound 0), max %d, "
+        printf("%-7s %-7s %u/%u within 1 level %.3f%% (bound >= 99%%), beyond 3: %ld (bound 0), max %d, "
                "mean %.4f, PSNR %.2f dB; |d| histogram 0..6,7+: %ld %ld %ld %ld %ld %ld %ld %ld\n",
-               scene, qlsim_shading_name(shading), same ? 100.0 * (double)within1 / (double)same : 0.0,
+               scene, qlsim_shading_name(shading), frame, frames, same ? 100.0 * (double)within1 / (double)same : 0.0,
                beyond3, maxd, same ? sum / (3.0 * (double)same) : 0.0,
                mse > 0 ? 10.0 * log10(255.0 * 255.0 / mse) : 99.0, hist[0], hist[1], hist[2],
                hist[3], hist[4], hist[5], hist[6], hist[7]);
@@ -139,12 +139,18 @@ out:
 
 int main(void)
 {
-    run("teapot", QLS_SHADE_GOURAUD);
-    run("teapot", QLS_SHADE_PHONG);
-    run("torus", QLS_SHADE_GOURAUD);
-    run("torus", QLS_SHADE_PHONG);
+    unsigned k;
+    run("teapot", QLS_SHADE_GOURAUD, 0, 1);
+    run("teapot", QLS_SHADE_PHONG, 0, 1);
+    run("torus", QLS_SHADE_GOURAUD, 0, 1);
+    run("torus", QLS_SHADE_PHONG, 0, 1);
+    /* more poses: three more turntable frames of the teapot and torus */
+    for (k = 1; k < 4; k++) {
+        run("teapot", k & 1 ? QLS_SHADE_PHONG : QLS_SHADE_GOURAUD, k, 4);
+        run("torus", k & 1 ? QLS_SHADE_GOURAUD : QLS_SHADE_PHONG, k, 4);
+    }
     /* not asked by the issue, same bounds: flat lights the centroid */
-    run("teapot", QLS_SHADE_FLAT);
-    run("cube", QLS_SHADE_FLAT);
+    run("teapot", QLS_SHADE_FLAT, 0, 1);
+    run("cube", QLS_SHADE_FLAT, 0, 1);
     return qt_summary();
 }
