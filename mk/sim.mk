@@ -66,7 +66,6 @@ docs-images:
 	./$(SIM_BIN) --scene cube -o out/docs/cube.ppm
 	./$(SIM_BIN) --scene teapot --shading flat -o out/docs/teapot-flat.ppm
 	./$(SIM_BIN) --scene teapot --shading gouraud -o out/docs/teapot-gouraud.ppm
-	./$(SIM_BIN) --scene teapot --shading phong -o out/docs/teapot-phong.ppm
 	./$(SIM_BIN) --scene teapot --format rgb565 -o out/docs/teapot-rgb565.ppm
 	./$(SIM_BIN) --scene teapot --format rgb565 --dither -o out/docs/teapot-rgb565-dither.ppm
 	./$(SIM_BIN) --scene sphere --diff out/docs/sphere-diff.ppm -o out/docs/sphere-fixed.ppm
