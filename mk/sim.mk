@@ -53,7 +53,7 @@ test-bins: $(SIM_BIN)
 # ---------------------------------------------------------------- docs
 # Small PNGs the README shows (committed; regenerate with make docs-images).
 DOCS_IMAGES := docs/demo.png docs/sphere.png docs/torus.png docs/cube.png \
-	docs/teapot-flat.png docs/teapot-gouraud.png docs/teapot-phong.png \
+	docs/teapot-flat.png docs/teapot-gouraud.png \
 	docs/teapot-rgb565.png docs/teapot-rgb565-dither.png docs/sphere-diff.png
 
 docs-images:
