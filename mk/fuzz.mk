@@ -27,6 +27,7 @@ FUZZ_CFLAGS := -O1 -g
 fz_have = $(and $(wildcard include/qlight/$(1)),$(filter $(2),$(QLIGHT_SRC_NAMES)))
 
 FUZZ_TARGETS := fuzz_fix fuzz_shade
+FUZZ_TARGETS += $(if $(filter shade_fast.c,$(QLIGHT_SRC_NAMES)),fuzz_shade_fast)
 FUZZ_TARGETS += $(if $(and $(call fz_have,panel.h,panel.c),$(wildcard ports/host/panel_emu.c)),fuzz_panel)
 FUZZ_TARGETS += $(if $(call fz_have,raster.h,raster.c),fuzz_raster)
 FUZZ_TARGETS += $(if $(and $(call fz_have,mesh.h,mesh.c),$(call fz_have,draw.h,draw.c)),fuzz_mesh)
