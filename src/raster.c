@@ -30,6 +30,13 @@
 #define QL__SAFE    (2048L * QL_SUBPIXEL) /* bbox extent for the unclamped loops */
 #define QL__CHUNK   1024                  /* packed RGB565 spans re-anchor this often */
 
+/* Span loops stay out of line: each gets the registers to itself. */
+#if defined(__GNUC__)
+#define QL__SPAN static __attribute__((noinline)) void
+#else
+#define QL__SPAN static void
+#endif
+
 /* floor(a / 2^s), 0 <= s <= 31, without shifting a negative value. */
 QL_INLINE int32_t ql__sar(int32_t a, unsigned s)
 {
@@ -251,29 +258,51 @@ QL_INLINE uint32_t ql__dith(int32_t x, int32_t y)
     return 4096u * ql__bayer[((uint32_t)y & 3u) * 4u + ((uint32_t)x & 3u)] + 2048u;
 }
 
-static uint32_t ql__span_flat(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
-                              uint8_t *rowp, uint16_t *zp)
+/* 16-bit pixel swap for RGB565_BE on a little-endian CPU (REV16 on Arm). */
+QL_INLINE uint32_t ql__swap16(uint32_t c)
+{
+#if defined(__GNUC__)
+    return __builtin_bswap16((uint16_t)c);
+#else
+    return ((c & 0xFFu) << 8) | ((c >> 8) & 0xFFu);
+#endif
+}
+
+/* The 16-bit loops below walk a negative byte offset up to zero from the
+ * span's end, so one register indexes both the pixel and the depth row and
+ * doubles as the loop counter (ldrh/strh [base, off] on Thumb-1). */
+#define QL__AT16(base, off) (*(uint16_t *)(void *)((base) + (off)))
+
+QL__SPAN ql__span_flat(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
+                       uint8_t *rowp, uint16_t *zp)
 {
     const ql__bandv *v = t->v;
-    uint32_t z = ql__plane_at(&t->z, &t->g, xl, y), gz = t->z.gx, n = 0;
+    uint32_t z = ql__plane_at(&t->z, &t->g, xl, y), gz = t->z.gx;
     int32_t x;
     if (v->bpp == 2 && !v->dither) {
-        uint16_t *p = (uint16_t *)(void *)rowp;
-        uint16_t c = ql__px16(v->fmt == QL_FMT_RGB565_BE && t->little, t->flat[0]);
+        uint32_t c = t->flat[0];
+        uint8_t *pe = rowp + 2 * xr;
+        int32_t off = -2 * (xr - xl);
+        if (v->fmt == QL_FMT_RGB565_BE && t->little)
+            c = ql__swap16(c);
         if (!t->ztest) {
-            for (x = xl; x < xr; x++)
-                p[x] = c;
-            return (uint32_t)(xr - xl);
+            do {
+                QL__AT16(pe, off) = (uint16_t)c;
+                off += 2;
+            } while (off);
+        } else {
+            uint8_t *ze = (uint8_t *)(zp + xr);
+            do {
+                uint32_t zz = z >> 8;
+                if (zz < QL__AT16(ze, off)) {
+                    QL__AT16(ze, off) = (uint16_t)zz;
+                    QL__AT16(pe, off) = (uint16_t)c;
+                }
+                z += gz;
+                off += 2;
+            } while (off);
         }
-        for (x = xl; x < xr; x++, z += gz) {
-            uint32_t zz = z >> 8;
-            if (zz < zp[x]) {
-                zp[x] = (uint16_t)zz;
-                p[x] = c;
-                n++;
-            }
-        }
-        return n;
+        return;
     }
     for (x = xl; x < xr; x++, z += gz) {
         if (t->ztest) {
@@ -283,54 +312,121 @@ static uint32_t ql__span_flat(const ql__tri *t, int32_t y, int32_t xl, int32_t x
             zp[x] = (uint16_t)zz;
         }
         ql__store(v->fmt, rowp, x, t->flat[(uint32_t)x & 3u]);
-        n++;
     }
-    return n;
+    return;
 }
 
-/* Gouraud, RGB565(_BE), no dither or gamma, safe triangle: two packed words. */
-static uint32_t ql__span_g565(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
-                              uint8_t *rowp, uint16_t *zp)
+/*
+ * The depth-tested packed RGB565 loop in Thumb-1 for armv6-m (Cortex-M0/M0+):
+ * GCC spills two of its eleven live values, this keeps the eight that the
+ * body touches in r0-r7 and the three increments in r8-r12 (ADD takes high
+ * registers): 20 instructions for a drawn RGB565_BE pixel, 19 native, 9 for
+ * a pixel behind.  Same arithmetic as the C loop, so the same pixels.
+ * GCC at -O1 and above except -Os (which cannot spare the eight low
+ * registers); define QL_RASTER_NO_ASM to use the C loop everywhere.
+ */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__ARM_ARCH_6M__) && \
+    defined(__thumb__) && defined(__OPTIMIZE__) && !defined(__OPTIMIZE_SIZE__) && \
+    !defined(QL_RASTER_NO_ASM)
+#define QL__ASM_M0 1
+#define QL__G565_ASM(SWAP)                                                     \
+    __asm__ volatile(                                                          \
+        ".syntax unified\n"                                                   \
+        "1:\n\t"                                                               \
+        "ldrh  %[t2], [%[ze], %[off]]\n\t"                                     \
+        "lsrs  %[t1], %[z], #8\n\t"                                            \
+        "cmp   %[t1], %[t2]\n\t"                                               \
+        "bhs   2f\n\t"                                                         \
+        "strh  %[t1], [%[ze], %[off]]\n\t"                                     \
+        "lsrs  %[t1], %[rb], #27\n\t"                                          \
+        "lsls  %[t1], %[t1], #11\n\t"                                          \
+        "lsrs  %[t2], %[gw], #26\n\t"                                          \
+        "lsls  %[t2], %[t2], #5\n\t"                                           \
+        "orrs  %[t1], %[t2]\n\t"                                               \
+        "lsls  %[t2], %[rb], #16\n\t"                                          \
+        "lsrs  %[t2], %[t2], #27\n\t"                                          \
+        "orrs  %[t1], %[t2]\n\t"                                               \
+        SWAP                                                                   \
+        "strh  %[t1], [%[pe], %[off]]\n"                                       \
+        "2:\n\t"                                                               \
+        "add   %[z], %[gz]\n\t"                                                \
+        "add   %[rb], %[grb]\n\t"                                              \
+        "add   %[gw], %[ggw]\n\t"                                              \
+        "adds  %[off], #2\n\t"                                                 \
+        "bne   1b\n\t"                                                         \
+        : [off] "+l"(off), [rb] "+l"(rb), [z] "+l"(z), [gw] "+l"(gw),          \
+          [t1] "=&l"(t1), [t2] "=&l"(t2)                                       \
+        : [ze] "l"(ze), [pe] "l"(pe), [grb] "h"(grb), [ggw] "h"(ggw),          \
+          [gz] "h"(gz)                                                         \
+        : "cc", "memory")
+#else
+#define QL__ASM_M0 0
+#endif
+
+/* Gouraud, RGB565(_BE), no dither or gamma, safe triangle: R and B as 5.11
+ * fields of one word, G as 6.26 in another (see the header's accuracy). */
+QL__SPAN ql__span_g565(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
+                       uint8_t *rowp, uint16_t *zp)
 {
-    uint16_t *p = (uint16_t *)(void *)rowp;
     bool swap = t->v->fmt == QL_FMT_RGB565_BE && t->little;
     uint32_t r = ql__plane_at(&t->ch[0], &t->g, xl, y) + 32768u;
     uint32_t g = ql__plane_at(&t->ch[1], &t->g, xl, y) + 32768u;
     uint32_t b = ql__plane_at(&t->ch[2], &t->g, xl, y) + 32768u;
     uint32_t z = ql__plane_at(&t->z, &t->g, xl, y);
-    uint32_t gr = t->ch[0].gx, gg = t->ch[1].gx, gb = t->ch[2].gx;
-    uint32_t gz = t->z.gx, n = 0;
-    /* R and B as 5.11 fields of one word, G as 6.26 in another. */
-    uint32_t grb = (t->ch[0].gx5 << 16) + t->ch[2].gx5;
-    uint32_t ggw = gg << 10;
+    uint32_t gr = t->ch[0].gx, gg = t->ch[1].gx, gb = t->ch[2].gx, gz = t->z.gx;
+    uint32_t grb = (t->ch[0].gx5 << 16) + t->ch[2].gx5, ggw = gg << 10;
     while (xl < xr) {
-        int32_t cnt = xr - xl < QL__CHUNK ? xr - xl : QL__CHUNK, x;
+        int32_t cnt = xr - xl < QL__CHUNK ? xr - xl : QL__CHUNK;
         uint32_t rb = ((r >> 5) << 16) + (b >> 5), gw = g << 10;
+        uint8_t *pe = rowp + 2 * (xl + cnt);
+        int32_t off = -2 * cnt;
         if (!t->ztest) {
-            for (x = xl; x < xl + cnt; x++, rb += grb, gw += ggw) {
+            do {
                 uint32_t c = (rb >> 27) << 11 | (gw >> 26) << 5 | (rb << 16) >> 27;
-                p[x] = ql__px16(swap, c);
-            }
-            n += (uint32_t)cnt;
-        } else if (swap) {
-            for (x = xl; x < xl + cnt; x++, rb += grb, gw += ggw, z += gz) {
-                uint32_t zz = z >> 8;
-                if (zz < zp[x]) {
-                    uint32_t c = (rb >> 27) << 11 | (gw >> 26) << 5 | (rb << 16) >> 27;
-                    zp[x] = (uint16_t)zz;
-                    p[x] = (uint16_t)((c & 0xFFu) << 8 | c >> 8);
-                    n++;
-                }
-            }
+                QL__AT16(pe, off) = (uint16_t)(swap ? ql__swap16(c) : c);
+                rb += grb;
+                gw += ggw;
+                off += 2;
+            } while (off);
         } else {
-            for (x = xl; x < xl + cnt; x++, rb += grb, gw += ggw, z += gz) {
-                uint32_t zz = z >> 8;
-                if (zz < zp[x]) {
-                    zp[x] = (uint16_t)zz;
-                    p[x] = (uint16_t)((rb >> 27) << 11 | (gw >> 26) << 5 | (rb << 16) >> 27);
-                    n++;
-                }
+            uint8_t *ze = (uint8_t *)(zp + xl + cnt);
+#if QL__ASM_M0
+            uint32_t t1, t2;
+            if (swap)
+                QL__G565_ASM("rev16 %[t1], %[t1]\n\t");
+            else
+                QL__G565_ASM("");
+            (void)t1;
+            (void)t2;
+#else
+            if (swap) {
+                do {
+                    uint32_t zz = z >> 8;
+                    if (zz < QL__AT16(ze, off)) {
+                        uint32_t c = (rb >> 27) << 11 | (gw >> 26) << 5 | (rb << 16) >> 27;
+                        QL__AT16(ze, off) = (uint16_t)zz;
+                        QL__AT16(pe, off) = (uint16_t)ql__swap16(c);
+                    }
+                    z += gz;
+                    rb += grb;
+                    gw += ggw;
+                    off += 2;
+                } while (off);
+            } else {
+                do {
+                    uint32_t zz = z >> 8;
+                    if (zz < QL__AT16(ze, off)) {
+                        uint32_t c = (rb >> 27) << 11 | (gw >> 26) << 5 | (rb << 16) >> 27;
+                        QL__AT16(ze, off) = (uint16_t)zz;
+                        QL__AT16(pe, off) = (uint16_t)c;
+                    }
+                    z += gz;
+                    rb += grb;
+                    gw += ggw;
+                    off += 2;
+                } while (off);
             }
+#endif
         }
         if (!t->ztest)
             z += (uint32_t)cnt * gz;
@@ -339,11 +435,11 @@ static uint32_t ql__span_g565(const ql__tri *t, int32_t y, int32_t xl, int32_t x
         b += (uint32_t)cnt * gb;
         xl += cnt;
     }
-    return n;
+    return;
 }
 
 /* Gouraud, RGB888, no gamma, safe triangle. */
-static uint32_t ql__span_g888(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
+QL__SPAN ql__span_g888(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
                               uint8_t *rowp, uint16_t *zp)
 {
     uint32_t r = ql__plane_at(&t->ch[0], &t->g, xl, y) + 32768u;
@@ -351,7 +447,7 @@ static uint32_t ql__span_g888(const ql__tri *t, int32_t y, int32_t xl, int32_t x
     uint32_t b = ql__plane_at(&t->ch[2], &t->g, xl, y) + 32768u;
     uint32_t z = ql__plane_at(&t->z, &t->g, xl, y);
     uint32_t gr = t->ch[0].gx, gg = t->ch[1].gx, gb = t->ch[2].gx;
-    uint32_t gz = t->z.gx, n = 0;
+    uint32_t gz = t->z.gx;
     uint8_t *p = rowp + 3 * xl;
     int32_t x;
     for (x = xl; x < xr; x++, p += 3, r += gr, g += gg, b += gb, z += gz) {
@@ -364,9 +460,8 @@ static uint32_t ql__span_g888(const ql__tri *t, int32_t y, int32_t xl, int32_t x
         p[0] = (uint8_t)(r >> 16);
         p[1] = (uint8_t)(g >> 16);
         p[2] = (uint8_t)(b >> 16);
-        n++;
     }
-    return n;
+    return;
 }
 
 /* One interpolated Gouraud channel to its level, clamped. */
@@ -382,11 +477,11 @@ QL_INLINE uint32_t ql__glevel(int32_t acc, uint32_t lev, uint32_t off, const uin
 }
 
 /* Gouraud, any format, dither, gamma and clamping. */
-static uint32_t ql__span_gany(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
+QL__SPAN ql__span_gany(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
                               uint8_t *rowp, uint16_t *zp)
 {
     const ql__bandv *v = t->v;
-    uint32_t a[3], ga[3], z = ql__plane_at(&t->z, &t->g, xl, y), gz = t->z.gx, n = 0;
+    uint32_t a[3], ga[3], z = ql__plane_at(&t->z, &t->g, xl, y), gz = t->z.gx;
     unsigned nch = v->fmt == QL_FMT_GRAY8 ? 1u : 3u, k;
     int32_t x;
     for (k = 0; k < nch; k++) {
@@ -413,12 +508,11 @@ static uint32_t ql__span_gany(const ql__tri *t, int32_t y, int32_t xl, int32_t x
                 px = v->bpp == 2 ? l0 << 11 | l1 << 5 | l2 : l0 << 16 | l1 << 8 | l2;
             }
             ql__store(v->fmt, rowp, x, px);
-            n++;
         }
         for (k = 0; k < nch; k++)
             a[k] += ga[k];
     }
-    return n;
+    return;
 }
 
 /* round(acc / 2^fb) as Q16. */
@@ -427,10 +521,10 @@ QL_INLINE ql_fix ql__unfb(uint32_t acc, unsigned fb)
     return fb ? ql__sar((int32_t)(acc + (1u << (fb - 1))), fb) : (ql_fix)acc;
 }
 
-static uint32_t ql__span_phong(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
+QL__SPAN ql__span_phong(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
                                uint8_t *rowp, uint16_t *zp)
 {
-    uint32_t a[6], ga[6], z = ql__plane_at(&t->z, &t->g, xl, y), gz = t->z.gx, n = 0;
+    uint32_t a[6], ga[6], z = ql__plane_at(&t->z, &t->g, xl, y), gz = t->z.gx;
     int32_t x;
     unsigned k;
     for (k = 0; k < 6; k++) {
@@ -457,12 +551,11 @@ static uint32_t ql__span_phong(const ql__tri *t, int32_t y, int32_t xl, int32_t 
             pp.z = ql__unfb(a[5], t->fbp);
             c = ql__shade_pixel(t->st, pp, nn);
             ql__store(t->v->fmt, rowp, x, ql__pack(t->v, c, x, y));
-            n++;
         }
         for (k = 0; k < 6; k++)
             a[k] += ga[k];
     }
-    return n;
+    return;
 }
 
 /* Extra fraction bits so that the largest |value| stays below 2^26. */
@@ -633,24 +726,25 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
         if (xl < xr) {
             uint8_t *rowp = v->pix + (size_t)(row - v->y0) * v->stride;
             uint16_t *zp = v->depth ? v->depth + (size_t)(row - v->y0) * (size_t)v->w : 0;
+            n += (uint32_t)(xr - xl);
             switch (st->shading) {
             case QL_SHADE_GOURAUD:
                 if (t.safe && !v->dither && !v->gamma && v->bpp == 2)
-                    n += ql__span_g565(&t, row, xl, xr, rowp, zp);
+                    ql__span_g565(&t, row, xl, xr, rowp, zp);
                 else if (t.safe && !v->gamma && v->fmt == QL_FMT_RGB888)
-                    n += ql__span_g888(&t, row, xl, xr, rowp, zp);
+                    ql__span_g888(&t, row, xl, xr, rowp, zp);
                 else
-                    n += ql__span_gany(&t, row, xl, xr, rowp, zp);
+                    ql__span_gany(&t, row, xl, xr, rowp, zp);
                 break;
             case QL_SHADE_PHONG:
-                n += ql__span_phong(&t, row, xl, xr, rowp, zp);
+                ql__span_phong(&t, row, xl, xr, rowp, zp);
                 break;
             default:
                 if (v->dither)
                     for (k = 0; k < 4; k++)
                         t.flat[(uint32_t)(xl + (int32_t)k) & 3u] =
                             ql__pack(v, st->flat_color, xl + (int32_t)k, row);
-                n += ql__span_flat(&t, row, xl, xr, rowp, zp);
+                ql__span_flat(&t, row, xl, xr, rowp, zp);
                 break;
             }
         }

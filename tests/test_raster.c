@@ -1012,8 +1012,11 @@ static void test_phong_depth(void)
         /* Equal depth: the second draw of the same triangle fails the test. */
         ql_band_init(&band, QL_FMT_GRAY8, SW, SH, 0, SH, pix, zb);
         ql_band_clear(&band, (ql_rgb){ 0, 0, 0 }, QL_DEPTH_FAR);
+        st.flat_color.r = st.flat_color.g = st.flat_color.b = 65536;
         QT_CHECK(ql_raster_triangle(&band, &st, &b[0], &b[1], &b[2]) > 0, "first draw");
-        QT_CHECK(ql_raster_triangle(&band, &st, &b[0], &b[1], &b[2]) == 0, "equal depth passed");
+        st.flat_color.r = 0;
+        ql_raster_triangle(&band, &st, &b[0], &b[1], &b[2]);
+        QT_CHECK(pix[20 * SW + 30] == 255, "equal depth passed (%u)", pix[20 * SW + 30]);
     }
     qt_end();
 }

@@ -199,7 +199,8 @@ typedef struct {
  * @param band  target; an invalid band or NULL draws nothing
  * @param st    shading and tests; NULL draws nothing
  * @param v0,v1,v2  the vertices (NULL draws nothing)
- * @return the number of pixels written (after the depth test)
+ * @return the number of pixels the triangle covers in the band (before the
+ *         depth test): the "covered pixels" of the speed figures
  * Accuracy: Gouraud packs within 1/4 level of the affine interpolant of the
  * vertex colours before rounding (spans up to QL_SCREEN_MAX); Phong feeds
  * ql_shade normals and positions within 1 Q16 LSB of the affine
