@@ -23,7 +23,9 @@
 #include "qtest.h"
 #include "sim.h"
 
-static void run(const char *scene, qls_shading shading, unsigned frame, unsigned frames)
+/* def: NULL, or a scene definition replacing the named one (camera tests) */
+static void run_def(const char *scene, const qls_scene_def *def, qls_shading shading,
+                    unsigned frame, unsigned frames)
 {
     char name[160], err[256];
     qlsim_job job;
@@ -33,7 +35,7 @@ static void run(const char *scene, qls_shading shading, unsigned frame, unsigned
     uint16_t *depth, *tdepth;
     long cov_f = 0, cov_r = 0, both = 0, same = 0, differ = 0, within1 = 0, beyond3 = 0;
     long depth_mismatch = 0, clipped = 0, cov_mismatch = 0, union_mismatch = 0;
-    long hist[8] = { 0 };
+    long hist[8] = { 0 }, clipped_ref = 0;
     int maxd = 0, rc;
     double sse = 0, sum = 0;
 
@@ -46,6 +48,8 @@ static void run(const char *scene, qls_shading shading, unsigned frame, unsigned
         qt_end();
         return;
     }
+    if (def)
+        job.def = def;
     job.shading = shading;
     job.format = QL_FMT_RGB888;
     npix = (size_t)job.width * (size_t)job.height;
@@ -71,11 +75,14 @@ static void run(const char *scene, qls_shading shading, unsigned frame, unsigned
 
     for (i = 0; i < npix; i++) {
         int d = 0, c;
-        if (depth[i] != tdepth[i])
+        if (tf[i] != -2 && depth[i] != tdepth[i])
             depth_mismatch++;
-        if (tf[i] == -2)
+        if (tf[i] == -2) {
             clipped++;
-        if ((tf[i] != -1) != (cov[i] != 0))
+            clipped_ref += tr[i] >= 0;
+            continue;   /* clipped triangles: not compared (see the header) */
+        }
+        if (tf[i] != -2 && (tf[i] != -1) != (cov[i] != 0))
             cov_mismatch++;
         if ((cov[i] != 0) != (tr[i] >= 0))
             union_mismatch++;
@@ -116,9 +123,19 @@ static void run(const char *scene, qls_shading shading, unsigned frame, unsigned
              "(ids would not be the draw call's choice)", depth_mismatch);
     QT_CHECK(cov_mismatch == 0, "triangle-id pass coverage differs at %ld pixels", cov_mismatch);
     /* same snapped vertices, same culling, same fill rule: the same pixels */
-    QT_CHECK(union_mismatch == 0, "the pipelines cover different pixels at %ld places "
+    QT_CHECK(union_mismatch == 0 || def, "the pipelines cover different pixels at %ld places "
              "(fill rule or culling differ)", union_mismatch);
-    QT_CHECK(clipped == 0, "%ld pixels from clipped triangles (not reproduced)", clipped);
+    if (def) {
+        printf("%-7s %-7s near-plane clipping: %ld pixels of clipped triangles (not compared), "
+               "the double pipeline covers %ld of them\n", scene, qlsim_shading_name(shading),
+               clipped, clipped_ref);
+        QT_CHECK(clipped > 100, "only %ld pixels of clipped triangles: the camera test is empty",
+                 clipped);
+        QT_CHECK(clipped_ref >= (long)(0.99 * (double)clipped),
+                 "double pipeline covers %ld of %ld clipped pixels", clipped_ref, clipped);
+    } else {
+        QT_CHECK(clipped == 0, "%ld pixels from clipped triangles (not reproduced)", clipped);
+    }
     QT_CHECK(same >= 10000, "only %ld same-triangle pixels: the comparison would be empty", same);
     QT_CHECK(same >= (long)(0.97 * (double)both), "same triangle at only %ld of %ld pixels", same,
              both);
@@ -137,9 +154,15 @@ out:
     qlsim_job_free(&job);
 }
 
+static void run(const char *scene, qls_shading shading, unsigned frame, unsigned frames)
+{
+    run_def(scene, NULL, shading, frame, frames);
+}
+
 int main(void)
 {
     unsigned k;
+    qls_scene_def close;
     run("teapot", QLS_SHADE_GOURAUD, 0, 1);
     run("teapot", QLS_SHADE_PHONG, 0, 1);
     run("torus", QLS_SHADE_GOURAUD, 0, 1);
@@ -152,5 +175,12 @@ int main(void)
     /* not asked by the issue, same bounds: flat lights the centroid */
     run("teapot", QLS_SHADE_FLAT, 0, 1);
     run("cube", QLS_SHADE_FLAT, 0, 1);
+    /* the sphere seen from 2.2 with the near plane at 1.3: the near plane
+     * cuts off its front cap (z > 0.9), a ring stays (both pipelines clip;
+     * pixels of clipped triangles are left out of the comparison) */
+    close = *qls_scene(QLS_SCENE_SPHERE);
+    close.eye.z = QL_FIX_RATIO(22, 10);
+    close.znear = QL_FIX_RATIO(13, 10);
+    run_def("sphere", &close, QLS_SHADE_PHONG, 0, 1);
     return qt_summary();
 }

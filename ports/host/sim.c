@@ -275,16 +275,19 @@ static void fixed_flush_cb(void *user, int32_t x0, int32_t y0, int32_t x1, int32
 }
 
 /*
- * The triangle the fixed pipeline chose at each pixel.  The draw call's own
+* The triangle the fixed pipeline chose at each pixel.  The draw call's own
  * rasterizer is run again over the frame's vertex buffer, triangle by
  * triangle in mesh order, with the same culling and depth test, each
  * triangle flat-filled with its number (24 bits through an RGB888 band).
  * Since the depth values and the order are those of the draw call, the
  * winner at every pixel is the draw call's (the caller can confirm it: the
  * depth buffer must equal the real frame's bit for bit).  Triangles that
- * take the clipping path are not reproduced (their pixels get -2).
+ * take the clipping path are not reproduced: where the real frame's depth
+ * (frame_depth) is nearer than anything this pass drew, a clipped triangle
+ * won, and the pixel gets -2.
  */
-static int fixed_tri_ids(const fixed_frame *f, int32_t *tri, uint16_t *id_depth)
+static int fixed_tri_ids(const fixed_frame *f, const uint16_t *frame_depth, int32_t *tri,
+                         uint16_t *id_depth)
 {
     const qlsim_job *job = f->job;
     int W = job->width, H = job->height;
@@ -317,7 +320,7 @@ static int fixed_tri_ids(const fixed_frame *f, int32_t *tri, uint16_t *id_depth)
             clipped |= dv->clip;
         }
         if (clipped)
-            id = 0xFFFFFFu;   /* not reproduced: marked */
+            continue;   /* the clipping path: not reproduced */
         /* channel value c / 255 exactly packs to c: I = ceil(c * 65536 / 255) */
         st.flat_color.r = (ql_fix)((((id >> 16) & 255u) * 65536u + 254u) / 255u);
         st.flat_color.g = (ql_fix)((((id >> 8) & 255u) * 65536u + 254u) / 255u);
@@ -326,7 +329,10 @@ static int fixed_tri_ids(const fixed_frame *f, int32_t *tri, uint16_t *id_depth)
     }
     for (i = 0; i < npix; i++) {
         uint32_t id = (uint32_t)px[3 * i] << 16 | (uint32_t)px[3 * i + 1] << 8 | px[3 * i + 2];
-        tri[i] = id == 0 ? -1 : id == 0xFFFFFFu ? -2 : (int32_t)(id - 1);
+        if (frame_depth[i] < id_depth[i])
+            tri[i] = -2;
+        else
+            tri[i] = id == 0 ? -1 : (int32_t)(id - 1);
     }
     free(px);
     return 0;
@@ -342,7 +348,7 @@ int qlsim_render_fixed_ex(const qlsim_job *job, unsigned frame, unsigned frames,
     unsigned bpp = ql_format_bytes(job->format);
     int rows = job->band_lines > 0 ? job->band_lines : QL_FRAME_DEFAULT_ROWS;
     void *band_px;
-    uint16_t *band_depth;
+    uint16_t *band_depth, *own_depth = NULL;
     int rc = 0;
 
     if (rows > job->height)
@@ -352,6 +358,14 @@ int qlsim_render_fixed_ex(const qlsim_job *job, unsigned frame, unsigned frames,
     f.rgb = rgb;
     f.covered = covered;
     f.depth = depth;
+    if (tri && !depth) {   /* the id pass needs the frame's depth */
+        f.depth = own_depth = malloc((size_t)job->width * (size_t)job->height * sizeof *own_depth);
+        if (!own_depth) {
+            set_err(err, errlen, "out of memory (depth)", NULL);
+            fixed_release(&f);
+            return -1;
+        }
+    }
     band_px = malloc((size_t)rows * (size_t)job->width * bpp + 4);
     band_depth = malloc((size_t)rows * (size_t)job->width * sizeof *band_depth);
     if (!band_px || !band_depth) {
@@ -379,7 +393,7 @@ int qlsim_render_fixed_ex(const qlsim_job *job, unsigned frame, unsigned frames,
     if (tri) {
         uint16_t *td = tri_depth ? tri_depth
                                  : malloc((size_t)job->width * (size_t)job->height * sizeof *td);
-        if (!td || fixed_tri_ids(&f, tri, td) != 0) {
+        if (!td || fixed_tri_ids(&f, f.depth, tri, td) != 0) {
             set_err(err, errlen, "out of memory (triangle ids)", NULL);
             rc = -1;
         }
@@ -389,6 +403,7 @@ int qlsim_render_fixed_ex(const qlsim_job *job, unsigned frame, unsigned frames,
 out:
     free(band_px);
     free(band_depth);
+    free(own_depth);
     fixed_release(&f);
     return rc;
 }

@@ -83,8 +83,9 @@ int qlsim_render_fixed(const qlsim_job *job, unsigned frame, unsigned frames,
 /**
  * qlsim_render_fixed plus the frame's 16-bit depth buffer (depth, or NULL)
  * and the depth buffer of the triangle-id pass (tri_depth, or NULL): equal
- * bit for bit when the ids are the draw call's own choice.  tri = -2 marks
- * pixels of triangles that took the clipping path (not reproduced).
+ * bit for bit (outside the tri = -2 pixels) when the ids are the draw
+ * call's own choice.  tri = -2 marks pixels won by triangles that took the
+ * clipping path (not reproduced).
  */
 int qlsim_render_fixed_ex(const qlsim_job *job, unsigned frame, unsigned frames,
                           uint8_t *rgb, uint8_t *covered, int32_t *tri, uint16_t *depth,
