@@ -194,6 +194,7 @@ typedef struct {
     /* statistics */
     uint64_t flush_ns;
     unsigned long bands_sent, bands_skipped;
+    unsigned long te_edges, te_timeouts;
 } run;
 
 static uint64_t xfer_ns(const run *r)
@@ -381,6 +382,8 @@ int main(int argc, char **argv)
                 status = 1;
                 break;
             }
+            if (te > 0) r->te_edges++;
+            else r->te_timeouts++;
         }
         t0 = qlp_now_ns();
         x0 = xfer_ns(r);
@@ -439,6 +442,9 @@ int main(int argc, char **argv)
                frames_done, s, s > 0 ? (double)frames_done / s : 0.0, r->bands_sent, r->bands_skipped,
                r->spi.ioctls, r->emu ? (unsigned long long)(r->panel.cmd_bytes + r->panel.data_bytes) : r->spi.bytes,
                stop_signal ? (stop_signal == SIGINT ? ", stopped by SIGINT" : ", stopped by SIGTERM") : "");
+        if (r->o.te >= 0 && r->gpio)
+            printf("qlight-panel: TE: %lu frames started on an edge, %lu after the 100 ms timeout\n", r->te_edges,
+                   r->te_timeouts);
     }
     if (r->last_buf && frames_done > 0 && write_dump(r, r->o.dump_last, r->last_buf)) status = 1;
     if (r->emu) {

@@ -86,7 +86,7 @@ case "$CONFIGFS" in *.xz) xz -dc "$CONFIGFS" > "$I/lib/modules/configfs.ko" ;; *
 cp "$M/gpio-sim.ko" "$M/spisim.ko" "$I/lib/modules/"
 cp "$OUT/qlight-panel-v1" "$OUT/qlight-panel-v2" "$OUT/vmcheck" "$I/bin/"
 cp "$HERE/init" "$I/init"; chmod +x "$I/init"
-printf 'root:x:0:\n' > "$I/etc/group"
+printf 'root:x:0:\nspi:x:123:\ngpio:x:124:\n' > "$I/etc/group"
 (cd "$I" && find . | busybox cpio -o -H newc 2>/dev/null | gzip -1 > "$OUT/initramfs.gz") || die "cpio failed"
 
 ACCEL=tcg

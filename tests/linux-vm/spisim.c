@@ -13,6 +13,8 @@
  * transfers), its speed, bits per word, the device's SPI mode, and the
  * levels of three GPIOs sampled at transfer time: DC, RESET and backlight
  * (global GPIO numbers given as module parameters; 0xff when unset).
+ * fail_msg = n makes the transfers of the n-th message after a log clear
+ * fail with -EIO (to test the port's error path); they are not logged.
  */
 #include <linux/debugfs.h>
 #include <linux/fs.h>
@@ -27,13 +29,15 @@
 
 #define SPISIM_LOG_BYTES (64u << 20)
 
-static int dc_gpio = -1, reset_gpio = -1, bl_gpio = -1;
+static int dc_gpio = -1, reset_gpio = -1, bl_gpio = -1, fail_msg;
 module_param(dc_gpio, int, 0644);
 MODULE_PARM_DESC(dc_gpio, "global GPIO number of the panel's DC line");
 module_param(reset_gpio, int, 0644);
 MODULE_PARM_DESC(reset_gpio, "global GPIO number of the panel's RESET line");
 module_param(bl_gpio, int, 0644);
 MODULE_PARM_DESC(bl_gpio, "global GPIO number of the backlight line");
+module_param(fail_msg, int, 0644);
+MODULE_PARM_DESC(fail_msg, "fail the transfers of the n-th message after the log is cleared with -EIO (0: never)");
 
 struct spisim_rec {
 	u64 t_ns;
@@ -94,6 +98,10 @@ static int spisim_transfer_one(struct spi_controller *c, struct spi_device *spi,
 
 	mutex_lock(&loglock);
 	r.msg = msg_seq;
+	if (READ_ONCE(fail_msg) > 0 && msg_seq == (u32)READ_ONCE(fail_msg)) {
+		mutex_unlock(&loglock);
+		return -EIO;
+	}
 	if (loglen + sizeof(r) + t->len <= SPISIM_LOG_BYTES) {
 		memcpy(logbuf + loglen, &r, sizeof(r));
 		loglen += sizeof(r);
@@ -125,6 +133,7 @@ static ssize_t log_write(struct file *f, const char __user *u, size_t n, loff_t 
 {
 	mutex_lock(&loglock);
 	loglen = 0;
+	msg_seq = 0;
 	overflow = false;
 	mutex_unlock(&loglock);
 	return n;

@@ -12,8 +12,8 @@
  * at its transfer; init order and delays (CLOCK_MONOTONIC timestamps);
  * speeds and mode; the sum of each spi_message's transfers <= spidev's
  * bufsiz; the first frame's pixel bytes == the demo's framebuffer dump;
- * RESET and backlight levels sampled per transfer.  A poller thread samples
- * RESET and backlight through gpio-sim's sysfs for the reset pulse timing.
+ * RESET and backlight levels sampled per transfer.  The reset pulse and its
+ * timing come from gpiolib's gpio_value trace events (CLOCK_MONOTONIC).
  * The recorded stream is also replayed into the panel emulator
  * (ports/host/panel_emu.c), timing included: the glass must equal the last
  * picture turned by the rotation.  Prints qtest lines.
@@ -29,6 +29,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -101,81 +102,92 @@ static void log_load(void)
     }
 }
 
-/* ------------------------------------------------------------ poller */
+/* ------------------------------------------------------------ GPIO edges */
+/* Every value the kernel sets on a GPIO is a gpio_value trace event
+ * (gpiolib's tracepoint, physical level after active-low); with
+ * trace_clock = mono its timestamps are CLOCK_MONOTONIC, the recorder's
+ * clock.  RESET and backlight edges are read from there. */
+#define TRACE_DIR "/sys/kernel/debug/tracing"
 typedef struct {
-    uint64_t t_a, t_b; /* last sample with the old value, first with the new */
+    uint64_t t_a, t_b; /* both the event time (kept as a range for the reports) */
     int line, value;
 } edge;
-#define MAX_EDGES 4096
+#define MAX_EDGES 65536
 static edge edges[MAX_EDGES];
 static int nedges;
-static volatile int poll_stop;
-static uint64_t poll_max_gap;
-static int initial_value[3];
+static int gpio_base = -1;
 
-static int read_val(int fd)
+static void trace_clear(void)
 {
-    char b[8];
-    ssize_t k = pread(fd, b, sizeof b, 0);
-    return k > 0 ? b[0] - '0' : -1;
+    int fd = open(TRACE_DIR "/trace", O_WRONLY | O_TRUNC);
+    if (fd >= 0) close(fd);
+    else printf("  cannot clear the trace: %s\n", strerror(errno));
 }
 
-static void *poller(void *arg)
+static void trace_load(void)
 {
-    int fd[3], last[3];
-    uint64_t tl = now_ns();
-    (void)arg;
-    for (int i = 1; i < 3; i++) {
-        char p[256];
-        snprintf(p, sizeof p, "%s/sim_gpio%d/value", simdir, i);
-        fd[i] = open(p, O_RDONLY);
-        last[i] = fd[i] >= 0 ? read_val(fd[i]) : -1;
-        initial_value[i] = last[i];
+    FILE *f = fopen(TRACE_DIR "/trace", "r");
+    char line[512];
+    nedges = 0;
+    if (!f) return;
+    while (fgets(line, sizeof line, f)) {
+        char *ev = strstr(line, ": gpio_value: "), *ts;
+        unsigned gpio;
+        char op[8];
+        int v;
+        double t;
+        if (!ev) continue;
+        if (sscanf(ev + 14, "%u %7s %d", &gpio, op, &v) != 3 || strcmp(op, "set") != 0) continue;
+        *ev = 0;
+        ts = strrchr(line, ' ');
+        if (!ts || sscanf(ts + 1, "%lf", &t) != 1) continue;
+        if ((int)gpio - gpio_base < 1 || (int)gpio - gpio_base > 2 || nedges >= MAX_EDGES) continue;
+        edges[nedges].t_a = edges[nedges].t_b = (uint64_t)(t * 1e9 + 0.5);
+        edges[nedges].line = (int)gpio - gpio_base;
+        edges[nedges].value = v;
+        nedges++;
     }
-    while (!poll_stop) {
-        struct timespec ts = {0, 100000};
-        uint64_t t = now_ns();
-        if (t - tl > poll_max_gap) poll_max_gap = t - tl;
-        for (int i = 1; i < 3; i++) {
-            int v = fd[i] >= 0 ? read_val(fd[i]) : -1;
-            if (v != last[i] && nedges < MAX_EDGES) {
-                edges[nedges].t_a = tl;
-                edges[nedges].t_b = t;
-                edges[nedges].line = i;
-                edges[nedges].value = v;
-                nedges++;
-            }
-            last[i] = v;
+    fclose(f);
+}
+
+/* TE: toggle line 3's pull from the simulator side while a run lasts. */
+static volatile int te_stop;
+static void *te_toggler(void *arg)
+{
+    char p[256];
+    int k = 0;
+    (void)arg;
+    snprintf(p, sizeof p, "%s/sim_gpio3/pull", simdir);
+    while (!te_stop) {
+        struct timespec ts = {0, 4000000};
+        int fd = open(p, O_WRONLY);
+        const char *v = (k++ & 1) ? "pull-down" : "pull-up";
+        if (fd >= 0) {
+            if (write(fd, v, strlen(v)) < 0) {}
+            close(fd);
         }
-        tl = t;
         nanosleep(&ts, NULL);
     }
-    for (int i = 1; i < 3; i++)
-        if (fd[i] >= 0) close(fd[i]);
     return NULL;
 }
 
-static pthread_t poll_thread;
 static void poll_start(void)
 {
-    nedges = 0;
-    poll_stop = 0;
-    poll_max_gap = 0;
-    pthread_create(&poll_thread, NULL, poller, NULL);
-    usleep(20000);
+    trace_clear();
 }
 static void poll_end(void)
 {
-    poll_stop = 1;
-    pthread_join(poll_thread, NULL);
+    trace_load();
 }
 
 /* ------------------------------------------------------------ running the demo */
 static char out[65536];
 
-/* Run argv; kill it with SIGTERM after term_ms (0: never).  Returns the
- * exit status (128 + signal when killed by one), output in `out`. */
-static int run(char *const argv[], int term_ms)
+/* Run argv (as uid when uid > 0); send signal sig after term_ms (0:
+ * never).  Returns the exit status (128 + signal when killed by one),
+ * output in `out`. */
+static const char *signal_after_file; /* signal only once this file exists */
+static int run_as(char *const argv[], int term_ms, int sig, int uid)
 {
     int p[2], st;
     size_t n = 0;
@@ -185,6 +197,7 @@ static int run(char *const argv[], int term_ms)
     if (pipe(p)) return -1;
     pid = fork();
     if (pid == 0) {
+        if (uid > 0 && (setgid((gid_t)uid) != 0 || setuid((uid_t)uid) != 0)) _exit(126);
         dup2(p[1], 1);
         dup2(p[1], 2);
         close(p[0]);
@@ -201,8 +214,9 @@ static int run(char *const argv[], int term_ms)
             if (k <= 0) break;
             n += (size_t)k;
         }
-        if (term_ms && !sent && now_ns() - t0 > (uint64_t)term_ms * 1000000u) {
-            kill(pid, SIGTERM);
+        if (term_ms && !sent && now_ns() - t0 > (uint64_t)term_ms * 1000000u &&
+            (!signal_after_file || access(signal_after_file, F_OK) == 0)) {
+            kill(pid, sig);
             sent = 1;
         }
     }
@@ -210,6 +224,11 @@ static int run(char *const argv[], int term_ms)
     close(p[0]);
     waitpid(pid, &st, 0);
     return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+}
+
+static int run(char *const argv[], int term_ms)
+{
+    return run_as(argv, term_ms, SIGTERM, 0);
 }
 
 static void show_output(void)
@@ -247,6 +266,8 @@ typedef struct {
     int rotation, mode, active_low, keep_on;
     uint32_t speed;
     const char *dump0, *dumplast;
+    int te;  /* pass --te 3 and toggle line 3 meanwhile */
+    int sig; /* signal for a stopped run (default SIGTERM) */
 } expect;
 
 static uint8_t *read_file(const char *path, size_t *n)
@@ -379,7 +400,7 @@ static void analyze(const expect *x, int full_run)
             QT_CHECK(d1 >= 120.0, "SWRESET -> SLPOUT %.1f ms, want >= 120", d1);
             QT_CHECK(d2 >= 120.0, "SLPOUT -> next command %.1f ms, want >= 120", d2);
             printf("  delays: SWRESET->SLPOUT %.1f ms, SLPOUT->COLMOD %.1f ms\n", d1, d2);
-            /* the reset pulse, from the poller */
+            /* the reset pulse, from the gpio_value trace */
             {
                 int saw_low = -1, rise = -1;
                 for (int i = 0; i < nedges; i++)
@@ -387,17 +408,13 @@ static void analyze(const expect *x, int full_run)
                         if (edges[i].value == 0 && saw_low < 0 && edges[i].t_b < cmds[0].t) saw_low = i;
                         if (edges[i].value == 1 && saw_low >= 0 && rise < 0 && edges[i].t_b <= cmds[0].t) rise = i;
                     }
-                QT_CHECK(saw_low >= 0 && rise >= 0, "RESET pulse (low, then high) seen before SWRESET (%d edges)", nedges);
+                QT_CHECK(saw_low >= 0 && rise >= 0, "RESET pulse (low, then high) before SWRESET (%d gpio events)", nedges);
                 if (saw_low >= 0 && rise >= 0) {
-                    double lo = (double)(edges[rise].t_b - edges[saw_low].t_a) / 1e6;
-                    double gap_max = (double)(cmds[0].t - edges[rise].t_a) / 1e6;
-                    double gap_min = (double)(cmds[0].t - edges[rise].t_b) / 1e6;
-                    double res = (double)(edges[rise].t_b - edges[rise].t_a) / 1e6;
-                    QT_CHECK(lo >= 0.01, "RESET low for up to %.2f ms", lo);
-                    QT_CHECK(gap_max >= 120.0, "RESET high -> SWRESET %.1f..%.1f ms, want >= 120", gap_min, gap_max);
-                    QT_CHECK(res <= 25.0, "poller resolution %.2f ms at the RESET edge, want <= 25", res);
-                    printf("  RESET low <= %.2f ms; RESET high -> SWRESET %.1f..%.1f ms (poller gap %.2f ms)\n", lo,
-                           gap_min, gap_max, res);
+                    double lo = (double)(edges[rise].t_b - edges[saw_low].t_b) / 1e6;
+                    double gap = (double)(cmds[0].t - edges[rise].t_b) / 1e6;
+                    QT_CHECK(lo >= 0.01, "RESET low for %.2f ms, want >= 10 us", lo);
+                    QT_CHECK(gap >= 120.0, "RESET high -> SWRESET %.1f ms, want >= 120", gap);
+                    printf("  RESET low %.2f ms; RESET high -> SWRESET %.1f ms\n", lo, gap);
                 }
             }
         }
@@ -448,7 +465,13 @@ static void analyze(const expect *x, int full_run)
             }
         QT_CHECK(during > 0 && during_bad == 0, "backlight (physical %d = on%s) during frames: %ld on, %ld off after on",
                  on, x->active_low ? ", active-low" : "", during, during_bad);
-        if (!x->keep_on) {
+        if (x->keep_on) {
+            int slept = 0;
+            for (size_t i = 7; i < ncmds; i++)
+                if (cmds[i].cmd == 0x28 || cmds[i].cmd == 0x10) slept = 1;
+            QT_CHECK(!slept && ncmds > 0 && cmds[ncmds - 1].cmd == 0x2C, "--keep-on: no DISPOFF/SLPIN, last 0x%02X",
+                     ncmds ? cmds[ncmds - 1].cmd : 0);
+        } else {
             QT_CHECK(ncmds >= 2 && cmds[ncmds - 2].cmd == 0x28 && cmds[ncmds - 1].cmd == 0x10,
                      "ends with DISPOFF, SLPIN (last 0x%02X)", ncmds ? cmds[ncmds - 1].cmd : 0);
             QT_CHECK(ncmds >= 2 && recs[cmds[ncmds - 2].rec].h->bl == off,
@@ -468,7 +491,6 @@ static void analyze(const expect *x, int full_run)
         qle_init(&emu, qle_module_for(x->model));
         for (int i = 0; i < nedges; i++)
             if (edges[i].t_b < t0) t0 = edges[i].t_b;
-        if (initial_value[1] >= 0) qle_reset_pin(&emu, initial_value[1]);
         for (size_t i = 0; i < nrecs; i++) {
             const struct rec *h = recs[i].h;
             while (ei < nedges && edges[ei].t_b <= h->t) {
@@ -486,7 +508,13 @@ static void analyze(const expect *x, int full_run)
             if (h->dc == 0) qle_cmd(&emu, recs[i].d, h->len);
             else qle_data(&emu, recs[i].d, h->len);
         }
-        QT_CHECK(emu.violations == 0, "emulator replay: %u violations (%s)", emu.violations, emu.first_violation);
+        if (!QT_CHECK(emu.violations == 0, "emulator replay: %u violations (%s)", emu.violations, emu.first_violation)) {
+            printf("  edges (ms from the first record):");
+            for (int i = 0; i < nedges && i < 12; i++)
+                printf(" [line %d -> %d at %.2f..%.2f]", edges[i].line, edges[i].value,
+                       ((double)edges[i].t_a - (double)recs[0].h->t) / 1e6, ((double)edges[i].t_b - (double)recs[0].h->t) / 1e6);
+            printf("\n  records: first %.2f, last %.2f ms\n", 0.0, ((double)recs[nrecs - 1].h->t - (double)recs[0].h->t) / 1e6);
+        }
         QT_CHECK(last && ln == frame_bytes, "last picture dump %zu bytes", ln);
         if (last && ln == frame_bytes) {
             int gw = emu.mod->glass_w, gh = emu.mod->glass_h;
@@ -539,8 +567,11 @@ static void scenario_frames(const char *demo, const char *tag, const expect *x, 
 {
     char name[160];
     int rc;
-    snprintf(name, sizeof name, "%s: %s %s rotation %d mode %d %u Hz%s%s", tag, demo, x->panel, x->rotation, x->mode,
-             x->speed, x->active_low ? " backlight active-low" : "", term_ms ? ", stopped by SIGTERM" : "");
+    pthread_t te_thread;
+    const char *signame = x->sig == SIGINT ? "SIGINT" : "SIGTERM";
+    snprintf(name, sizeof name, "%s: %s %s rotation %d mode %d %u Hz%s%s%s%s%s", tag, demo, x->panel, x->rotation,
+             x->mode, x->speed, x->active_low ? " backlight active-low" : "", x->te ? " TE" : "",
+             x->keep_on ? " --keep-on" : "", term_ms ? ", stopped by " : "", term_ms ? signame : "");
     qt_case(name);
     log_clear();
     argv_reset(demo);
@@ -559,12 +590,31 @@ static void scenario_frames(const char *demo, const char *tag, const expect *x, 
     arg("--dump-frame"); arg(x->dump0);
     arg("--dump-last"); arg(x->dumplast);
     arg("--consumer"); arg("qlight-vm");
+    if (x->te) { arg("--te"); arg("3"); }
+    unlink(x->dump0);
+    unlink(x->dumplast);
+    signal_after_file = x->dump0; /* a stop signal comes after the first frame */
+    if (x->keep_on) arg("--keep-on");
     poll_start();
-    rc = run(demo_argv, term_ms);
+    te_stop = 0;
+    if (x->te) pthread_create(&te_thread, NULL, te_toggler, NULL);
+    rc = run_as(demo_argv, term_ms, x->sig ? x->sig : SIGTERM, 0);
+    if (x->te) {
+        te_stop = 1;
+        pthread_join(te_thread, NULL);
+    }
     poll_end();
     log_load();
     QT_CHECK(rc == 0, "exit status %d, want 0", rc);
-    if (term_ms) QT_CHECK(strstr(out, "stopped by SIGTERM") != NULL, "reports the SIGTERM stop");
+    if (term_ms) {
+        char want[64];
+        snprintf(want, sizeof want, "stopped by %s", signame);
+        QT_CHECK(strstr(out, want) != NULL, "reports '%s'", want);
+    }
+    if (x->te) {
+        const char *t = strstr(out, "TE: ");
+        QT_CHECK(t && atoi(t + 4) > 0, "frames waited for TE edges (%s)", t ? "see output" : "no TE line");
+    }
     if (x->speed > ql_panel_max_write_hz(x->model))
         QT_CHECK(strstr(out, "warning") && strstr(out, "datasheet"), "warns above the datasheet clock");
     else
@@ -614,12 +664,82 @@ static void scenario_error(const char *demo, const char *tag, const char *const 
     qt_end();
 }
 
+/* Not root: the message names the device's group. */
+static void scenario_permission(const char *demo, const char *tag)
+{
+    char name[160];
+    int rc;
+    snprintf(name, sizeof name, "%s: %s as a user outside group 'spi': permission message", tag, demo);
+    qt_case(name);
+    QT_CHECK(chown("/dev/spidev0.0", 0, 123) == 0 && chmod("/dev/spidev0.0", 0660) == 0, "chgrp spi /dev/spidev0.0");
+    log_clear();
+    argv_reset(demo);
+    arg("--gpiochip"); arg(chipname);
+    arg("--dc"); arg("0");
+    arg("--frames"); arg("1");
+    rc = run_as(demo_argv, 0, SIGTERM, 1000);
+    QT_CHECK(rc == 1, "exit status %d, want 1", rc);
+    QT_CHECK(strstr(out, "permission denied on /dev/spidev0.0") != NULL, "says permission denied");
+    QT_CHECK(strstr(out, "group 'spi'") && strstr(out, "usermod -aG spi"), "names the group and the fix");
+    if (chown("/dev/spidev0.0", 0, 0) != 0 || chmod("/dev/spidev0.0", 0600) != 0) printf("  cannot restore\n");
+    QT_CHECK(lines_free(), "nothing left requested");
+    if (qt_case_fail) show_output();
+    else printf("  message: %s", strstr(out, "qlight-panel: ") ? strstr(out, "qlight-panel: ") : out);
+    qt_end();
+}
+
+/* The controller fails a transfer mid-frame: error message, panel put to
+ * sleep all the same, lines released. */
+static void scenario_spi_failure(const char *demo, const char *tag)
+{
+    char name[160];
+    int rc;
+    FILE *f;
+    snprintf(name, sizeof name, "%s: %s SPI transfer failing mid-frame: clear error, clean exit", tag, demo);
+    qt_case(name);
+    log_clear();
+    f = fopen("/sys/module/spisim/parameters/fail_msg", "w");
+    QT_CHECK(f && fprintf(f, "40\n") > 0 && fclose(f) == 0, "arm the recorder to fail message 40");
+    argv_reset(demo);
+    arg("--gpiochip"); arg(chipname);
+    arg("--dc"); arg("0");
+    arg("--reset"); arg("1");
+    arg("--backlight"); arg("2");
+    arg("--frames"); arg("3");
+    rc = run(demo_argv, 0);
+    f = fopen("/sys/module/spisim/parameters/fail_msg", "w");
+    if (f) {
+        fprintf(f, "0\n");
+        fclose(f);
+    }
+    log_load();
+    QT_CHECK(rc == 1, "exit status %d, want 1", rc);
+    QT_CHECK(strstr(out, "SPI transfer failed") != NULL, "names the failure");
+    {
+        int n = 0;
+        uint8_t last2[2] = {0, 0};
+        for (size_t i = 0; i < nrecs; i++)
+            if (recs[i].h->dc == 0 && recs[i].h->len == 1) {
+                last2[0] = last2[1];
+                last2[1] = recs[i].d[0];
+                n++;
+            }
+        QT_CHECK(n >= 2 && last2[0] == 0x28 && last2[1] == 0x10, "still ends with DISPOFF, SLPIN (%02X %02X)", last2[0],
+                 last2[1]);
+    }
+    QT_CHECK(lines_free(), "every line released");
+    if (qt_case_fail) show_output();
+    else printf("  message: %s", strstr(out, "qlight-panel: sending") ? strstr(out, "qlight-panel: sending") : out);
+    qt_end();
+}
+
 int main(int argc, char **argv)
 {
     char b[32];
     FILE *f;
     chipname = getenv("SIM_CHIP");
     simdir = getenv("SIM_DIR");
+    if (getenv("SIM_BASE")) gpio_base = atoi(getenv("SIM_BASE"));
     if (!chipname || !simdir || argc < 2) {
         printf("usage: SIM_CHIP=gpiochipN SIM_DIR=... vmcheck DEMO...\n");
         return 2;
@@ -631,9 +751,12 @@ int main(int argc, char **argv)
     for (int d = 1; d < argc; d++) {
         const char *demo = argv[d];
         const char *tag = strstr(demo, "v2") ? "libgpiod v2" : "libgpiod v1";
-        expect a = {"st7789-240x240", QL_PANEL_ST7789_240X240, 1, 3, 0, 0, 32000000u, "/tmp/f0.bin", "/tmp/fl.bin"};
-        expect bl = {"st7789-135x240", QL_PANEL_ST7789_135X240, 3, 0, 1, 0, 20000000u, "/tmp/f0.bin", "/tmp/fl.bin"};
-        expect c = {"ili9341", QL_PANEL_ILI9341_240X320, 2, 0, 0, 0, 40000000u, "/tmp/f0.bin", "/tmp/fl.bin"};
+        int v2 = strstr(demo, "v2") != NULL;
+        expect a = {"st7789-240x240", QL_PANEL_ST7789_240X240, 1, 3, 0, 0, 32000000u, "/tmp/f0.bin", "/tmp/fl.bin", 0, 0};
+        expect bl = {"st7789-135x240", QL_PANEL_ST7789_135X240, 3, 0, 1, 0, 20000000u, "/tmp/f0.bin", "/tmp/fl.bin", 1, 0};
+        expect c = {"ili9341", QL_PANEL_ILI9341_240X320, 2, 0, 0, 0, 40000000u, "/tmp/f0.bin", "/tmp/fl.bin", 0,
+                    v2 ? SIGINT : SIGTERM};
+        expect k = {"st7789-240x320", QL_PANEL_ST7789_240X320, 0, 0, 0, 1, 62500000u, "/tmp/f0.bin", "/tmp/fl.bin", 0, 0};
         static const char *const busy[] = {"--gpiochip", NULL, "--dc", "0", "--reset", "1", "--backlight", "2",
                                            "--frames", "1", NULL};
         static const char *bad_chip[] = {"--gpiochip", "gpiochip99", "--dc", "0", "--frames", "1", NULL};
@@ -647,6 +770,9 @@ int main(int argc, char **argv)
         scenario_frames(demo, tag, &a, 3, 0);
         scenario_frames(demo, tag, &bl, 2, 0);
         scenario_frames(demo, tag, &c, 0, 1200);
+        scenario_frames(demo, tag, &k, 3, 0);
+        scenario_permission(demo, tag);
+        scenario_spi_failure(demo, tag);
         scenario_error(demo, tag, busy_args, "already in use by 'vm-holder'", "DC line 0", 1);
         scenario_error(demo, tag, bad_chip, "no GPIO chip 'gpiochip99'", "gpiodetect", 0);
         scenario_error(demo, tag, bad_off, "has lines 0..7", "DC line 42", 0);
