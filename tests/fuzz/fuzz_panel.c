@@ -19,12 +19,26 @@
  *   the emulator sees no timing/protocol violation, no pixel outside frame
  *     memory and (for whole rectangles) no overrun;
  *   ql_panel_frame_bytes: bands = ceil(height / band_lines), 3 command and
- *     8 parameter bytes per band plus width*height*2 pixel bytes.
+ *     8 parameter bytes per band plus width*height*2 pixel bytes;
+ *   frame.h -> ql_panel_flush -> emulator (any band_rows, single or double
+ *     buffered, dirty tracking): the flushed rectangles tile the picture top
+ *     to bottom, the glass shows the rendered picture, and a second identical
+ *     frame with dirty tracking sends nothing.
  * Pixel buffers are malloc'd at their exact size so ASan sees any over-read.
  */
 #include <qlight/panel.h>
 #include "panel_emu.h"
 #include "fz.h"
+
+#if defined(__has_include)
+#if __has_include(<qlight/frame.h>)
+#include <qlight/frame.h>
+#define HAVE_FRAME 1
+#endif
+#endif
+#ifndef HAVE_FRAME
+#define HAVE_FRAME 0
+#endif
 
 #define GW_MAX 240
 #define GH_MAX 320
@@ -58,20 +72,41 @@ static uint16_t shown(const ctx *c, uint16_t v)
     return v;
 }
 
+/* The glass against the model.  Reads the emulator's frame memory directly
+ * (qle_panel is a public struct; the same as qle_glass, without a call per
+ * pixel), with the colour order and inversion qle_glass applies. */
 static void compare_glass(const ctx *c)
 {
-    for (int y = 0; y < c->gh; y++)
+    const qle_module *m = emu.mod;
+    int swap = (((emu.madctl >> 3) & 1) ^ (m->bgr_filter ? 1 : 0)) != 0;
+    int inv = (emu.inverted ^ (m->ips ? 1 : 0)) != 0;
+    for (int y = 0; y < c->gh; y++) {
+        const uint16_t *mem = emu.mem[m->glass_y + y] + m->glass_x;
+        const uint8_t *wr = emu.written[m->glass_y + y] + m->glass_x;
         for (int x = 0; x < c->gw; x++) {
-            uint16_t v;
-            int w = qle_glass(&emu, x, y, &v);
-            if (model_st[y][x] == 2)
+            uint8_t st = model_st[y][x];
+            if (st == 2)
                 continue;
-            FZ_CHECK(w == (model_st[y][x] == 1), "glass (%d, %d): written %d, model %d", x, y, w,
-                     model_st[y][x]);
-            if (w)
-                FZ_CHECK(v == shown(c, model_px[y][x]), "glass (%d, %d) = %04x, want %04x", x, y,
-                         v, shown(c, model_px[y][x]));
+            int w = wr[x] != 0;
+            if (w != (st == 1))
+                FZ_CHECK(0, "glass (%d, %d): written %d, model %d", x, y, w, st);
+            if (w) {
+                uint16_t v = mem[x];
+                if (swap) v = (uint16_t)(((v & 0x1Fu) << 11) | (v & 0x07E0u) | (v >> 11));
+                if (inv) v = (uint16_t)~v;
+                if (v != shown(c, model_px[y][x]))
+                    FZ_CHECK(0, "glass (%d, %d) = %04x, want %04x", x, y, v, shown(c, model_px[y][x]));
+            }
         }
+    }
+    /* qle_glass agrees on a few pixels (the function the emulator exports) */
+    for (int k = 0; k < 4; k++) {
+        int x = (k & 1) ? c->gw - 1 : 0, y = (k & 2) ? c->gh - 1 : 0;
+        uint16_t v;
+        int w = qle_glass(&emu, x, y, &v);
+        if (model_st[y][x] != 2)
+            FZ_CHECK(w == (model_st[y][x] == 1) && (!w || v == shown(c, model_px[y][x])), "qle_glass (%d, %d)", x, y);
+    }
 }
 
 static uint16_t pix(uint32_t seed, int x, int y)
@@ -136,6 +171,113 @@ static int send_rect(ql_panel *p, const ctx *c, int32_t x0, int32_t y0, int32_t 
     return 0;
 }
 
+
+#if HAVE_FRAME
+typedef struct {
+    ql_panel *p;
+    ql_frame *f;
+    uint32_t seed;
+    int32_t next_y, W, H;
+    int dbl;
+    unsigned long flushes;
+} frame_ctx;
+
+static void fr_render(void *user, const ql_band *band)
+{
+    frame_ctx *fc = user;
+    for (int32_t y = band->y0; y < band->y0 + band->rows && y < fc->H; y++) {
+        uint8_t *row = ql_band_pixel(band, 0, y);
+        FZ_CHECK(row != NULL && ql_band_pixel(band, fc->W - 1, y) == row + 2 * (fc->W - 1),
+                 "band row %d missing", y);
+        for (int32_t x = 0; x < fc->W; x++) {
+            uint16_t v = pix(fc->seed, x, y);
+            row[2 * x] = (uint8_t)(v >> 8);
+            row[2 * x + 1] = (uint8_t)v;
+        }
+    }
+}
+
+static void fr_flush(void *user, int32_t x0, int32_t y0, int32_t x1, int32_t y1, const void *pixels)
+{
+    frame_ctx *fc = user;
+    FZ_CHECK(x0 == 0 && x1 == fc->W - 1 && y0 >= fc->next_y && y1 >= y0 && y1 < fc->H,
+             "flush (%d,%d)-(%d,%d), next row %d, picture %dx%d", x0, y0, x1, y1, fc->next_y, fc->W, fc->H);
+    fc->next_y = y1 + 1;
+    fc->flushes++;
+    ql_panel_flush(fc->p, x0, y0, x1, y1, pixels);
+    if (fc->dbl)
+        ql_frame_flush_done(fc->f);
+}
+
+static void frame_op(ql_panel *p, const ctx *c, fz_in *in, uint8_t op)
+{
+    int32_t band_rows = (op & 0x80u) ? fz_i32(in) : (int32_t)(fz_u16(in) % 400u);
+    uint8_t fl = fz_u8(in);
+    int32_t W = p->geo.width, H = p->geo.height;
+    int32_t eff = band_rows == 0 ? QL_FRAME_DEFAULT_ROWS : band_rows;
+    if (eff > H) eff = H;
+    if (eff < 1) eff = 1;
+    size_t bn = (size_t)eff * (size_t)W * 2u;
+    uint8_t *b0 = fz_guard_alloc(bn, 0), *b1 = (fl & 1u) ? fz_guard_alloc(bn, 0) : NULL;
+    int32_t nb = (H + eff - 1) / eff;
+    ql_frame_band *st = (fl & 2u) ? fz_guard_alloc((size_t)nb * sizeof(ql_frame_band), 0) : NULL;
+    ql_frame f;
+    frame_ctx fc;
+    memset(&fc, 0, sizeof fc);
+    fc.p = p;
+    fc.f = &f;
+    fc.seed = fz_u32raw(in);
+    fc.W = W;
+    fc.H = H;
+    fc.dbl = b1 != NULL;
+    ql_frame_config cfg;
+    memset(&cfg, 0, sizeof cfg);
+    cfg.format = QL_FMT_RGB565_BE;
+    cfg.width = W;
+    cfg.height = H;
+    cfg.band_rows = band_rows;
+    cfg.pixels[0] = b0;
+    cfg.pixels[1] = b1;
+    cfg.bands = st;
+    cfg.render = fr_render;
+    cfg.flush = fr_flush;
+    cfg.user = &fc;
+    unsigned long cb = emu.cmd_bytes, db = emu.data_bytes;
+    int e = ql_frame_init(&f, &cfg);
+    if (band_rows < 0) {
+        FZ_CHECK(e == -1 && ql_frame_render(&f) == -1 && ql_frame_band_count(&f) == 0,
+                 "band_rows %d accepted", band_rows);
+        FZ_CHECK(emu.cmd_bytes == cb && emu.data_bytes == db, "refused frame sent bytes");
+    } else {
+        FZ_CHECK(e == 0, "frame init: %d", e);
+        FZ_CHECK(ql_frame_band_count(&f) == nb, "band count %d, want %d", ql_frame_band_count(&f), nb);
+        FZ_CHECK(ql_frame_render(&f) == 0, "render");
+        FZ_CHECK(p->err == 0, "panel error %d", p->err);
+        FZ_CHECK(fc.next_y == H && f.stats.flushed == nb && f.stats.rendered == nb,
+                 "frame covered rows up to %d of %d, %d flushed of %d", fc.next_y, H, f.stats.flushed, nb);
+        for (int32_t y = 0; y < H; y++)
+            for (int32_t x = 0; x < W; x++) {
+                int gx, gy;
+                to_glass(c, p->cfg.rotation, x, y, &gx, &gy);
+                model_px[gy][gx] = pix(fc.seed, x, y);
+                model_st[gy][gx] = 1;
+            }
+        if (st) {
+            /* the same picture again: every band unchanged, nothing sent */
+            cb = emu.cmd_bytes;
+            db = emu.data_bytes;
+            fc.next_y = 0;
+            FZ_CHECK(ql_frame_render(&f) == 0, "render 2");
+            FZ_CHECK(f.stats.unchanged == nb && f.stats.flushed == 0 && emu.cmd_bytes == cb && emu.data_bytes == db,
+                     "second identical frame: %d unchanged of %d, %d flushed", f.stats.unchanged, nb, f.stats.flushed);
+        }
+    }
+    fz_guard_free(b0, bn);
+    if (b1) fz_guard_free(b1, bn);
+    if (st) fz_guard_free(st, (size_t)nb * sizeof(ql_frame_band));
+}
+#endif
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     fz_in in = { data, size };
@@ -176,10 +318,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     memset(model_st, 0, sizeof model_st);
     FZ_CHECK(p.geo.width * p.geo.height == (unsigned)(c.gw * c.gh), "picture size");
 
-    int ops = 0, raw = 0;
-    while (fz_more(&in) && ops++ < 24) {
+    int ops = 0, raw = 0, frames = 0; /* whole pictures cost ~1 ms each: at most 2 per input */
+    while (fz_more(&in) && ops++ < 16) {
         uint8_t op = fz_u8(&in);
-        switch (op % 7u) {
+        switch (op % 8u) {
         case 0: case 1: { /* a rectangle, coordinates any int32 or in range */
             int32_t x0, y0, x1, y1;
             if (op & 0x80u) {
@@ -195,6 +337,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             break;
         }
         case 2: { /* the whole picture in bands of any height */
+            if (frames++ >= 2)
+                break;
             uint32_t lines = (op & 0x80u) ? fz_u32raw(&in) : 1u + fz_u16(&in) % 400u;
             uint32_t seed = fz_u32raw(&in);
             int32_t H = p.geo.height;
@@ -263,6 +407,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             }
             break;
         }
+        case 6:
+#if HAVE_FRAME
+            if (frames++ < 2)
+                frame_op(&p, &c, &in, op);
+#endif
+            break;
         default: /* backlight, or sleep (then the display is off: the glass still holds memory) */
             if (op & 0x80u) {
                 FZ_CHECK(ql_panel_sleep(&p) == 0, "sleep");
