@@ -19,7 +19,7 @@ declare -A GROUP=(
   [bench]="libfixmath-dev"
   [mcu]="qemu-system-arm qemu-system-misc gcc-arm-none-eabi libnewlib-arm-none-eabi gcc-riscv64-unknown-elf picolibc-riscv64-unknown-elf"
   [gpiod]="libgpiod-dev pkg-config"
-  [vm]="qemu-system-x86 busybox-static cpio kmod xz-utils dpkg-dev linux-source-6.1 bc flex bison libelf-dev libssl-dev"
+  [vm]="qemu-system-x86 busybox-static cpio kmod xz-utils dpkg-dev linux-source-6.1 linux-headers-amd64 bc flex bison libelf-dev libssl-dev"
   [fuzz]="clang libclang-rt-14-dev valgrind"
 )
 
