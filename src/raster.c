@@ -136,6 +136,7 @@ typedef struct {
     uint32_t inv;                  /* ~2^63 / m, |o| = m 2^e, m in [2^31, 2^32) */
     int32_t  e;
     bool     oneg;                 /* o < 0 */
+    bool     small;                /* all of dx1..dy2 below 2^11: the fast setup */
     int32_t  c0, r0, ox, oy;       /* anchor pixel; its centre minus v0 (subpixels) */
 } ql__geom;
 
@@ -220,6 +221,60 @@ static void ql__plane_init(ql__plane *p, const ql__geom *g, int32_t a0, int32_t 
     p->a = (uint32_t)a0 + ql__goff(gx, g->ox) + ql__goff(gy, g->oy);
 }
 
+/*
+ * The same plane for a small triangle (g->small: |o| < 2^23) in 32-bit
+ * steps with one 32x32 high product per gradient: |num| < 2^38 is split
+ * into 12-bit halves, 1 / |o| = inv 2^(s - 63) with s = clz |o| = -g->e.
+ * Gradients of 2^27 and above go to ql__plane_init.  Precision as there
+ * (the products are exact, the reciprocal the same).
+ */
+QL_INLINE bool ql__grad_fast(const ql__geom *g, int32_t d1, int32_t d2, int32_t ea, int32_t eb,
+                             int32_t *out)
+{
+    /* num = d1 ea - d2 eb, |d| < 2^27, |e| < 2^11 */
+    int32_t h1 = ql__sar(d1, 12), l1 = d1 - 4096 * h1, h2 = ql__sar(d2, 12), l2 = d2 - 4096 * h2;
+    int32_t nh = h1 * ea - h2 * eb, nl = l1 * ea - l2 * eb;
+    int64_t num = (int64_t)nh * 4096 + nl;
+    uint64_t mag = num < 0 ? 0u - (uint64_t)num : (uint64_t)num;
+    int32_t sh = -g->e - 27;
+    uint32_t n, q;
+    if (mag >> 32) {
+        n = (uint32_t)(mag >> 6);
+        sh += 6;
+    } else {
+        n = (uint32_t)mag;
+    }
+    q = ql__umulhi(n, g->inv);
+    if (sh >= 0) {
+        if (q >= (1u << (27 - sh)))
+            return false;
+        q <<= sh;
+    } else if (sh > -32) {
+        q = ((q >> (unsigned)(-sh - 1)) + 1u) >> 1;
+    } else {
+        q = 0;
+    }
+    if (q >= (1u << 27))
+        return false;
+    *out = ((num < 0) != g->oneg) ? -(int32_t)q : (int32_t)q;
+    return true;
+}
+
+static void ql__plane_set(ql__plane *p, const ql__geom *g, int32_t a0, int32_t a1, int32_t a2)
+{
+    int32_t gx, gy;
+    if (g->small && ql__grad_fast(g, a1 - a0, a2 - a0, g->dy2, g->dy1, &gx) &&
+        ql__grad_fast(g, a2 - a0, a1 - a0, g->dx1, g->dx2, &gy)) {
+        /* |g| < 2^27, |o| <= 8: the offsets fit in 32 bits. */
+        p->gx = (uint32_t)gx;
+        p->gy = (uint32_t)gy;
+        p->gx5 = (uint32_t)ql__sar(gx + 16, 5);
+        p->a = (uint32_t)a0 + (uint32_t)ql__fl16(gx * g->ox + 8) + (uint32_t)ql__fl16(gy * g->oy + 8);
+        return;
+    }
+    ql__plane_init(p, g, a0, a1, a2);
+}
+
 QL_INLINE uint32_t ql__plane_at(const ql__plane *p, const ql__geom *g, int32_t col, int32_t row)
 {
     return p->a + (uint32_t)(col - g->c0) * p->gx + (uint32_t)(row - g->r0) * p->gy;
@@ -238,13 +293,17 @@ typedef struct {
     ql__plane ph[6];          /* Phong: normal, position, << fb */
     unsigned fbn, fbp;
     uint32_t flat[4];         /* Flat: packed value per x & 3 (one row) */
+    bool fast;                /* Phong: st->prep is usable */
+    ql_shade_tri stri;        /* Phong: its per-triangle scaling */
 } ql__tri;
 
-/* Per-pixel lighting for Phong: the one place ql_shade is called, so a
- * prepared (faster) shading path can replace it without touching the loops. */
-static ql_rgb ql__shade_pixel(const ql_raster_state *st, ql_vec3 pos, ql_vec3 n)
+/* Per-pixel lighting for Phong: the one place the lighting equation is
+ * called from the span loops (prepared path when the state has one). */
+QL_INLINE ql_rgb ql__shade_pixel(const ql__tri *t, ql_vec3 pos, ql_vec3 n)
 {
-    return ql_shade(st->scene, st->material, pos, n);
+    if (t->fast)
+        return ql_shade_fast(t->st->prep, &t->stri, pos, n);
+    return ql_shade(t->st->scene, t->st->material, pos, n);
 }
 
 /* The 16-bit value to store for an RGB565(_BE) pixel value. */
@@ -515,47 +574,58 @@ QL__SPAN ql__span_gany(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
     return;
 }
 
-/* round(acc / 2^fb) as Q16. */
-QL_INLINE ql_fix ql__unfb(uint32_t acc, unsigned fb)
-{
-    return fb ? ql__sar((int32_t)(acc + (1u << (fb - 1))), fb) : (ql_fix)acc;
-}
-
 QL__SPAN ql__span_phong(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
-                               uint8_t *rowp, uint16_t *zp)
+                        uint8_t *rowp, uint16_t *zp)
 {
-    uint32_t a[6], ga[6], z = ql__plane_at(&t->z, &t->g, xl, y), gz = t->z.gx;
+    const ql__bandv *v = t->v;
+    uint32_t z = ql__plane_at(&t->z, &t->g, xl, y), gz = t->z.gx;
+    uint32_t n0 = ql__plane_at(&t->ph[0], &t->g, xl, y), n1 = ql__plane_at(&t->ph[1], &t->g, xl, y);
+    uint32_t n2 = ql__plane_at(&t->ph[2], &t->g, xl, y), p0 = ql__plane_at(&t->ph[3], &t->g, xl, y);
+    uint32_t p1 = ql__plane_at(&t->ph[4], &t->g, xl, y), p2 = ql__plane_at(&t->ph[5], &t->g, xl, y);
+    /* Q16 = round(acc / 2^fb) = ((acc + bias) >> fb) - (2^31 >> fb), bias = 2^31 + half */
+    uint32_t bn = 0x80000000u + ((1u << t->fbn) >> 1), cn = 0x80000000u >> t->fbn;
+    uint32_t bp = 0x80000000u + ((1u << t->fbp) >> 1), cp = 0x80000000u >> t->fbp;
+    unsigned fbn = t->fbn, fbp = t->fbp;
+    /* Direct packing unless dither or gamma ask for ql__pack. */
+    int direct = v->dither || v->gamma ? -1 : (int)v->fmt;
+    bool swap = v->fmt == QL_FMT_RGB565_BE && t->little;
     int32_t x;
-    unsigned k;
-    for (k = 0; k < 6; k++) {
-        a[k] = ql__plane_at(&t->ph[k], &t->g, xl, y);
-        ga[k] = t->ph[k].gx;
-    }
     for (x = xl; x < xr; x++, z += gz) {
-        bool draw = true;
-        if (t->ztest) {
-            uint32_t zz = z >> 8;
-            if (zz >= zp[x])
-                draw = false;
-            else
-                zp[x] = (uint16_t)zz;
-        }
-        if (draw) {
+        if (!t->ztest || (z >> 8) < zp[x]) {
+            uint32_t k = (uint32_t)(x - xl);
             ql_vec3 nn, pp;
             ql_rgb c;
-            nn.x = ql__unfb(a[0], t->fbn);
-            nn.y = ql__unfb(a[1], t->fbn);
-            nn.z = ql__unfb(a[2], t->fbn);
-            pp.x = ql__unfb(a[3], t->fbp);
-            pp.y = ql__unfb(a[4], t->fbp);
-            pp.z = ql__unfb(a[5], t->fbp);
-            c = ql__shade_pixel(t->st, pp, nn);
-            ql__store(t->v->fmt, rowp, x, ql__pack(t->v, c, x, y));
+            uint32_t r, g, b;
+            if (t->ztest)
+                zp[x] = (uint16_t)(z >> 8);
+            nn.x = (ql_fix)(((n0 + k * t->ph[0].gx + bn) >> fbn) - cn);
+            nn.y = (ql_fix)(((n1 + k * t->ph[1].gx + bn) >> fbn) - cn);
+            nn.z = (ql_fix)(((n2 + k * t->ph[2].gx + bn) >> fbn) - cn);
+            pp.x = (ql_fix)(((p0 + k * t->ph[3].gx + bp) >> fbp) - cp);
+            pp.y = (ql_fix)(((p1 + k * t->ph[4].gx + bp) >> fbp) - cp);
+            pp.z = (ql_fix)(((p2 + k * t->ph[5].gx + bp) >> fbp) - cp);
+            c = ql__shade_pixel(t, pp, nn);
+            /* shading results are in [0, 1]: no clamp needed */
+            r = (uint32_t)c.r, g = (uint32_t)c.g, b = (uint32_t)c.b;
+            switch (direct) {
+            case QL_FMT_RGB565:
+            case QL_FMT_RGB565_BE: {
+                uint32_t px = ((31u * r + 32768u) >> 16) << 11 | ((63u * g + 32768u) >> 16) << 5 |
+                              ((31u * b + 32768u) >> 16);
+                ((uint16_t *)(void *)rowp)[x] = (uint16_t)(swap ? ql__swap16(px) : px);
+                break;
+            }
+            case QL_FMT_RGB888:
+                rowp[3 * x] = (uint8_t)((255u * r + 32768u) >> 16);
+                rowp[3 * x + 1] = (uint8_t)((255u * g + 32768u) >> 16);
+                rowp[3 * x + 2] = (uint8_t)((255u * b + 32768u) >> 16);
+                break;
+            default:
+                ql__store(v->fmt, rowp, x, ql__pack(v, c, x, y));
+                break;
+            }
         }
-        for (k = 0; k < 6; k++)
-            a[k] += ga[k];
     }
-    return;
 }
 
 /* Extra fraction bits so that the largest |value| stays below 2^26. */
@@ -648,6 +718,8 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
         uint64_t mag = o < 0 ? 0u - (uint64_t)o : (uint64_t)o;
         uint32_t m = ql__norm64(mag, &t.g.e);
         t.g.oneg = o < 0;
+        t.g.small = ((ql__uabs(t.g.dx1) | ql__uabs(t.g.dy1) | ql__uabs(t.g.dx2) |
+                      ql__uabs(t.g.dy2)) >> 11) == 0;
         t.g.inv = (0xFFFFFFFFu / (m >> 16)) << 15;
         t.g.c0 = ql__fl16(x0);
         t.g.r0 = ql__fl16(y0);
@@ -655,7 +727,7 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
         t.g.oy = 16 * t.g.r0 + 8 - y0;
     }
     if (t.ztest)
-        ql__plane_init(&t.z, &t.g, 256 * s[0]->z + 128, 256 * s[1]->z + 128, 256 * s[2]->z + 128);
+        ql__plane_set(&t.z, &t.g, 256 * s[0]->z + 128, 256 * s[1]->z + 128, 256 * s[2]->z + 128);
     else
         t.z.a = 0, t.z.gx = t.z.gy = t.z.gx5 = 0;
 
@@ -684,17 +756,30 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
             }
         }
         for (k = 0; k < (gray ? 1u : 3u); k++)
-            ql__plane_init(&t.ch[k], &t.g, c[0][k], c[1][k], c[2][k]);
+            ql__plane_set(&t.ch[k], &t.g, c[0][k], c[1][k], c[2][k]);
         break;
     }
     case QL_SHADE_PHONG: {
+        t.fast = st->prep && st->prep->usable;
+        if (t.fast) {
+            ql_vec3 pv[3], nv[3];
+            for (k = 0; k < 3; k++) {
+                pv[k].x = ql__pclamp(s[k]->pos.x, 0);
+                pv[k].y = ql__pclamp(s[k]->pos.y, 0);
+                pv[k].z = ql__pclamp(s[k]->pos.z, 0);
+                nv[k].x = ql__pclamp(s[k]->normal.x, 0);
+                nv[k].y = ql__pclamp(s[k]->normal.y, 0);
+                nv[k].z = ql__pclamp(s[k]->normal.z, 0);
+            }
+            ql_shade_prepare_triangle(st->prep, &t.stri, pv, nv);
+        }
         t.fbn = ql__fbits(ql__v3(&s[0]->normal), ql__v3(&s[1]->normal), ql__v3(&s[2]->normal));
         t.fbp = ql__fbits(ql__v3(&s[0]->pos), ql__v3(&s[1]->pos), ql__v3(&s[2]->pos));
         for (k = 0; k < 3; k++) {
-            ql__plane_init(&t.ph[k], &t.g, ql__pclamp(ql__v3(&s[0]->normal)[k], t.fbn),
+            ql__plane_set(&t.ph[k], &t.g, ql__pclamp(ql__v3(&s[0]->normal)[k], t.fbn),
                            ql__pclamp(ql__v3(&s[1]->normal)[k], t.fbn),
                            ql__pclamp(ql__v3(&s[2]->normal)[k], t.fbn));
-            ql__plane_init(&t.ph[3 + k], &t.g, ql__pclamp(ql__v3(&s[0]->pos)[k], t.fbp),
+            ql__plane_set(&t.ph[3 + k], &t.g, ql__pclamp(ql__v3(&s[0]->pos)[k], t.fbp),
                            ql__pclamp(ql__v3(&s[1]->pos)[k], t.fbp),
                            ql__pclamp(ql__v3(&s[2]->pos)[k], t.fbp));
         }

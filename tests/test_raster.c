@@ -388,6 +388,7 @@ static void fill_vtx(qt_rng *r, vtx *v, int32_t w, int32_t h)
 static ql_light g_light;
 static ql_scene g_scene;
 static ql_material g_mat;
+static ql_shade_prep g_prep;
 
 static void setup_scene(void)
 {
@@ -518,13 +519,14 @@ static void test_guard(void)
 #define FW 61
 #define FH 47
 
-static void draw_scene(const ql_band *band, ql_shading sh, uint32_t seed, int ntri)
+static void draw_scene(const ql_band *band, int sh, uint32_t seed, int ntri)
 {
     qt_rng r = { seed };
     ql_raster_state st;
     int i, k;
     memset(&st, 0, sizeof st);
-    st.shading = sh;
+    st.shading = sh == 3 ? QL_SHADE_PHONG : (ql_shading)sh;
+    st.prep = sh == 3 ? &g_prep : NULL;
     st.depth_test = true;
     st.scene = &g_scene;
     st.material = &g_mat;
@@ -559,18 +561,18 @@ static void test_bands(void)
     ql_rgb bg = { 3000, 20000, 40000 };
     int fi, sh, dith, hi, configs = 0, diffs = 0;
     qt_case("bands: band-by-band rendering equals the full frame bit for bit "
-            "(4 formats x 3 shadings x dither/gamma, heights 1 5 16 23 100)");
+            "(4 formats x flat, Gouraud, Phong, prepared Phong x dither/gamma, heights 1 5 16 23 100)");
     for (fi = 0; fi < 4; fi++)
-        for (sh = 0; sh < 3; sh++)
+        for (sh = 0; sh < 4; sh++)
             for (dith = 0; dith < 3; dith++) {
                 ql_band band;
                 size_t bytes = (size_t)FW * FH * ql_format_bytes(fmts[fi]);
-                int ntri = sh == 2 ? 60 : 200;
+                int ntri = sh >= 2 ? 60 : 200;
                 ql_band_init(&band, fmts[fi], FW, FH, 0, FH, full, zf);
                 band.dither = dith == 1;
                 band.gamma = dith == 2 ? ql_gamma_srgb : NULL;
                 ql_band_clear(&band, bg, QL_DEPTH_FAR);
-                draw_scene(&band, (ql_shading)sh, 0x5EED0100u + (uint32_t)sh, ntri);
+                draw_scene(&band, sh, 0x5EED0100u + (uint32_t)sh, ntri);
                 for (hi = 0; hi < 5; hi++) {
                     int32_t y0;
                     memset(part, 0x5A, sizeof part);
@@ -581,7 +583,7 @@ static void test_bands(void)
                         band.dither = dith == 1;
                         band.gamma = dith == 2 ? ql_gamma_srgb : NULL;
                         ql_band_clear(&band, bg, QL_DEPTH_FAR);
-                        draw_scene(&band, (ql_shading)sh, 0x5EED0100u + (uint32_t)sh, ntri);
+                        draw_scene(&band, sh, 0x5EED0100u + (uint32_t)sh, ntri);
                     }
                     configs++;
                     if (memcmp(full, part, bytes) != 0) {
@@ -907,10 +909,14 @@ static void test_phong_depth(void)
 {
     static uint8_t pix[SW * SH * 3];
     static uint16_t zb[SW * SH];
+    int usep;
+    for (usep = 0; usep < 2; usep++) {
     qt_rng r = { 0x5EED0007u };
     long n = 0, exact = 0, max = 0;
     int rep;
-    qt_case("phong: pixels = ql_shade(affine normal, position) within 1 level (RGB888)");
+    qt_case(usep ? "phong: prepared path, pixels = ql_shade_fast(affine normal, position) within 1 level"
+                 : "phong: pixels = ql_shade(affine normal, position) within 1 level (RGB888)");
+    QT_CHECK(!usep || g_prep.usable, "the test scene is not served by the prepared path");
     for (rep = 0; rep < 40; rep++) {
         ql_band band;
         ql_raster_state st;
@@ -922,6 +928,7 @@ static void test_phong_depth(void)
         st.shading = QL_SHADE_PHONG;
         st.scene = &g_scene;
         st.material = &g_mat;
+        st.prep = usep ? &g_prep : NULL;
         for (k = 0; k < 3; k++) {
             double th = (double)qt_u32(&r) / 4294967296.0 * 1.2, ph = (double)qt_u32(&r) / 4294967296.0 * 6.28;
             v[k] = VR(&r, -100, SW * 16 + 100, -100, SH * 16 + 100);
@@ -953,7 +960,14 @@ static void test_phong_depth(void)
                 nn.x = LERP(normal.x); nn.y = LERP(normal.y); nn.z = LERP(normal.z);
                 pp.x = LERP(pos.x); pp.y = LERP(pos.y); pp.z = LERP(pos.z);
 #undef LERP
-                c = ql_shade(&g_scene, &g_mat, pp, nn);
+                if (usep) {
+                    ql_shade_tri stri;
+                    ql_vec3 tp[3] = { v[0].pos, v[1].pos, v[2].pos }, tn[3] = { v[0].normal, v[1].normal, v[2].normal };
+                    ql_shade_prepare_triangle(&g_prep, &stri, tp, tn);
+                    c = ql_shade_fast(&g_prep, &stri, pp, nn);
+                } else {
+                    c = ql_shade(&g_scene, &g_mat, pp, nn);
+                }
                 w[0] = refq(255.0 * c.r / 65536); w[1] = refq(255.0 * c.g / 65536); w[2] = refq(255.0 * c.b / 65536);
                 p = (uint8_t *)ql_band_pixel(&band, x, y);
                 d = 0;
@@ -970,6 +984,7 @@ static void test_phong_depth(void)
     printf("  %ld pixels, %.3f%% exact, max %ld level(s)\n", n, 100.0 * (double)exact / (double)(n ? n : 1), max);
     QT_CHECK(n > 5000 && max <= 1, "max %ld over %ld pixels", max, n);
     qt_end();
+    }
 
     qt_case("depth: nearer triangle wins in either drawing order; LESS passes, equal fails");
     {
@@ -1207,6 +1222,7 @@ static void test_frame(void)
 int main(void)
 {
     setup_scene();
+    ql_shade_prepare(&g_prep, &g_scene, &g_mat);
     test_maps();
     test_oracle();
     test_grid();

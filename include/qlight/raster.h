@@ -191,6 +191,10 @@ typedef struct {
     ql_rgb     flat_color;    /* QL_SHADE_FLAT: the triangle's colour */
     const ql_scene    *scene;     /* QL_SHADE_PHONG (NULL: black) */
     const ql_material *material;  /* QL_SHADE_PHONG (NULL: black) */
+    /* QL_SHADE_PHONG, optional: the prepared form of scene + material
+     * (ql_shade_prepare); when set and usable, pixels are lit by
+     * ql_shade_fast (see light.h for its accuracy) instead of ql_shade. */
+    const ql_shade_prep *prep;
 } ql_raster_state;
 
 /**
