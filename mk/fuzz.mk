@@ -26,13 +26,15 @@ FUZZ_CFLAGS := -O1 -g
 # have_mod HEADER, SOURCE: non-empty when the module exists.
 fz_have = $(and $(wildcard include/qlight/$(1)),$(filter $(2),$(QLIGHT_SRC_NAMES)))
 
-FUZZ_TARGETS := fuzz_fix fuzz_shade
-FUZZ_TARGETS += $(if $(filter shade_fast.c,$(QLIGHT_SRC_NAMES)),fuzz_shade_fast)
-FUZZ_TARGETS += $(if $(and $(call fz_have,panel.h,panel.c),$(wildcard ports/host/panel_emu.c)),fuzz_panel)
-FUZZ_TARGETS += $(if $(call fz_have,raster.h,raster.c),fuzz_raster)
-FUZZ_TARGETS += $(if $(and $(call fz_have,mesh.h,mesh.c),$(call fz_have,draw.h,draw.c)),fuzz_mesh)
-FUZZ_TARGETS += $(if $(wildcard ports/host/obj.h ports/host/obj.c),fuzz_obj)
-FUZZ_TARGETS := $(strip $(FUZZ_TARGETS))
+# Recursively expanded: HOST_SRCS grows in mk files read after this one, so
+# the list is only used in recipes (expanded after every makefile is read).
+fz_list = fuzz_fix fuzz_shade \
+	$(if $(filter shade_fast.c,$(QLIGHT_SRC_NAMES)),fuzz_shade_fast) \
+	$(if $(and $(call fz_have,panel.h,panel.c),$(filter ports/host/panel_emu.c,$(HOST_SRCS))),fuzz_panel) \
+	$(if $(call fz_have,raster.h,raster.c),fuzz_raster) \
+	$(if $(and $(call fz_have,mesh.h,mesh.c),$(call fz_have,draw.h,draw.c)),fuzz_mesh) \
+	$(if $(and $(wildcard ports/host/obj.h),$(filter ports/host/obj.c,$(HOST_SRCS))),fuzz_obj)
+FUZZ_TARGETS = $(strip $(fz_list))
 
 # Built inside the sub-make (BUILD=$(FUZZ_BUILD) CC=clang SAN=$(FUZZ_SAN)):
 # the library and host port carry coverage instrumentation, the target
@@ -43,9 +45,13 @@ $(BUILD)/fuzzers/%: tests/fuzz/%.c tests/fuzz/fz.h $(HOST_LIB) $(LIB)
 	  -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer \
 	  -MMD -MP $< -o $@ $(HOST_LIB) $(LIB) $(LDFLAGS) -lm
 
-.PHONY: fuzz fuzz-build fuzz-bins fuzz-deps test-sanitize-gcc test-valgrind
+.PHONY: fuzz fuzz-build fuzz-bins fuzz-deps fuzz-list test-sanitize-gcc test-valgrind
 
-fuzz-bins: $(addprefix $(BUILD)/fuzzers/,$(FUZZ_TARGETS))
+fuzz-list:
+	@echo $(FUZZ_TARGETS)
+
+fuzz-bins:
+	@$(MAKE) --no-print-directory $(addprefix $(BUILD)/fuzzers/,$(FUZZ_TARGETS))
 
 fuzz-deps:
 	@tools/deps.sh host fuzz

@@ -41,13 +41,15 @@ run_one() {
   local t=$1 bin=$bindir/$1 log=$work/logs/$1.log
   local corpus=$work/corpus/$t seeds=$root/tests/fuzz/corpus/$t
   mkdir -p "$corpus"
+  local dict=()
+  [ -f "$root/tests/fuzz/dict/$t.dict" ] && dict=(-dict="$root/tests/fuzz/dict/$t.dict")
   local dirs=("$corpus")
   [ -d "$seeds" ] && dirs+=("$seeds")
   local start=$(date +%s)
   # -rss_limit_mb: the targets allocate little; 1 GB catches a runaway.
   # shellcheck disable=SC2046
   nice -n "$nice_n" "$bin" -max_total_time="$secs" -print_final_stats=1 \
-    -rss_limit_mb=1024 $(opts_for "$t") -artifact_prefix="$work/artifacts/$t-" \
+    -rss_limit_mb=1024 $(opts_for "$t") "${dict[@]}" -artifact_prefix="$work/artifacts/$t-" \
     "${dirs[@]}" > "$log" 2>&1
   local rc=$?
   echo "$rc $(( $(date +%s) - start ))" > "$log.rc"
