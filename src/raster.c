@@ -294,6 +294,8 @@ typedef struct {
     unsigned fbn, fbp;
     uint32_t flat[4];         /* Flat: packed value per x & 3 (one row) */
     bool fast;                /* Phong: st->prep is usable */
+    bool swap;                /* RGB565_BE on a little-endian CPU */
+    uint32_t grb, ggw;        /* Gouraud RGB565: packed per-pixel steps */
     ql_shade_tri stri;        /* Phong: its per-triangle scaling */
 } ql__tri;
 
@@ -427,14 +429,13 @@ QL__SPAN ql__span_flat(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
 QL__SPAN ql__span_g565(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
                        uint8_t *rowp, uint16_t *zp)
 {
-    bool swap = t->v->fmt == QL_FMT_RGB565_BE && t->little;
+    bool swap = t->swap;
     uint32_t r = ql__plane_at(&t->ch[0], &t->g, xl, y) + 32768u;
     uint32_t g = ql__plane_at(&t->ch[1], &t->g, xl, y) + 32768u;
     uint32_t b = ql__plane_at(&t->ch[2], &t->g, xl, y) + 32768u;
     uint32_t z = ql__plane_at(&t->z, &t->g, xl, y);
-    uint32_t gr = t->ch[0].gx, gg = t->ch[1].gx, gb = t->ch[2].gx, gz = t->z.gx;
-    uint32_t grb = (t->ch[0].gx5 << 16) + t->ch[2].gx5, ggw = gg << 10;
-    while (xl < xr) {
+    uint32_t gz = t->z.gx, grb = t->grb, ggw = t->ggw;
+    for (;;) {
         int32_t cnt = xr - xl < QL__CHUNK ? xr - xl : QL__CHUNK;
         uint32_t rb = ((r >> 5) << 16) + (b >> 5), gw = g << 10;
         uint8_t *pe = rowp + 2 * (xl + cnt);
@@ -487,14 +488,15 @@ QL__SPAN ql__span_g565(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
             }
 #endif
         }
-        if (!t->ztest)
-            z += (uint32_t)cnt * gz;
-        r += (uint32_t)cnt * gr;
-        g += (uint32_t)cnt * gg;
-        b += (uint32_t)cnt * gb;
         xl += cnt;
+        if (xl >= xr)
+            return;
+        /* Re-anchor the next chunk from the exact planes. */
+        r = ql__plane_at(&t->ch[0], &t->g, xl, y) + 32768u;
+        g = ql__plane_at(&t->ch[1], &t->g, xl, y) + 32768u;
+        b = ql__plane_at(&t->ch[2], &t->g, xl, y) + 32768u;
+        z = ql__plane_at(&t->z, &t->g, xl, y);
     }
-    return;
 }
 
 /* Gouraud, RGB888, no gamma, safe triangle. */
@@ -703,6 +705,7 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
     {
         const uint16_t probe = 1;
         t.little = *(const uint8_t *)&probe == 1;
+        t.swap = v->fmt == QL_FMT_RGB565_BE && t.little;
     }
     {
         int32_t xmin = x0, xmax = x0;
@@ -710,6 +713,9 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
             if (s[k]->x < xmin) xmin = s[k]->x;
             if (s[k]->x > xmax) xmax = s[k]->x;
         }
+        /* No column centre 16 c + 8 in [xmin, xmax): nothing to draw. */
+        if (xmax <= 8 || xmin > 16 * (v->w - 1) + 8)
+            return 0;
         t.safe = xmax - xmin <= QL__SAFE && ybot - ytop <= QL__SAFE;
     }
 
@@ -757,6 +763,8 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
         }
         for (k = 0; k < (gray ? 1u : 3u); k++)
             ql__plane_set(&t.ch[k], &t.g, c[0][k], c[1][k], c[2][k]);
+        t.grb = (t.ch[0].gx5 << 16) + t.ch[2].gx5;
+        t.ggw = t.ch[1].gx << 10;
         break;
     }
     case QL_SHADE_PHONG: {
