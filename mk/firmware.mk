@@ -47,6 +47,16 @@ FW_SHIFT_mps2-an385 := 6
 FW_SHIFT_mps2-an386 := 6
 FW_SHIFT_virt := 0
 
+# Generated sources and the scene files the programs use.
+FW_GEN := $(FWB)/gen
+# mk/scene.mk is read after this file: its TEAPOT_C/TEAPOT_H/TEAPOT_INC are
+# taken here by their documented values (checked against scene.mk's own
+# when the teapot object is built, so a change there fails loudly).
+FW_TEAPOT_INC := $(BUILD)/gen
+FW_TEAPOT_C := $(FW_TEAPOT_INC)/teapot.c
+FW_TEAPOT_H := $(FW_TEAPOT_INC)/teapot.h
+FW_SCENE_INC := -Iports/host -I$(FW_TEAPOT_INC) -I$(FW_GEN)
+
 # Flags of the runtime and programs (not the library's, which are QL_LIB_FLAGS).
 FW_CFLAGS := -std=c99 -O2 -g -ffreestanding -fno-builtin -fno-tree-loop-distribute-patterns \
 	-ffunction-sections -fdata-sections -Wall -Wextra -Wno-unused-function \
@@ -174,6 +184,10 @@ fw-check-pedantic:
 	done; done; done; echo "fw-check-pedantic: ok, $$n compiles (-std=c99 -pedantic -Werror, QL_WARN) for $(FW_TARGETS) at -O2 and -Os"
 
 # ---------------------------------------------------------------- bench-mcu
+FW_BENCH_DEFS_microbit := -DFW_BENCH_VERTEX_BUFFER=0
+FW_BENCH_DEFS_mps2-an385 := -DFW_BENCH_VERTEX_BUFFER=1
+FW_BENCH_DEFS_mps2-an386 := -DFW_BENCH_VERTEX_BUFFER=1
+FW_BENCH_DEFS_virt := -DFW_BENCH_VERTEX_BUFFER=1
 # The bench links libm for the float/double comparison code (newlib on Arm,
 # picolibc on RISC-V, whose riscv64-unknown-elf toolchain has no libc).
 FW_PICOLIBC := /usr/lib/picolibc/riscv64-unknown-elf/lib/rv32imac/ilp32
@@ -182,13 +196,13 @@ FW_LIBM_m4 := -lm
 FW_LIBM_rv32 := -L$(FW_PICOLIBC) -lc
 
 define fw_bench
-$(FWB)/$(1)/bench-$(2)/bench.o: $(FW_DIR)/bench.c $(FW_DIR)/fw.h tests/bench/bench_shade.h
+$(FWB)/$(1)/bench-$(2)/bench.o: $(FW_DIR)/bench.c $(FW_DIR)/fw.h tests/bench/bench_shade.h $(FW_GEN)/fw_sphere.h
 	@mkdir -p $$(dir $$@)
-	$(FW_CC_$(FW_T_$(1))) $(FW_CFLAGS) $(FW_ARCH_$(FW_T_$(1))) -DQL_FW -Itests \
-		-DFW_MACHINE='"$(1)"' -DFW_LIB_OPT='"$(2)"' $$(FW_BENCH_DEFS) -MMD -MP -c $$< -o $$@
-$(FWB)/$(1)/bench-$(2).elf: $(FWB)/$(1)/bench-$(2)/bench.o $$(FW_BENCH_EXTRA_$(1)) \
-		$(FWB)/lib/$(FW_T_$(1))-$(2)/libqlight.a $(FWB)/$(1)/librt-nofloat.a
-	$$(call fw_link_cmd,$(1),$$@,$$< $$(FW_BENCH_EXTRA_$(1)) $(FWB)/lib/$(FW_T_$(1))-$(2)/libqlight.a,librt-nofloat,$(FW_LIBM_$(FW_T_$(1))))
+	$(FW_CC_$(FW_T_$(1))) $(FW_CFLAGS) $(FW_ARCH_$(FW_T_$(1))) -DQL_FW -Itests $(FW_SCENE_INC) \
+		-DFW_MACHINE='"$(1)"' -DFW_LIB_OPT='"$(2)"' $(FW_BENCH_DEFS_$(1)) -MMD -MP -c $$< -o $$@
+$(FWB)/$(1)/bench-$(2).elf: $(FWB)/$(1)/bench-$(2)/bench.o $(FWB)/$(1)/main/scenes.o $(FWB)/$(1)/main/fw_sphere.o \
+		$(FWB)/$(1)/main/teapot.o $(FWB)/lib/$(FW_T_$(1))-$(2)/libqlight.a $(FWB)/$(1)/librt-nofloat.a
+	$$(call fw_link_cmd,$(1),$$@,$$< $(FWB)/$(1)/main/scenes.o $(FWB)/$(1)/main/fw_sphere.o $(FWB)/$(1)/main/teapot.o $(FWB)/lib/$(FW_T_$(1))-$(2)/libqlight.a,librt-nofloat,$(FW_LIBM_$(FW_T_$(1))))
 endef
 $(foreach m,$(FW_MACHINES),$(foreach o,$(FW_OPTS),$(eval $(call fw_bench,$(m),$(o)))))
 FW_BENCH_ELFS := $(foreach m,$(FW_MACHINES),$(foreach o,$(FW_OPTS),$(FWB)/$(m)/bench-$(o).elf))
@@ -196,13 +210,13 @@ FW_BENCH_ELFS := $(foreach m,$(FW_MACHINES),$(foreach o,$(FW_OPTS),$(FWB)/$(m)/b
 # ---------------------------------------------------------------- profile-mcu
 # Per-function instruction counts on cortex-m0plus code (qemu trace), for
 # the note on where the instructions go; not part of test-mcu or bench-mcu.
-$(FWB)/mps2-an385/profile/bench.o: $(FW_DIR)/bench.c $(FW_DIR)/fw.h tests/bench/bench_shade.h
+$(FWB)/mps2-an385/profile/bench.o: $(FW_DIR)/bench.c $(FW_DIR)/fw.h tests/bench/bench_shade.h $(FW_GEN)/fw_sphere.h
 	@mkdir -p $(dir $@)
-	$(FW_CC_m0plus) $(FW_CFLAGS) $(FW_ARCH_m0plus) -DQL_FW -Itests -DFW_PROFILE \
-		-DFW_MACHINE='"mps2-an385"' $(FW_BENCH_DEFS) -c $< -o $@
-$(FWB)/mps2-an385/profile.elf: $(FWB)/mps2-an385/profile/bench.o $(FW_BENCH_EXTRA_mps2-an385) \
+	$(FW_CC_m0plus) $(FW_CFLAGS) $(FW_ARCH_m0plus) -DQL_FW -Itests $(FW_SCENE_INC) -DFW_PROFILE \
+		-DFW_MACHINE='"mps2-an385"' $(FW_BENCH_DEFS_mps2-an385) -c $< -o $@
+$(FWB)/mps2-an385/profile.elf: $(FWB)/mps2-an385/profile/bench.o $(FW_MAIN_OBJS_mps2-an385) \
 		$(FWB)/lib/m0plus-O2/libqlight.a $(FWB)/mps2-an385/librt-nofloat.a
-	$(call fw_link_cmd,mps2-an385,$@,$< $(FW_BENCH_EXTRA_mps2-an385) $(FWB)/lib/m0plus-O2/libqlight.a,librt-nofloat,-lm)
+	$(call fw_link_cmd,mps2-an385,$@,$< $(filter-out %/main.o,$(FW_MAIN_OBJS_mps2-an385)) $(FWB)/lib/m0plus-O2/libqlight.a,librt-nofloat,-lm)
 
 .PHONY: profile-mcu
 profile-mcu: fw-deps $(FWB)/mps2-an385/profile.elf
@@ -214,10 +228,13 @@ define fw_bench_run
 	@tests/mcu/qemu.sh --icount $(FW_SHIFT_$(1)) --timeout 300 $(1) $(FWB)/$(1)/bench-$(2).elf \
 	  > $(FW_BENCH_LOGS)/bench-$(1)-$(2).txt 2>&1 || { echo "bench-mcu: $(1) -$(2) failed:"; \
 	  tail -5 $(FW_BENCH_LOGS)/bench-$(1)-$(2).txt; exit 1; }
+	@tests/mcu/qemu.sh --icount $(FW_SHIFT_$(1)) --timeout 300 $(1) $(FWB)/$(1)/main-$(2).elf \
+	  >> $(FW_BENCH_LOGS)/bench-$(1)-$(2).txt 2>&1 || { echo "bench-mcu: frames on $(1) -$(2) failed:"; \
+	  tail -5 $(FW_BENCH_LOGS)/bench-$(1)-$(2).txt; exit 1; }
 
 endef
 bench-mcu: fw-deps
-	@$(MAKE) --no-print-directory $(FW_BENCH_ELFS)
+	@$(MAKE) --no-print-directory $(FW_BENCH_ELFS) $(FW_MAIN_ELFS)
 	@rm -rf $(FW_BENCH_LOGS); mkdir -p $(FW_BENCH_LOGS)
 	$(foreach m,$(FW_MACHINES),$(foreach o,$(FW_OPTS),$(call fw_bench_run,$(m),$(o))))
 	@tests/mcu/bench_table.sh $(FW_BENCH_LOGS) | tee $(FW_BENCH_LOGS)/table.txt
@@ -226,13 +243,6 @@ bench-mcu: fw-deps
 # The sphere scene's mesh as a const C array (generated on the host by the
 # library itself; the 16 KB microbit keeps meshes in flash), the teapot
 # from mk/scene.mk ($(TEAPOT_C)), the scene definitions from ports/host/scenes.c.
-FW_GEN := $(FWB)/gen
-# mk/scene.mk is read after this file: its TEAPOT_C/TEAPOT_H/TEAPOT_INC are
-# taken here by their documented values (checked against scene.mk's own
-# when the teapot object is built, so a change there fails loudly).
-FW_TEAPOT_INC := $(BUILD)/gen
-FW_TEAPOT_C := $(FW_TEAPOT_INC)/teapot.c
-FW_TEAPOT_H := $(FW_TEAPOT_INC)/teapot.h
 FW_GEN_MESH := $(FWB)/tools/gen_mesh
 $(FW_GEN_MESH): $(FW_DIR)/gen_mesh.c ports/host/scenes.c ports/host/scenes.h $(FW_TEAPOT_C) $(LIB_SRCS)
 	@mkdir -p $(dir $@)
@@ -243,7 +253,6 @@ $(FW_GEN)/fw_sphere.c: $(FW_GEN_MESH)
 $(FW_GEN)/fw_sphere.h: $(FW_GEN)/fw_sphere.c
 
 FW_SCENE_SRCS := ports/host/scenes.c $(FW_TEAPOT_C) $(FW_GEN)/fw_sphere.c
-FW_SCENE_INC := -Iports/host -I$(FW_TEAPOT_INC) -I$(FW_GEN)
 # Band height and vertex work per machine (see main.c).
 FW_MAIN_DEFS_microbit := -DFW_BAND_ROWS=8 -DFW_VERTEX_BUFFER=0
 FW_MAIN_DEFS_mps2-an385 := -DFW_BAND_ROWS=16 -DFW_VERTEX_BUFFER=1
@@ -314,3 +323,20 @@ test-mcu: fw-deps
 	@$(MAKE) --no-print-directory fw-test-build
 	@rm -rf $(FW_LOGS); mkdir -p $(FW_LOGS)
 	@tests/run.sh $(FW_TEST_CMDS)
+
+# ---------------------------------------------------------------- size
+# Per module and target at -Os and -O2 (tests/mcu/size.sh), and the deepest
+# stack of the draw call's entry points from -fcallgraph-info.
+FW_SIZE_ENTRIES := ql_draw_band ql_draw_begin ql_shade ql_raster_triangle
+FW_SIZE_arm := arm-none-eabi-size
+FW_SIZE_rv32 := riscv64-unknown-elf-size
+FW_TNAME_m0plus := cortex-m0plus
+FW_TNAME_m4 := cortex-m4 (hard-float ABI)
+FW_TNAME_rv32 := rv32imac
+size: fw-deps
+	@$(MAKE) --no-print-directory $(foreach t,$(FW_TARGETS),$(foreach o,$(FW_OPTS),$(FWB)/lib/$(t)-$(o)/libqlight.a)) $(FW_MAIN_ELFS)
+	@$(foreach t,$(FW_TARGETS),$(foreach o,Os O2,tests/mcu/size.sh $(if $(filter rv32,$(t)),$(FW_SIZE_rv32),$(FW_SIZE_arm)) \
+	  "$(FW_TNAME_$(t)) -$(o) (bytes; .o files before --gc-sections)" $(FWB)/lib/$(t)-$(o) $(FW_SIZE_ENTRIES) &&)) true
+	@echo; echo "== the example firmware (examples/firmware/main.c: draw, frame, panel; after --gc-sections)"
+	@$(foreach m,$(FW_MACHINES),$(foreach o,Os O2,echo "   $(m) -$(o):" && tests/mcu/linked_size.sh $(FWB)/$(m)/main-$(o).map \
+	  $(FWB)/$(m)/main-$(o).elf $(if $(filter virt,$(m)),$(FW_SIZE_rv32),$(FW_SIZE_arm)) &&)) true

@@ -26,9 +26,10 @@
 #include <qlight/qlight.h>
 #include <stdbool.h>
 
-#ifdef FW_BENCH_RASTER
-#include "bench_raster.h"
-#endif
+#include <qlight/raster.h>
+#include <qlight/draw.h>
+#include "scenes.h"
+#include "fw_sphere.h"
 
 #ifndef FW_LIB_OPT
 #define FW_LIB_OPT "O2"
@@ -432,6 +433,137 @@ static void bench_blocks(void)
     }
 }
 
+/* ------------------------------------------------------ spans, vertices */
+
+/*
+ * Per pixel: a rectangle of two triangles, 8 rows high, drawn into a
+ * 240 x 8 RGB565 BE band with depth test, at two widths; the difference of
+ * the counts over the difference of the pixels written is the marginal cost
+ * of a pixel of a span (edge and row set-up cancel).  Flat: one colour;
+ * Gouraud: four different vertex colours; Phong: normals and positions of
+ * a patch of the sphere scene's sphere, its light and material.
+ */
+#define SB_W 240
+#define SB_ROWS 8
+static uint32_t sb_px[SB_W * SB_ROWS / 2];
+static uint16_t sb_depth[SB_W * SB_ROWS];
+
+static uint64_t draw_rect(const ql_raster_state *st, int32_t w, uint32_t *pixels)
+{
+    ql_band band;
+    ql_raster_vertex v[4];
+    ql_rgb black = { 0, 0, 0 };
+    uint64_t t0, t1;
+    int k;
+    static const ql_raster_vertex zero_v;
+    ql_band_init(&band, QL_FMT_RGB565_BE, SB_W, SB_ROWS, 0, SB_ROWS, sb_px, sb_depth);
+    ql_band_clear(&band, black, QL_DEPTH_FAR);
+    for (k = 0; k < 4; k++) {
+        int right = k == 1 || k == 2, bottom = k >= 2;
+        v[k] = zero_v;
+        v[k].x = (int32_t)(((SB_W - w) / 2 + (right ? w : 0)) * QL_SUBPIXEL);
+        v[k].y = (int32_t)((bottom ? SB_ROWS : 0) * QL_SUBPIXEL);
+        v[k].z = (uint16_t)(20000 + 3000 * k);
+        v[k].color.r = QL_FIX_RATIO(1 + k, 5);
+        v[k].color.g = QL_FIX_RATIO(4 - k, 5);
+        v[k].color.b = QL_FIX_RATIO(2, 5);
+        /* a patch of the unit sphere facing the camera and the light */
+        v[k].normal.x = right ? QL_FIX_RATIO(3, 10) : QL_FIX_RATIO(-1, 10);
+        v[k].normal.y = bottom ? QL_FIX_RATIO(1, 10) : QL_FIX_RATIO(4, 10);
+        v[k].normal.z = QL_FIX_RATIO(9, 10);
+        v[k].pos = v[k].normal;
+    }
+    t0 = fw_count();
+    /* counter-clockwise on screen (y down): 0, 3, 1 and 1, 3, 2 */
+    *pixels = ql_raster_triangle(&band, st, &v[0], &v[3], &v[1]);
+    *pixels += ql_raster_triangle(&band, st, &v[1], &v[3], &v[2]);
+    t1 = fw_count();
+    return fw_count_insns(t1 - t0);
+}
+
+static void bench_spans(void)
+{
+    static const char *const key[3] = { "span.flat", "span.gouraud", "span.phong" };
+    ql_raster_state st;
+    unsigned s;
+    static const ql_raster_state zero_st;
+    make_scene(1, 0);
+    for (s = 0; s < 3; s++) {
+        uint32_t p_small, p_big;
+        uint64_t c_small, c_big;
+        st = zero_st;
+        st.shading = (ql_shading)s;
+        st.depth_test = true;
+        st.flat_color.r = QL_FIX_RATIO(1, 2);
+        st.flat_color.g = QL_FIX_RATIO(1, 3);
+        st.flat_color.b = QL_FIX_RATIO(1, 4);
+        st.scene = &q_scene;
+        st.material = &q_mat;
+        c_small = draw_rect(&st, 64, &p_small);
+        c_big = draw_rect(&st, 224, &p_big);
+        if (p_big <= p_small) {
+            fw_printf("%s: no pixels (%lu, %lu)\n", key[s], (unsigned long)p_small,
+                      (unsigned long)p_big);
+            continue;
+        }
+        put10(key[s], per_call10(c_big, c_small, p_big - p_small));
+        fw_printf("  %s: %lu pixels in %lu insns, %lu pixels in %lu insns\n", key[s],
+                  (unsigned long)p_small, (unsigned long)c_small, (unsigned long)p_big,
+                  (unsigned long)c_big);
+    }
+}
+
+#if FW_BENCH_VERTEX_BUFFER
+static ql_draw_vertex bv_verts[2304];
+static ql_draw_tri bv_tris[4096];
+#endif
+
+/* Per vertex: ql_draw_begin's vertex pass over the sphere scene's mesh
+ * (64 x 32) with the per-frame vertex buffer, per mesh vertex: transform,
+ * project and bin (flat), plus lighting (Gouraud). */
+static void bench_vertices(void)
+{
+#if FW_BENCH_VERTEX_BUFFER
+    const qls_scene_def *def = qls_scene(QLS_SCENE_SPHERE);
+    ql_mat4 model, view, proj;
+    ql_scene scene;
+    ql_draw_params dp;
+    ql_draw_ctx ctx;
+    static const ql_draw_params zero_dp;
+    static const char *const key[2] = { "vertex.transform", "vertex.gouraud" };
+    unsigned s;
+    qls_model_matrix(def, 0, 1, &model);
+    qls_view_matrix(def, &view);
+    qls_projection_matrix(def, 240, 240, &proj);
+    scene = qls_light_scene(def, def->specular);
+    for (s = 0; s < 2; s++) {
+        uint64_t t0, t1;
+        int rc;
+        dp = zero_dp;
+        dp.mesh = &fw_sphere;
+        if (ql_mesh_bounds(&fw_sphere, &dp.bound_center, &dp.bound_radius) != 0)
+            dp.bound_radius = 0;  /* (known in advance for a const mesh) */
+        dp.model = &model;
+        dp.view = &view;
+        dp.proj = &proj;
+        dp.scene = &scene;
+        dp.material = &def->material;
+        dp.shading = s == 0 ? QL_SHADE_FLAT : QL_SHADE_GOURAUD;
+        t0 = fw_count();
+        rc = ql_draw_begin(&ctx, &dp, 240, 240, bv_verts, 2304, bv_tris, 4096);
+        t1 = fw_count();
+        if (rc != QL_DRAW_OK) {
+            fw_printf("ql_draw_begin: %d\n", rc);
+            return;
+        }
+        put10(key[s], per_call10(fw_count_insns(t1 - t0), 0, fw_sphere.vertex_count));
+        fw_printf("  %s: %lu vertices, %lu triangles visible, %lu insns\n", key[s],
+                  (unsigned long)fw_sphere.vertex_count, (unsigned long)ctx.tris_visible,
+                  (unsigned long)fw_count_insns(t1 - t0));
+    }
+#endif
+}
+
 /* Profile mode (FW_PROFILE, `make profile-mcu`): each case once between
  * two marker calls; tests/mcu/profile.sh counts the instructions of every
  * function executed between them from qemu's execution trace. */
@@ -439,6 +571,63 @@ __attribute__((noinline)) void fw_prof_begin(void);
 __attribute__((noinline)) void fw_prof_end(void);
 __attribute__((noinline)) void fw_prof_begin(void) { __asm__ volatile("" ::: "memory"); }
 __attribute__((noinline)) void fw_prof_end(void) { __asm__ volatile("" ::: "memory"); }
+
+#ifdef FW_PROFILE
+/* Regions 5..: a Phong span rectangle; the sphere scene's Gouraud frame
+ * (vertex pass, then every 8-row band cleared and drawn, no flush). */
+static void profile_raster(void)
+{
+    ql_raster_state st;
+    static const ql_raster_state zero_st;
+    uint32_t px;
+    make_scene(1, 0);
+    st = zero_st;
+    st.shading = QL_SHADE_PHONG;
+    st.depth_test = true;
+    st.scene = &q_scene;
+    st.material = &q_mat;
+    fw_printf("profile 5: Phong rectangle 224 x 8 (1792 pixels), 1 calls\n");
+    fw_prof_begin();
+    (void)draw_rect(&st, 224, &px);
+    fw_prof_end();
+#if FW_BENCH_VERTEX_BUFFER
+    {
+        const qls_scene_def *def = qls_scene(QLS_SCENE_SPHERE);
+        ql_mat4 model, view, proj;
+        ql_scene scene;
+        ql_draw_params dp;
+        ql_draw_ctx ctx;
+        ql_band band;
+        ql_rgb black = { 0, 0, 0 };
+        static const ql_draw_params zero_dp;
+        int32_t y;
+        qls_model_matrix(def, 0, 1, &model);
+        qls_view_matrix(def, &view);
+        qls_projection_matrix(def, 240, 240, &proj);
+        scene = qls_light_scene(def, def->specular);
+        dp = zero_dp;
+        dp.mesh = &fw_sphere;
+        if (ql_mesh_bounds(&fw_sphere, &dp.bound_center, &dp.bound_radius) != 0)
+            dp.bound_radius = 0;
+        dp.model = &model;
+        dp.view = &view;
+        dp.proj = &proj;
+        dp.scene = &scene;
+        dp.material = &def->material;
+        dp.shading = QL_SHADE_GOURAUD;
+        fw_printf("profile 6: sphere scene, Gouraud frame 240x240 (vertex pass + 30 bands), 1 calls\n");
+        fw_prof_begin();
+        (void)ql_draw_begin(&ctx, &dp, 240, 240, bv_verts, 2304, bv_tris, 4096);
+        for (y = 0; y < 240; y += SB_ROWS) {
+            ql_band_init(&band, QL_FMT_RGB565_BE, 240, 240, y, SB_ROWS, sb_px, sb_depth);
+            ql_band_clear(&band, black, QL_DEPTH_FAR);
+            (void)ql_draw_band(&ctx, &band);
+        }
+        fw_prof_end();
+    }
+#endif
+}
+#endif
 
 #ifdef FW_PROFILE
 int main(void)
@@ -458,9 +647,7 @@ int main(void)
         (void)loop_q(ql_shade);
         fw_prof_end();
     }
-#ifdef FW_BENCH_RASTER
     profile_raster();
-#endif
     return 0;
 }
 #else
@@ -475,9 +662,8 @@ int main(void)
     bench_shade();
     make_scene(1, 0);
     bench_blocks();
-#ifdef FW_BENCH_RASTER
-    bench_raster();
-#endif
+    bench_spans();
+    bench_vertices();
     fw_printf("@ end 0\n");
     return 0;
 }

@@ -212,6 +212,10 @@ static int frame(const char *name, qls_scene_id id, const ql_mesh *mesh, ql_shad
         cfg = zero_cfg;
     }
     dp.mesh = mesh;
+    /* A const mesh's bounding sphere is known before the first frame (a
+     * product would store it with the mesh); computing it is not frame work. */
+    if (ql_mesh_bounds(mesh, &dp.bound_center, &dp.bound_radius) != 0)
+        dp.bound_radius = 0;
     dp.model = &model;
     dp.view = &view;
     dp.proj = &proj;

@@ -17,7 +17,7 @@ case $machine in
 esac
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 mkfifo "$tmp/trace"
-timeout 300 "${q[@]}" -nographic -monitor none -serial none -semihosting-config enable=on,target=native \
+timeout 1200 "${q[@]}" -nographic -monitor none -serial none -semihosting-config enable=on,target=native \
   -singlestep -d exec,nochain -D "$tmp/trace" -kernel "$elf" > "$tmp/out" 2>&1 &
 qpid=$!
 awk -v out="$tmp/out" '
