@@ -85,7 +85,7 @@ $(HOST_LIB): $(HOST_OBJS)
 
 $(BUILD)/tests/%: tests/%.c $(HOST_LIB) $(LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(QL_HOST_FLAGS) -Itests $(CFLAGS) $(SAN) -MMD -MP $< -o $@ $(HOST_LIB) $(LIB) $(LDFLAGS) -lm
+	$(CC) $(QL_HOST_FLAGS) -Itests $(QL_DEFS) $(CFLAGS) $(SAN) -MMD -MP $< -o $@ $(HOST_LIB) $(LIB) $(LDFLAGS) -lm
 
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)
 

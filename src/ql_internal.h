@@ -157,7 +157,8 @@ uint32_t ql__rsqrt_norm(uint32_t x);
 /*
  * v / |v| in Q2.30, each component within 2^-26 of the exact value.
  * Returns false (and a zero vector) for v == 0.  If len is not NULL it
- * receives |v| in Q16.16 (relative error below 2^-25, saturating).
+ * receives |v| in Q16.16 (relative error below 2^-25 before the final
+ * rounding to Q16, so within 2^-25 |v| + 0.5 LSB; saturating).
  */
 bool ql__normalize30(ql_vec3 v, ql__v30 *out, ql_fix *len);
 

@@ -36,14 +36,6 @@ QL_INLINE int32_t acc_round30(acc64 acc)
     return ql__sat_mag64((mag + 0x20000000u) >> 30, neg);
 }
 
-/* round(acc / 4), saturating. */
-QL_INLINE int32_t acc_round2(acc64 acc)
-{
-    bool neg = acc.neg > acc.pos;
-    uint64_t mag = neg ? acc.neg - acc.pos : acc.pos - acc.neg;
-    return ql__sat_mag64((mag + 2u) >> 2, neg);
-}
-
 ql_vec3 ql_vec3_add(ql_vec3 a, ql_vec3 b)
 {
     ql_vec3 r = { ql__adds(a.x, b.x), ql__adds(a.y, b.y), ql__adds(a.z, b.z) };
@@ -202,19 +194,35 @@ ql_fix ql_vec3_length(ql_vec3 v)
     return r > (uint32_t)QL_FIX_MAX ? QL_FIX_MAX : (ql_fix)r;
 }
 
+/*
+ * One component of R = 2 (N.L) N - L, exact then rounded once: D is the
+ * exact N.L in Q32 (sign + 64-bit magnitude, below 3 * 2^62), so the term
+ * 2 D n / 2^32 needs a 96-bit product, formed from two 32x32 products.
+ */
+static int32_t reflect1(bool dneg, uint64_t dmag, int32_t n, int32_t l)
+{
+    uint32_t nm = ql__uabs(n);
+    bool neg = dneg != (n < 0);
+    uint64_t lo = ql__umul64((uint32_t)dmag, nm);
+    uint64_t hi = ql__umul64((uint32_t)(dmag >> 32), nm); /* P = hi 2^32 + lo, hi < 2^62 */
+    if (hi >= 0x80000000u)
+        return neg ? INT32_MIN : INT32_MAX; /* |2 D n| / 2^32 >= 2^32 > any l */
+    /* Q = round(P / 2^31) = 2 hi + (lo + 2^30) / 2^31, below 2^35. */
+    uint64_t lr = lo + 0x40000000u;
+    uint64_t q = 2u * hi + (lr >> 31) + (lr < lo ? ((uint64_t)1 << 33) : 0u);
+    int64_t t = neg ? -(int64_t)q : (int64_t)q;
+    return ql__sat64(t - l);
+}
+
 ql_vec3 ql_vec3_reflect(ql_vec3 l, ql_vec3 n)
 {
-    /* N.L exactly (Q32), kept as Q2.30, then R_i = 2 (N.L) n_i - l_i with
-     * one rounding of the product. */
     acc64 acc = { 0, 0 };
     acc_mul(&acc, l.x, n.x);
     acc_mul(&acc, l.y, n.y);
     acc_mul(&acc, l.z, n.z);
-    int32_t d30 = acc_round2(acc);
-    ql_vec3 r = {
-        ql__subs(ql__mulsh29(d30, n.x), l.x),
-        ql__subs(ql__mulsh29(d30, n.y), l.y),
-        ql__subs(ql__mulsh29(d30, n.z), l.z),
-    };
+    bool dneg = acc.neg > acc.pos;
+    uint64_t dmag = dneg ? acc.neg - acc.pos : acc.pos - acc.neg;
+    ql_vec3 r = { reflect1(dneg, dmag, n.x, l.x), reflect1(dneg, dmag, n.y, l.y),
+                  reflect1(dneg, dmag, n.z, l.z) };
     return r;
 }

@@ -43,9 +43,9 @@ ql_fix ql_vec3_length(ql_vec3 v);
 ql_vec3 ql_vec3_normalize(ql_vec3 v);
 
 /**
- * R = 2 (N.L) N - L: the mirror of l about n.  For unit n and l each
- * component is within 2 LSB of the exact value (measured: see README);
- * other inputs give a defined, saturated result.
+ * R = 2 (N.L) N - L: the mirror of l about n (meant for unit n and l).
+ * Any inputs: each component is the exact value rounded once (error <= 0.5
+ * LSB), saturating by the sign of the exact value.
  */
 ql_vec3 ql_vec3_reflect(ql_vec3 l, ql_vec3 n);
 
