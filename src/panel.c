@@ -40,6 +40,11 @@
  * and the column is 239 - (row counter y + oy) under MX (so oy = 240-gx0-W).
  * 240x240: rotation 2 needs oy = 80 and rotation 3 ox = 80, as the module
  * notes say; 135x240 gives (52,40) (40,53) (53,40) (40,52).
+ * The module conventions of the port's brief (a 240x240 module shows rows
+ * 0-239, so a rotation setting MY needs the 80-row offset; a 135x240 module
+ * shows columns 52-186 and rows 40-279) were checked against this
+ * derivation from the datasheets' MADCTL rules and agree with it, and with
+ * the offsets module vendors publish.
  * tests/test_panel.c checks all of this against an emulator written from the
  * datasheet rules, not from this table.
  */
@@ -290,7 +295,8 @@ uint32_t ql_panel_frame_bytes(const ql_panel *p, uint32_t band_lines, uint32_t *
 {
     uint32_t bands, c, a, px;
     if (!p || band_lines == 0u) return 0u;
-    bands = ((uint32_t)p->geo.height + band_lines - 1u) / band_lines;
+    /* ceil(height / band_lines) without the wrap of height + band_lines - 1 */
+    bands = (uint32_t)p->geo.height / band_lines + ((uint32_t)p->geo.height % band_lines != 0u ? 1u : 0u);
     c = bands * 3u;          /* CASET, RASET, RAMWR */
     a = bands * 8u;          /* two 4-byte address pairs */
     px = (uint32_t)p->geo.width * p->geo.height * 2u;
