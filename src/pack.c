@@ -165,11 +165,47 @@ void ql_band_put(const ql_band *band, int32_t x, int32_t y, ql_rgb c)
     ql_band_fill_rect(band, x, y, x + (x < INT32_MAX), y + (y < INT32_MAX), c);
 }
 
+/* Store px[(x - x0) & 3] at columns [x0, x1) of a row, format by format. */
+static void ql__fill_row(ql_format fmt, uint8_t *rowp, int32_t x0, int32_t x1, const uint32_t px[4])
+{
+    int32_t x;
+    switch (fmt) {
+    case QL_FMT_RGB565:
+    case QL_FMT_RGB565_BE: {
+        uint16_t *p = (uint16_t *)(void *)rowp;
+        uint16_t w[4];
+        int k;
+        const uint16_t probe = 1;
+        bool swap = fmt == QL_FMT_RGB565_BE && *(const uint8_t *)&probe == 1;
+        for (k = 0; k < 4; k++) {
+            /* RGB565_BE: high byte first in memory, whatever the CPU's order */
+            uint32_t q = px[k];
+            w[k] = (uint16_t)(swap ? ((q & 0xFFu) << 8) | ((q >> 8) & 0xFFu) : q);
+        }
+        for (x = x0; x < x1; x++)
+            p[x] = w[(uint32_t)(x - x0) & 3u];
+        break;
+    }
+    case QL_FMT_RGB888:
+        for (x = x0; x < x1; x++) {
+            uint32_t q = px[(uint32_t)(x - x0) & 3u];
+            rowp[3 * x] = (uint8_t)(q >> 16);
+            rowp[3 * x + 1] = (uint8_t)(q >> 8);
+            rowp[3 * x + 2] = (uint8_t)q;
+        }
+        break;
+    default:
+        for (x = x0; x < x1; x++)
+            rowp[x] = (uint8_t)px[(uint32_t)(x - x0) & 3u];
+        break;
+    }
+}
+
 void ql_band_fill_rect(const ql_band *band, int32_t x0, int32_t y0,
                        int32_t x1, int32_t y1, ql_rgb c)
 {
     ql__bandv v;
-    int32_t x, y;
+    int32_t y;
     if (!ql__band_view(band, &v))
         return;
     if (x0 < 0) x0 = 0;
@@ -183,8 +219,7 @@ void ql_band_fill_rect(const ql_band *band, int32_t x0, int32_t y0,
         /* At most four distinct values along a row (dither period 4). */
         for (k = 0; k < 4; k++)
             px[k] = ql__pack(&v, c, x0 + k, y);
-        for (x = x0; x < x1; x++)
-            ql__store(v.fmt, rowp, x, px[(uint32_t)(x - x0) & 3u]);
+        ql__fill_row(v.fmt, rowp, x0, x1, px);
     }
 }
 

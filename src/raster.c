@@ -365,6 +365,22 @@ QL__SPAN ql__span_flat(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
         }
         return;
     }
+    if (v->fmt == QL_FMT_RGB888) {
+        uint8_t r = (uint8_t)(t->flat[0] >> 16), g = (uint8_t)(t->flat[0] >> 8), b = (uint8_t)t->flat[0];
+        uint8_t *p = rowp + 3 * xl;
+        for (x = xl; x < xr; x++, z += gz, p += 3) {
+            if (t->ztest) {
+                uint32_t zz = z >> 8;
+                if (zz >= zp[x])
+                    continue;
+                zp[x] = (uint16_t)zz;
+            }
+            p[0] = r;
+            p[1] = g;
+            p[2] = b;
+        }
+        return;
+    }
     for (x = xl; x < xr; x++, z += gz) {
         if (t->ztest) {
             uint32_t zz = z >> 8;
@@ -374,7 +390,6 @@ QL__SPAN ql__span_flat(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
         }
         ql__store(v->fmt, rowp, x, t->flat[(uint32_t)x & 3u]);
     }
-    return;
 }
 
 /*
