@@ -165,13 +165,15 @@ static ql_rgb ql__flat_color(const ql_draw_ctx *c, ql_vec3 p0, ql_vec3 p1, ql_ve
 
 static ql_raster_state ql__state(const ql_draw_ctx *c)
 {
-    ql_raster_state st;
+    static const ql_raster_state zero;  /* fields added later start neutral */
+    ql_raster_state st = zero;
     st.shading = c->p.shading;
     st.depth_test = !(c->p.flags & QL_DRAW_NO_DEPTH);
     st.cull_back = !(c->p.flags & QL_DRAW_NO_CULL);
     st.flat_color.r = st.flat_color.g = st.flat_color.b = 0;
     st.scene = c->p.scene;
     st.material = c->p.material;
+    st.prep = c->p.shading == QL_SHADE_PHONG ? c->p.prep : 0;
     return st;
 }
 

@@ -147,9 +147,11 @@ static void test_bands(const char *name, const ql_mesh *m, ql_vec3 eye)
     char title[160];
     int f, sh, d, hi, combos = 0;
     make_setup(&s, eye, 5000, W, H);
-    snprintf(title, sizeof title, "%s: bands (1, 7, 16, 53 rows) == full frame, per-band work == vertex buffer, all formats x dither x shading", name);
+    snprintf(title, sizeof title, "%s: bands (1, 7, 16, 53 rows) == full frame, per-band work == vertex buffer, all formats x dither x shading (+ Phong prepared)", name);
     qt_case(title);
-    for (sh = 0; sh < 3; sh++)
+    ql_shade_prep prep;
+    QT_CHECK(ql_shade_prepare(&prep, &s.scene, &s.mat), "the test scene suits ql_shade_fast");
+    for (sh = 0; sh < 4; sh++)     /* 3: Phong through ql_shade_fast (params.prep) */
         for (f = 0; f < 4; f++)
             for (d = 0; d < 2; d++) {
                 ql_draw_params p;
@@ -158,7 +160,8 @@ static void test_bands(const char *name, const ql_mesh *m, ql_vec3 eye)
                 uint8_t *full;
                 unsigned bpp = ql_format_bytes(fmts[f]);
                 if (d && (fmts[f] == QL_FMT_RGB888)) continue;
-                make_params(&p, &s, m, (ql_shading)sh);
+                make_params(&p, &s, m, sh == 3 ? QL_SHADE_PHONG : (ql_shading)sh);
+                if (sh == 3) p.prep = &prep;
                 full = render(&p, fmts[f], d, H, 0, W, H, &wfull, &gok);
                 QT_CHECK(gok, "guard words around the vertex/triangle buffers");
                 for (i = 0; i < W * H * (int)bpp; i++) covered += full[i] != 0;

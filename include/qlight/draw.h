@@ -15,7 +15,8 @@
  *   positions with its geometric normal (p1 - p0) x (p2 - p0) (exact, then
  *   scaled to 32 bits).  GOURAUD: ql_shade per vertex, colours interpolated.
  *   PHONG: world positions and unit world normals interpolated, ql_shade per
- *   pixel (in the rasterizer).  Interpolation is affine in screen space.
+ *   pixel in the rasterizer (or ql_shade_fast with params.prep).
+ *   Interpolation is affine in screen space.
  * Culling and depth.  Back faces (clockwise on screen; meshes are
  *   counter-clockwise from outside) are culled unless QL_DRAW_NO_CULL; the
  *   band's depth buffer (if any) is tested and written unless
@@ -80,6 +81,9 @@ typedef struct {
      * by ql_draw_begin (one pass over the positions); negative: no test. */
     ql_vec3            bound_center;
     ql_fix             bound_radius;
+    /* PHONG, optional: scene + material prepared with ql_shade_prepare
+     * (once per frame); usable ones light pixels with ql_shade_fast. */
+    const ql_shade_prep *prep;
 } ql_draw_params;
 
 /* One vertex of the per-frame vertex buffer (36 bytes). */
