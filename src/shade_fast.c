@@ -21,11 +21,14 @@
 #define WBITS 14 /* per-pixel vector components below 2^WBITS */
 
 /* floor(q / 2^sh) for sh >= 1 without shifting a negative value; sh <= 0
- * multiplies (the caller's scaling keeps the product below 2^WBITS). */
+ * multiplies, modulo 2^32 (the triangle's scaling keeps the product below
+ * 2^WBITS; a mismatched one gives a wrong but defined value). */
 static inline int32_t scale_down(int32_t q, int sh)
 {
     if (sh <= 0)
-        return q * (1 << -sh);
+        return (int32_t)((uint32_t)q << (-sh & 31));
+    if (sh > 31)
+        sh = 31;
     return (int32_t)(((uint32_t)q + 0x80000000u) >> sh) - (int32_t)(0x80000000u >> sh);
 }
 

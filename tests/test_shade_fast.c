@@ -150,9 +150,9 @@ int main(void)
             if (!ql_shade_prepare(&prep, &w.sc, &w.m))
                 continue;
             ql_shade_tri tri;
-            for (unsigned k = 0; k < sizeof tri.sh_l; k++) tri.sh_l[k] = (int8_t)(qt_u32(&rng) % 48) - 16;
-            tri.sh_n = (int8_t)(qt_u32(&rng) % 48) - 16;
-            tri.sh_v = (int8_t)(qt_u32(&rng) % 48) - 16;
+            for (unsigned k = 0; k < sizeof tri.sh_l; k++) tri.sh_l[k] = (int8_t)(qt_u32(&rng) % 256);
+            tri.sh_n = (int8_t)(qt_u32(&rng) % 256);
+            tri.sh_v = (int8_t)(qt_u32(&rng) % 256);
             ql_vec3 p = { (ql_fix)qt_u32(&rng), (ql_fix)qt_u32(&rng), (ql_fix)qt_u32(&rng) };
             ql_vec3 nrm = { (ql_fix)qt_u32(&rng), (ql_fix)qt_u32(&rng), (ql_fix)qt_u32(&rng) };
             ql_rgb c = ql_shade_fast(&prep, (i & 1) ? &tri : NULL, p, nrm);
