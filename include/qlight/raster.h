@@ -31,9 +31,16 @@
  *   replaces).  Clear to 0xFFFF for a normal frame.
  * Interpolation.  Depth, Gouraud colours and Phong normals and positions
  *   are interpolated AFFINELY in screen space (not perspective-correct):
- *   exact at the vertices, within a fraction of a level (Gouraud) or of the
- *   Q16 LSB (Phong) of the affine interpolant inside.  Keep triangles small
- *   on screen (tessellate) where perspective matters.
+ *   each is a plane a(col, row) evaluated exactly in integers at the pixel
+ *   centre, from gradients whose relative error is below 2^-14; a pixel's
+ *   value depends only on the triangle and the pixel (never on the band or
+ *   the span), which is what makes bands bit-identical to a full frame.
+ *   Measured (tests/test_raster): Gouraud pixels within 1 level of
+ *   round(L x the double-precision affine interpolant), >= 99.6% equal;
+ *   Phong pixels within 1 level of ql_shade at the double affine normal and
+ *   position.  Affine interpolation costs accuracy only where a triangle
+ *   spans a large depth range on screen: tessellate where perspective
+ *   matters.  Phong normals and positions are clamped to +-1024.0.
  * Colours.  ql_rgb channels are linear Q16.16 intensities; each is clamped
  *   to [0, 1] before packing (see "Packing" below).
  * Safety.  No function here writes outside [pixels, pixels + rows*stride)
@@ -44,7 +51,10 @@
  *   never iterated.  Nothing can fail; there is no error return.
  * Arithmetic.  Integer only: no float, no 64-bit multiply, divide or
  *   variable shift (32-bit divisions are used per edge and per triangle,
- *   never per pixel).
+ *   never per pixel).  On armv6-m (GCC, -O1..-O3, not -Os) the depth-tested
+ *   Gouraud RGB565 loop is Thumb-1 assembly, 20 instructions per drawn
+ *   RGB565_BE pixel (same results as the C loop); define QL_RASTER_NO_ASM
+ *   to use C everywhere (needed with -fno-omit-frame-pointer there).
  *
  * PACKING (every port and check agrees on these; I is a channel clamped to
  * [0, 65536]):
@@ -62,8 +72,8 @@
  *   Gamma (band->gamma != NULL): each I (Y for GRAY8) is replaced by the
  *   table's value first: QL_GAMMA_SIZE entries in Q1.15 (32768 = 1.0),
  *   entry i for I = i/256, linearly interpolated:
- *     g = t[i] + ((t[i+1] - t[i]) * f + 128) >> 8 (i = I >> 8, f = I & 255),
- *     I' = 2 g (clamped to 65536).  ql_gamma_srgb is one such table.
+ *     g = (t[i] (256 - f) + t[i+1] f + 128) >> 8 (i = I >> 8, f = I & 255),
+ *     I' = min(2 g, 65536).  ql_gamma_srgb is one such table (sRGB).
  *   Memory layout: RGB565 is a uint16_t per pixel in the CPU's byte order
  *   (2-byte aligned rows); RGB565_BE is two bytes per pixel, high byte first
  *   (what SPI panels take); RGB888 is three bytes R, G, B; GRAY8 one byte.
@@ -205,10 +215,12 @@ typedef struct {
  * @param v0,v1,v2  the vertices (NULL draws nothing)
  * @return the number of pixels the triangle covers in the band (before the
  *         depth test): the "covered pixels" of the speed figures
- * Accuracy: Gouraud packs within 1/4 level of the affine interpolant of the
- * vertex colours before rounding (spans up to QL_SCREEN_MAX); Phong feeds
- * ql_shade normals and positions within 1 Q16 LSB of the affine
- * interpolant for coordinates |c| <= 127.
+ * Accuracy (measured by tests/test_raster, see the contract): Gouraud
+ * within 1 level of round(L x the exact affine interpolant) in every format
+ * (the packed RGB565 loop drifts at most 1/4 level per 1024-pixel chunk
+ * before it re-anchors); Phong normals and positions are carried with up to
+ * 12 extra fraction bits (fewer when a component exceeds 16.0) and reach
+ * ql_shade (or ql_shade_fast) rounded to Q16.
  */
 uint32_t ql_raster_triangle(const ql_band *band, const ql_raster_state *st,
                             const ql_raster_vertex *v0, const ql_raster_vertex *v1,
