@@ -14,6 +14,10 @@
 LINUX_PORT_SRCS := ports/linux/spidev.c ports/linux/panel_bus.c ports/linux/errmsg.c ports/linux/gpio_common.c
 PANEL_DEMO_SRCS := examples/linux/qlight-panel.c examples/linux/scene_teapot.c
 GPIOD2_DIR := $(BUILD)/gpiod2
+# The demo shows the named scenes, so it links the teapot (mk/scene.mk's
+# ASSETS_LIB; named here because that file is read after this one and
+# prerequisites are expanded when a rule is read).
+QLL_ASSETS := $(BUILD)/libqlight-assets.a
 
 # One variant of the port and demo.
 #   $(1) name (objects in $(BUILD)/linux/$(1))   $(2) PKG_CONFIG_PATH for libgpiod ('' = system)
@@ -32,9 +36,9 @@ $(BUILD)/linux/$(1)/gpio.o: ports/linux/gpio_v1.c ports/linux/gpio_v2.c ports/li
 	src=ports/linux/gpio_v$$$$($$(QLL_$(1)_PC) pkg-config --atleast-version=2.0 libgpiod && echo 2 || echo 1).c; \
 	echo "$(4): $$$$src (libgpiod $$$$($$(QLL_$(1)_PC) pkg-config --modversion libgpiod))"; \
 	$$(CC) $$(QL_HOST_FLAGS) -Iports/linux $$$$($$(QLL_$(1)_PC) pkg-config --cflags libgpiod) $$(CFLAGS) $$(SAN) -MMD -MP -c $$$$src -o $$@
-$(4): $$(QLL_$(1)_OBJS) $$(HOST_LIB) $$(LIB) $$(ASSETS_LIB)
+$(4): $$(QLL_$(1)_OBJS) $$(HOST_LIB) $$(LIB) $$(QLL_ASSETS)
 	@mkdir -p $$(dir $$@)
-	$$(CC) $(3) $$(CFLAGS) $$(SAN) -o $$@ $$(QLL_$(1)_OBJS) $$(HOST_LIB) $$(ASSETS_LIB) $$(LIB) \
+	$$(CC) $(3) $$(CFLAGS) $$(SAN) -o $$@ $$(QLL_$(1)_OBJS) $$(HOST_LIB) $$(QLL_ASSETS) $$(LIB) \
 	  $(if $(filter a,$(6)),$$$$($$(QLL_$(1)_PC) pkg-config --variable=libdir libgpiod)/libgpiod.a,$$$$($$(QLL_$(1)_PC) pkg-config $(if $(3),--static) --libs libgpiod)) $$(LDFLAGS) -lm
 endef
 
@@ -70,10 +74,10 @@ test-linux-vm:
 	@$(MAKE) --no-print-directory linux-vm-bins
 	@tests/linux-vm/run.sh $(BUILD)/linux-vm
 
-$(BUILD)/tests/bench_panel: tests/bench_panel.c examples/linux/scene_teapot.c $(HOST_LIB) $(LIB) $(ASSETS_LIB)
+$(BUILD)/tests/bench_panel: tests/bench_panel.c examples/linux/scene_teapot.c $(HOST_LIB) $(LIB) $(QLL_ASSETS)
 	@mkdir -p $(dir $@)
 	$(CC) $(QL_HOST_FLAGS) -Iexamples/linux $(CFLAGS) -o $@ tests/bench_panel.c examples/linux/scene_teapot.c \
-	  $(HOST_LIB) $(ASSETS_LIB) $(LIB) $(LDFLAGS) -lm
+	  $(HOST_LIB) $(QLL_ASSETS) $(LIB) $(LDFLAGS) -lm
 bench-panel: $(BUILD)/tests/bench_panel
 	@$(BUILD)/tests/bench_panel
 
