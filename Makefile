@@ -109,6 +109,7 @@ endef
 
 test:
 	@tools/deps.sh host test
+	@tools/sanitizer-env.sh -q || echo "make test: the ASan run below may hang (see above)"
 	@mkdir -p build; rm -f $(TOTALS)
 	$(call run_group,host (gcc $(CFLAGS)),test-bins,$(addprefix ./,$(TEST_CORE_BINS) $(TEST_BINS)) $(TEST_CHECKS))
 	$(call run_group,16x16 partial products (QL_CONFIG_WIDE_MUL=0),BUILD=build/narrow QL_DEFS=-DQL_CONFIG_WIDE_MUL=0 test-core-bins,$(foreach b,$(TEST_CORE_BINS),"QL_EXPECT_WIDE_MUL=0 ./$(subst build/,build/narrow/,$(b))"))
