@@ -9,7 +9,7 @@
  *       --mode 0 --frames 0 --shading phong --band-lines 16
  *   qlight-panel --emulate glass.ppm --panel st7789-135x240 --rotation 1 --frames 3
  *
- * Every exit path (errors, --frames reached, SIGINT, SIGTERM) releases the
+ * Every exit path (errors, --frames reached, SIGINT, SIGTERM, SIGHUP) releases the
  * lines and closes the devices, and leaves the panel with the backlight
  * off, display off and in sleep (unless --keep-on).  Exit status: 0 done or
  * stopped by a signal, 1 runtime error (message on stderr), 2 bad usage.
@@ -286,6 +286,7 @@ int main(int argc, char **argv)
     sigemptyset(&sa.sa_mask);
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
+    sigaction(SIGHUP, &sa, NULL);
 
     e = ql_panel_geometry(r->o.model, r->o.rotation, &geo);
     if (e) {
@@ -441,7 +442,9 @@ int main(int argc, char **argv)
         printf("qlight-panel: %lu frames in %.2f s (%.1f fps), bands %lu sent, %lu skipped, %lu ioctls, %llu bytes%s\n",
                frames_done, s, s > 0 ? (double)frames_done / s : 0.0, r->bands_sent, r->bands_skipped,
                r->spi.ioctls, r->emu ? (unsigned long long)(r->panel.cmd_bytes + r->panel.data_bytes) : r->spi.bytes,
-               stop_signal ? (stop_signal == SIGINT ? ", stopped by SIGINT" : ", stopped by SIGTERM") : "");
+               stop_signal == SIGINT ? ", stopped by SIGINT"
+               : stop_signal == SIGTERM ? ", stopped by SIGTERM"
+               : stop_signal ? ", stopped by SIGHUP" : "");
         if (r->o.te >= 0 && r->gpio)
             printf("qlight-panel: TE: %lu frames started on an edge, %lu after the 100 ms timeout\n", r->te_edges,
                    r->te_timeouts);

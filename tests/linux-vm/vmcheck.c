@@ -733,6 +733,41 @@ static void scenario_spi_failure(const char *demo, const char *tag)
     qt_end();
 }
 
+/* A stop signal during the init sequence: init completes (its delays are
+ * waited out), no frame is drawn, the panel is put to sleep, lines freed. */
+static void scenario_signal_init(const char *demo, const char *tag)
+{
+    char name[160];
+    int rc, n = 0;
+    uint8_t first = 0, last2[2] = {0, 0};
+    snprintf(name, sizeof name, "%s: %s SIGTERM during the init sequence: clean stop", tag, demo);
+    qt_case(name);
+    log_clear();
+    argv_reset(demo);
+    arg("--gpiochip"); arg(chipname);
+    arg("--dc"); arg("0");
+    arg("--reset"); arg("1");
+    arg("--backlight"); arg("2");
+    arg("--frames"); arg("0");
+    signal_after_file = NULL;
+    rc = run_as(demo_argv, 200, SIGTERM, 0);
+    log_load();
+    QT_CHECK(rc == 0, "exit status %d, want 0", rc);
+    QT_CHECK(strstr(out, "0 frames") && strstr(out, "stopped by SIGTERM"), "no frame, reports the stop");
+    for (size_t i = 0; i < nrecs; i++)
+        if (recs[i].h->dc == 0 && recs[i].h->len == 1) {
+            if (n++ == 0) first = recs[i].d[0];
+            last2[0] = last2[1];
+            last2[1] = recs[i].d[0];
+        }
+    QT_CHECK(first == 0x01 && n == 9 && last2[0] == 0x28 && last2[1] == 0x10,
+             "init (7 commands) then DISPOFF, SLPIN: %d commands, first %02X, last %02X %02X", n, first, last2[0],
+             last2[1]);
+    QT_CHECK(lines_free(), "every line released");
+    if (qt_case_fail) show_output();
+    qt_end();
+}
+
 int main(int argc, char **argv)
 {
     char b[32];
@@ -771,6 +806,7 @@ int main(int argc, char **argv)
         scenario_frames(demo, tag, &bl, 2, 0);
         scenario_frames(demo, tag, &c, 0, 1200);
         scenario_frames(demo, tag, &k, 3, 0);
+        scenario_signal_init(demo, tag);
         scenario_permission(demo, tag);
         scenario_spi_failure(demo, tag);
         scenario_error(demo, tag, busy_args, "already in use by 'vm-holder'", "DC line 0", 1);
