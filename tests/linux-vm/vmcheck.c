@@ -623,8 +623,10 @@ static void scenario_frames(const char *demo, const char *tag, const expect *x, 
     QT_CHECK(lines_free(), "every line released after exit");
     if (qt_case_fail) show_output();
     else {
-        const char *p = strstr(out, "frames in");
-        if (p) printf("  demo:%.*s\n", (int)(strchr(p, '\n') ? strchr(p, '\n') - p : 80), p - 1 - 0);
+        const char *p = strstr(out, " frames in "), *e;
+        while (p && p > out && p[-1] != '\n') p--;
+        e = p ? strchr(p, '\n') : NULL;
+        if (p) printf("  %.*s\n", (int)(e ? e - p : 200), p);
     }
     qt_end();
 }
