@@ -47,14 +47,27 @@ bench-raster-build: $(BR_BIN) $(BR_STACK)
 bench-raster-run: bench-raster-build
 	./$(BR_BIN) --stack $(BR_STACK)
 
-# One callgrind run of 3 Phong sphere frames (ql_shade per pixel): the
-# functions by their own (exclusive) instruction counts, then inclusive.
+# One callgrind run each of 3 Phong sphere frames (ql_shade per pixel) and
+# 3 Gouraud teapot frames: functions by their own (exclusive) instructions,
+# inlined code summed into the function it was written as
+# (callgrind_annotate lists inlined parts under their header's file).
 BR_PROFILE_FRAMES ?= 3
+BR_PROFILE_TOP = callgrind_annotate --threshold=100 $(1) 2>/dev/null | awk ' \
+	  /PROGRAM TOTALS/ { t = $$1; gsub(",", "", t); tot = t; next } \
+	  /file:function/ { on = 1; next } \
+	  on && /^-/ { next } \
+	  on && /^ *$$/ { if (seen) on = 0; next } \
+	  on { seen = 1; n = $$1; gsub(",", "", n); f = $$0; sub(/^.*%\) +/, "", f); \
+	    sub(/ \[.*$$/, "", f); sub(/^.*:/, "", f); s[f] += n } \
+	  END { for (f in s) printf "%12d %6.2f%%  %s\n", s[f], 100 * s[f] / tot, f }' | sort -rn | head -12
 bench-raster-profile: $(BR_BIN)
 	@command -v valgrind >/dev/null || tools/deps.sh bench
-	valgrind --tool=callgrind --callgrind-out-file=$(BR_DIR)/callgrind.out \
+	valgrind -q --tool=callgrind --callgrind-out-file=$(BR_DIR)/callgrind-phong.out \
 	  ./$(BR_BIN) --profile-phong-sphere $(BR_PROFILE_FRAMES)
-	@echo "== exclusive (self) instructions, top functions"
-	@callgrind_annotate $(BR_DIR)/callgrind.out 2>/dev/null | sed -n '/^Ir/,$$p' | head -22
-	@echo "== inclusive"
-	@callgrind_annotate --inclusive=yes $(BR_DIR)/callgrind.out 2>/dev/null | sed -n '/^Ir/,$$p' | head -16
+	valgrind -q --tool=callgrind --callgrind-out-file=$(BR_DIR)/callgrind-gouraud.out \
+	  ./$(BR_BIN) --profile-gouraud-teapot $(BR_PROFILE_FRAMES)
+	@echo "== Phong sphere 240x240: own instructions per function (share of the run)"
+	@$(call BR_PROFILE_TOP,$(BR_DIR)/callgrind-phong.out)
+	@echo "== Gouraud teapot 320x240: own instructions per function (share of the run)"
+	@$(call BR_PROFILE_TOP,$(BR_DIR)/callgrind-gouraud.out)
+	@echo "(inclusive view: callgrind_annotate --inclusive=yes $(BR_DIR)/callgrind-*.out)"

@@ -36,3 +36,4 @@ bench:
 	@tools/deps.sh bench
 	@$(MAKE) --no-print-directory bench-build
 	./$(BENCH_BIN)
+	@$(MAKE) --no-print-directory bench-raster-run

@@ -105,6 +105,8 @@ typedef struct {
     ql_shade_prep   prep;
     mode            md;
     ql_format       fmt;
+    int32_t         rows;       /* band rows (BAND_ROWS; the breakdown also uses the height) */
+    int             begin_only; /* 1: the frame is ql_draw_begin alone */
     unsigned long   covered;    /* counted by the untimed frame */
     unsigned long   written;    /* ql_draw_band's sum (depth-test passes) */
     unsigned        sink;
@@ -145,8 +147,10 @@ static void scene_open(bench_scene *s, const char *name, int w, int h)
     s->scene = qls_light_scene(s->job.def, s->job.specular);
     s->verts = xmalloc(s->job.mesh.vertex_count * sizeof *s->verts);
     s->tris = xmalloc(s->job.mesh.triangle_count * sizeof *s->tris);
-    s->band_px = xmalloc((size_t)BAND_ROWS * (size_t)w * 4u);
-    s->band_depth = xmalloc((size_t)BAND_ROWS * (size_t)w * sizeof *s->band_depth);
+    s->rows = BAND_ROWS;
+    /* room for one band as tall as the screen (the breakdown's full-frame run) */
+    s->band_px = xmalloc((size_t)h * (size_t)w * 4u);
+    s->band_depth = xmalloc((size_t)h * (size_t)w * sizeof *s->band_depth);
 }
 
 static void scene_close(bench_scene *s)
@@ -219,11 +223,13 @@ static void fixed_frame(bench_scene *s, ql_frame_render_fn cb)
         fprintf(stderr, "bench_raster: ql_draw_begin: %d\n", rc);
         exit(2);
     }
+    if (s->begin_only)
+        return;
     memset(&cfg, 0, sizeof cfg);
     cfg.format = s->fmt;
     cfg.width = job->width;
     cfg.height = job->height;
-    cfg.band_rows = BAND_ROWS;
+    cfg.band_rows = s->rows;
     cfg.pixels[0] = s->band_px;
     cfg.depth = s->band_depth;
     cfg.clear_color = job->def->background;
@@ -564,6 +570,34 @@ static void speed_case(const char *name, int w, int h)
     scene_close(&s);
 }
 
+/* Where a frame's CPU time goes: the vertex pass alone, the banded frame,
+ * and the same frame as one band (no re-setup of triangles that cross band
+ * boundaries, one clear).  RGB565 BE. */
+static void breakdown(const char *name, int w, int h)
+{
+    static const mode mds[3] = { MODE_GOURAUD, MODE_PHONG, MODE_PHONG_PREP };
+    bench_scene s;
+    unsigned i;
+    double on, c_begin, c_band, c_full;
+    scene_open(&s, name, w, h);
+    s.fmt = QL_FMT_RGB565_BE;
+    for (i = 0; i < 3; i++) {
+        s.md = mds[i];
+        s.begin_only = 1;
+        (void)time_frames(&s, run_fixed, &c_begin, &on);
+        s.begin_only = 0;
+        s.rows = BAND_ROWS;
+        (void)time_frames(&s, run_fixed, &c_band, &on);
+        s.rows = h;
+        (void)time_frames(&s, run_fixed, &c_full, &on);
+        s.rows = BAND_ROWS;
+        printf("   %-7s %3dx%-3d %-17s %8.3f %8.3f %8.3f %9.3f %6.0f%%\n", name, w, h, mode_name[s.md],
+               c_begin * 1e3, c_band * 1e3, c_full * 1e3, (c_band - c_full) * 1e3,
+               100.0 * c_begin / c_band);
+    }
+    scene_close(&s);
+}
+
 static void goals(void)
 {
     int i;
@@ -652,6 +686,14 @@ int main(int argc, char **argv)
            "double", "ratio", "on-CPU %");
     speed_case("teapot", 320, 240);
     speed_case("sphere", 240, 240);
+    printf("\n== Breakdown (CPU ms per frame, RGB565 BE): vertex pass = ql_draw_begin alone;\n"
+           "   banded = the %d-line frame above; one band = the same frame as a single %s-tall band;\n"
+           "   band cost = banded - one band (triangles crossing band edges set up again, per-band\n"
+           "   triangle scan); share = vertex pass / banded frame\n", BAND_ROWS, "screen");
+    printf("   %-7s %-7s %-17s %8s %8s %8s %9s %7s\n", "scene", "size", "shading", "vertex",
+           "banded", "one band", "band cost", "share");
+    breakdown("teapot", 320, 240);
+    breakdown("sphere", 240, 240);
     goals();
     markdown_speed();
     memory_table(stack_file);
