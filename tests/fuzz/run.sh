@@ -75,7 +75,7 @@ done
 wait
 
 pass=0 fail=0
-printf '\n%-12s %12s %9s %7s %7s %7s %6s  %s\n' target executions exec/s cov ft corpus secs result
+printf '\n%-16s %12s %9s %7s %7s %7s %6s  %s\n' target executions exec/s cov ft corpus secs result
 for t in "$@"; do
   log=$work/logs/$t.log
   read -r rc took < "$log.rc"
@@ -90,7 +90,7 @@ for t in "$@"; do
   else
     res="FAIL (exit $rc)"; fail=$((fail + 1))
   fi
-  printf '%-12s %12s %9s %7s %7s %7s %6s  %s\n' "$t" "${execs:-?}" "${eps:-?}" "${cov:-?}" \
+  printf '%-16s %12s %9s %7s %7s %7s %6s  %s\n' "$t" "${execs:-?}" "${eps:-?}" "${cov:-?}" \
     "${ft:-?}" "${corp:-?}" "$took" "$res"
 done
 for t in "$@"; do
@@ -105,6 +105,6 @@ for t in "$@"; do
   fi
 done
 echo
-echo "fuzz: $pass passed, $fail failed"
+echo "$pass passed, $fail failed"
 [ -n "${FUZZ_TOTALS:-}" ] && echo "$pass $fail" >> "$FUZZ_TOTALS"
 [ "$fail" -eq 0 ]
