@@ -36,6 +36,9 @@ const qle_module *qle_module_for(ql_panel_model model)
     }
 }
 
+#if defined(__GNUC__)
+static void violation(qle_panel *e, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+#endif
 static void violation(qle_panel *e, const char *fmt, ...)
 {
     if (e->violations++ == 0) {

@@ -93,7 +93,9 @@ static int send_msg(void *ctx, const qlp_seg *x, unsigned n)
         total += x[i].len;
     }
     do {
-        r = ioctl(c->s->fd, SPI_IOC_MESSAGE(n), tr);
+        /* SPI_IOC_MESSAGE(n) with its size spelled out: the macro's
+         * char[SPI_MSGSIZE(n)] is a VLA for a variable n. */
+        r = ioctl(c->s->fd, _IOC(_IOC_WRITE, SPI_IOC_MAGIC, 0, (unsigned)n * sizeof(struct spi_ioc_transfer)), tr);
     } while (r < 0 && errno == EINTR);
     c->s->ioctls++;
     if (r < 0) {
