@@ -5,14 +5,14 @@
  * spidev copies a whole SPI_IOC_MESSAGE through one buffer of `bufsiz` bytes
  * (module parameter, /sys/module/spidev/parameters/bufsiz, 4096 by
  * default): the SUM of a message's transfer lengths must not exceed it, or
- * the ioctl fails with EMSGSIZE.  Since Linux 5.x spidev also rounds each
- * transfer up to ARCH_KMALLOC_MINALIGN before adding it (8 bytes on x86-64,
- * up to 128 on arm64), so with an odd bufsiz such as 4093 a 4093-byte
+ * the ioctl fails with EMSGSIZE.  spidev (Linux 6.1, spidev_message) also
+ * rounds each transfer up to ARCH_KMALLOC_MINALIGN before adding it (8 bytes
+ * on x86-64, 64 on 32-bit ARM, 128 on arm64), so with an odd bufsiz such as 4093 a 4093-byte
  * transfer is refused (found by the VM test).  qlp_send_chunked therefore
  * packs a list of byte segments, in order, into messages of at most
  * QLP_MAX_XFERS transfers such that the sum of the lengths, each rounded up
- * to `align`, is at most bufsiz (QLP_SPIDEV_ALIGN covers every
- * architecture; when bufsiz < align it falls back to plain lengths).  Plain
+ * to `align`, is at most bufsiz (QLP_SPIDEV_ALIGN = 128 covers x86, ARM,
+ * arm64 and RISC-V; when bufsiz < align it falls back to plain lengths).  Plain
  * C (no Linux header) so the host tests can run it.
  */
 #ifndef QLP_SPI_CHUNK_H
