@@ -165,6 +165,25 @@ void ql_band_put(const ql_band *band, int32_t x, int32_t y, ql_rgb c)
     ql_band_fill_rect(band, x, y, x + (x < INT32_MAX), y + (y < INT32_MAX), c);
 }
 
+/* n copies of v from p: two per 32-bit store where aligned (clears are a
+ * visible part of a microcontroller frame). */
+static void ql__fill16(uint16_t *p, size_t n, uint16_t v)
+{
+    if (n && ((uintptr_t)p & 2u)) {
+        *p++ = v;
+        n--;
+    }
+    {
+        uint32_t *w = (uint32_t *)(void *)p, vv = (uint32_t)v * 0x10001u;
+        size_t i, m = n >> 1;
+        for (i = 0; i < m; i++)
+            w[i] = vv;
+        p += 2 * m;
+    }
+    if (n & 1u)
+        *p = v;
+}
+
 /* Store px[(x - x0) & 3] at columns [x0, x1) of a row, format by format. */
 static void ql__fill_row(ql_format fmt, uint8_t *rowp, int32_t x0, int32_t x1, const uint32_t px[4])
 {
@@ -182,8 +201,13 @@ static void ql__fill_row(ql_format fmt, uint8_t *rowp, int32_t x0, int32_t x1, c
             uint32_t q = px[k];
             w[k] = (uint16_t)(swap ? ((q & 0xFFu) << 8) | ((q >> 8) & 0xFFu) : q);
         }
-        for (x = x0; x < x1; x++)
-            p[x] = w[(uint32_t)(x - x0) & 3u];
+        if (x1 <= x0)
+            break;
+        if (w[0] == w[1] && w[0] == w[2] && w[0] == w[3])
+            ql__fill16(p + x0, (size_t)(x1 - x0), w[0]);
+        else
+            for (x = x0; x < x1; x++)
+                p[x] = w[(uint32_t)(x - x0) & 3u];
         break;
     }
     case QL_FMT_RGB888:
@@ -212,6 +236,8 @@ void ql_band_fill_rect(const ql_band *band, int32_t x0, int32_t y0,
     if (x1 > v.w) x1 = v.w;
     if (y0 < v.r0) y0 = v.r0;
     if (y1 > v.r1) y1 = v.r1;
+    if (x0 >= x1)
+        return;   /* (also keeps x0 + 3 below from overflowing) */
     for (y = y0; y < y1; y++) {
         uint8_t *rowp = v.pix + (size_t)(y - v.y0) * v.stride;
         uint32_t px[4];
@@ -226,17 +252,12 @@ void ql_band_fill_rect(const ql_band *band, int32_t x0, int32_t y0,
 void ql_band_clear(const ql_band *band, ql_rgb color, uint16_t depth)
 {
     ql__bandv v;
-    int32_t y, x;
     if (!ql__band_view(band, &v))
         return;
     ql_band_fill_rect(band, 0, v.r0, v.w, v.r1, color);
-    if (v.depth) {
-        for (y = v.r0; y < v.r1; y++) {
-            uint16_t *zp = v.depth + (size_t)(y - v.y0) * (size_t)v.w;
-            for (x = 0; x < v.w; x++)
-                zp[x] = depth;
-        }
-    }
+    if (v.depth)
+        ql__fill16(v.depth + (size_t)(v.r0 - v.y0) * (size_t)v.w,
+                   (size_t)(v.r1 - v.r0) * (size_t)v.w, depth);
 }
 
 void ql_pixel_rgb888(ql_format fmt, const void *px, uint8_t rgb[3])

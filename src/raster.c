@@ -994,22 +994,23 @@ uint32_t ql_raster_triangle(const ql_band *band, const ql_raster_state *st,
     want = st->cull_back ? -1 : 0;
     if (!big)
         return ql__tri_exact(&v, st, v0, v1, v2, want);
-    if (want) {
+    {
         /* Exact orientation sign with |differences| < 2^32. */
         int64_t dx1 = (int64_t)v1->x - v0->x, dy1 = (int64_t)v1->y - v0->y;
         int64_t dx2 = (int64_t)v2->x - v0->x, dy2 = (int64_t)v2->y - v0->y;
         uint64_t a = ql__umul64((uint32_t)(dx1 < 0 ? -dx1 : dx1), (uint32_t)(dy2 < 0 ? -dy2 : dy2));
         uint64_t b = ql__umul64((uint32_t)(dx2 < 0 ? -dx2 : dx2), (uint32_t)(dy1 < 0 ? -dy1 : dy1));
-        bool an = (dx1 < 0) != (dy2 < 0), bn = (dx2 < 0) != (dy1 < 0);
-        int sign; /* of a - b with signs */
-        if (a == 0) an = false;
-        if (b == 0) bn = false;
-        if (!an && bn) sign = (a == 0 && b == 0) ? 0 : 1;
+        bool an = a != 0 && (dx1 < 0) != (dy2 < 0), bn = b != 0 && (dx2 < 0) != (dy1 < 0);
+        int sign; /* of (+-a) - (+-b) */
+        if (!an && bn) sign = 1;
         else if (an && !bn) sign = -1;
         else if (!an) sign = a > b ? 1 : a < b ? -1 : 0;
         else sign = a > b ? -1 : a < b ? 1 : 0;
-        if (sign >= 0)
+        if (sign == 0 || (want && sign > 0))
             return 0;
+        /* The pieces keep the triangle's winding; a piece that rounding
+         * flipped is dropped rather than drawn. */
+        want = sign;
     }
     return ql__tri_clip(&v, st, p, want);
 }

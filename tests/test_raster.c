@@ -197,6 +197,13 @@ static void test_maps(void)
         QT_CHECK(sink_tri(5, 5, &a, &b, &c, false) == 0, "collinear drew");
         QT_CHECK(sink_tri(5, 5, &a, &a, &a, false) == 0, "point drew");
         QT_CHECK(sink_tri(5, 5, &a, &b, &b, false) == 0, "segment drew");
+        /* Collinear through the huge-coordinate path too. */
+        a = V(-(1 << 30), -(1 << 30)), b = V(1 << 30, 1 << 30), c = V(40, 40);
+        QT_CHECK(sink_tri(5, 5, &a, &b, &c, false) == 0, "huge collinear drew");
+        a = V(INT32_MIN, INT32_MIN), b = V(INT32_MAX, INT32_MAX), c = V(-1, -1);
+        QT_CHECK(sink_tri(5, 5, &a, &b, &c, false) == 0, "extreme collinear drew");
+        a = V(INT32_MIN, 40), b = V(INT32_MAX, 40), c = V(0, 40);
+        QT_CHECK(sink_tri(5, 5, &a, &b, &c, false) == 0, "extreme horizontal line drew");
     }
     qt_end();
 }
