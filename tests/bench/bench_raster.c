@@ -23,10 +23,13 @@
  *  pipelines up to the few pixels they disagree on) / median frame time.
  *
  * Timing: clock_gettime(CLOCK_MONOTONIC); every case is warmed up, then
- * timed REPS times, each sample rendering frames repeatedly for at least
- * SAMPLE_NS; the median of the per-frame times is reported.  The machine's
- * cores are shared with other jobs, so figures move by a few percent
- * between runs; the ratios, measured side by side, move less.
+ * timed `reps` times, each sample rendering frames repeatedly for at least
+ * `sample_ns`; the median of the per-frame times is reported.  Fixed and
+ * double samples alternate, so both sides see the same load.  The cores
+ * are shared with other jobs, so the same samples are also measured in
+ * thread CPU time (CLOCK_THREAD_CPUTIME_ID), with the share of wall time
+ * the thread actually ran: when that share is low the CPU-time figures are
+ * the ones to trust.
  *
  * Memory: --stack FILE reads the deepest stack chains of ql_draw_band that
  * mk/bench-raster.mk computed from -fstack-usage/-fcallgraph-info
@@ -332,35 +335,46 @@ static void run_double(bench_scene *s)
     double_frame(s, NULL);
 }
 
-/* Median seconds per frame, wall clock (the figure); *cpu: the median of
- * the same samples in this thread's CPU time (what the frame costs when the
- * shared cores are busy with other jobs); *oncpu: the share of the timed
- * wall time this thread ran. */
-static double time_frames(bench_scene *s, frame_fn fn, double *cpu, double *oncpu)
+/*
+ * Time fn[0] and fn[1] with their samples interleaved (a0 b0 a1 b1 ...), so
+ * that both see the same load on the shared cores.  Per side: wall[] the
+ * median seconds per frame, wall clock (the figure); cpu[] the median of
+ * the same samples in this thread's CPU time (what the frame costs when
+ * other jobs hold the cores); on[] the share of its timed wall time the
+ * thread ran.  nfn = 1 times fn[0] alone.
+ */
+static void time_frames_n(bench_scene *s, const frame_fn *fn, int nfn, double *wall, double *cpu,
+                          double *on)
 {
-    double t[32], c[32], t0, c0, w0, cs;
-    int r;
-    long n, k;
-    /* warm-up, and the frame count of one sample */
-    t0 = now_ns();
-    fn(s);
-    fn(s);
-    n = (long)(sample_ns / ((now_ns() - t0) / 2.0 + 1.0)) + 1;
-    w0 = now_ns();
-    cs = cpu_ns();
-    for (r = 0; r < reps && r < 32; r++) {
+    double t[2][32], c[2][32], wsum[2] = { 0, 0 }, csum[2] = { 0, 0 }, t0, c0;
+    long n[2], k;
+    int r, j;
+    for (j = 0; j < nfn; j++) {   /* warm-up, and the frame count of one sample */
         t0 = now_ns();
-        c0 = cpu_ns();
-        for (k = 0; k < n; k++)
-            fn(s);
-        c[r] = (cpu_ns() - c0) / (double)n;
-        t[r] = (now_ns() - t0) / (double)n;
+        fn[j](s);
+        fn[j](s);
+        n[j] = (long)(sample_ns / ((now_ns() - t0) / 2.0 + 1.0)) + 1;
     }
-    *oncpu = (cpu_ns() - cs) / (now_ns() - w0);
-    qsort(t, (size_t)r, sizeof t[0], cmp_double);
-    qsort(c, (size_t)r, sizeof c[0], cmp_double);
-    *cpu = c[r / 2] * 1e-9;
-    return t[r / 2] * 1e-9;
+    for (r = 0; r < reps && r < 32; r++)
+        for (j = 0; j < nfn; j++) {
+            t0 = now_ns();
+            c0 = cpu_ns();
+            for (k = 0; k < n[j]; k++)
+                fn[j](s);
+            c[j][r] = cpu_ns() - c0;
+            t[j][r] = now_ns() - t0;
+            wsum[j] += t[j][r];
+            csum[j] += c[j][r];
+            c[j][r] /= (double)n[j];
+            t[j][r] /= (double)n[j];
+        }
+    for (j = 0; j < nfn; j++) {
+        qsort(t[j], (size_t)r, sizeof t[j][0], cmp_double);
+        qsort(c[j], (size_t)r, sizeof c[j][0], cmp_double);
+        wall[j] = t[j][r / 2] * 1e-9;
+        cpu[j] = c[j][r / 2] * 1e-9;
+        on[j] = csum[j] / wsum[j];
+    }
 }
 
 /* ------------------------------------------------------------- reports */
@@ -518,28 +532,23 @@ static void memory_table(const char *stack_file)
 
 static void speed_case(const char *name, int w, int h)
 {
+    static const frame_fn fns[2] = { run_fixed, run_double };
     bench_scene s;
     mode md;
     unsigned f;
-    double dbl[MODE_COUNT], dcpu[MODE_COUNT], don[MODE_COUNT];
     unsigned long dcov[MODE_COUNT];
 
     scene_open(&s, name, w, h);
-    for (md = MODE_FLAT; md < MODE_COUNT; md++) {
-        if (md == MODE_PHONG_PREP) {
-            dbl[md] = dbl[MODE_PHONG];
-            dcpu[md] = dcpu[MODE_PHONG];
-            don[md] = don[MODE_PHONG];
-            dcov[md] = dcov[MODE_PHONG];
-            continue;
-        }
+    for (md = MODE_FLAT; md < MODE_PHONG_PREP; md++) {
         double_setup(&s, md);
         dcov[md] = double_covered(&s);
-        dbl[md] = time_frames(&s, run_double, &dcpu[md], &don[md]);
     }
+    dcov[MODE_PHONG_PREP] = dcov[MODE_PHONG];
     for (f = 0; f < 2; f++) {
         for (md = MODE_FLAT; md < MODE_COUNT; md++) {
             result *r = &results[nresults < MAX_RESULTS ? nresults++ : MAX_RESULTS - 1];
+            double wall[2], cpu[2], on[2];
+            double_setup(&s, md == MODE_PHONG_PREP ? MODE_PHONG : md);
             s.md = md;
             s.fmt = f ? QL_FMT_RGB888 : QL_FMT_RGB565_BE;
             s.covered = 0;
@@ -553,10 +562,13 @@ static void speed_case(const char *name, int w, int h)
             r->covered = s.covered;
             r->written = s.written;
             r->covered_ref = dcov[md];
-            r->fixed_s = time_frames(&s, run_fixed, &r->fixed_cpu, &r->fixed_on);
-            r->double_s = dbl[md];
-            r->double_cpu = dcpu[md];
-            r->double_on = don[md];
+            time_frames_n(&s, fns, 2, wall, cpu, on);
+            r->fixed_s = wall[0];
+            r->double_s = wall[1];
+            r->fixed_cpu = cpu[0];
+            r->double_cpu = cpu[1];
+            r->fixed_on = on[0];
+            r->double_on = on[1];
             printf("   %-7s %3dx%-3d %-17s %-9s %6lu %6lu %7.2f %7.2f %7.2f %6.2fx | %7.2f %7.2f %6.2fx"
                    " %3.0f/%3.0f\n",
                    name, w, h, mode_name[md], fmt_name(s.fmt), r->covered, r->covered_ref,
@@ -576,20 +588,21 @@ static void speed_case(const char *name, int w, int h)
 static void breakdown(const char *name, int w, int h)
 {
     static const mode mds[3] = { MODE_GOURAUD, MODE_PHONG, MODE_PHONG_PREP };
+    static const frame_fn fns[1] = { run_fixed };
     bench_scene s;
     unsigned i;
-    double on, c_begin, c_band, c_full;
+    double wall, on, c_begin, c_band, c_full;
     scene_open(&s, name, w, h);
     s.fmt = QL_FMT_RGB565_BE;
     for (i = 0; i < 3; i++) {
         s.md = mds[i];
         s.begin_only = 1;
-        (void)time_frames(&s, run_fixed, &c_begin, &on);
+        time_frames_n(&s, fns, 1, &wall, &c_begin, &on);
         s.begin_only = 0;
         s.rows = BAND_ROWS;
-        (void)time_frames(&s, run_fixed, &c_band, &on);
+        time_frames_n(&s, fns, 1, &wall, &c_band, &on);
         s.rows = h;
-        (void)time_frames(&s, run_fixed, &c_full, &on);
+        time_frames_n(&s, fns, 1, &wall, &c_full, &on);
         s.rows = BAND_ROWS;
         printf("   %-7s %3dx%-3d %-17s %8.3f %8.3f %8.3f %9.3f %6.0f%%\n", name, w, h, mode_name[s.md],
                c_begin * 1e3, c_band * 1e3, c_full * 1e3, (c_band - c_full) * 1e3,
@@ -673,7 +686,8 @@ int main(int argc, char **argv)
     printf("Fixed: ql_draw_begin (vertex pass) + ql_frame_render of %d-line bands (clear, "
            "ql_draw_band,\nno-op flush) per frame.  Double: ql_refp_render of the whole frame "
            "(linear colour, not packed).\nMpix/s = covered pixels / median frame time "
-           "(median of %d samples, each >= %.0f ms of frames).\n", BAND_ROWS, reps,
+           "(median of %d samples, each >= %.0f ms of frames;\nfixed and double samples "
+           "interleaved, so both see the same load).\n", BAND_ROWS, reps,
            sample_ns * 1e-6);
     printf("Phong (prepared) = params.prep: ql_shade_fast per pixel; its double column is the same "
            "double Phong.\n\n");
