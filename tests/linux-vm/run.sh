@@ -11,15 +11,15 @@
 # $OUT/vmcheck, which runs them and checks the recording (see vmcheck.c).
 # Downloads and builds are cached in OUT (default build/linux-vm).
 #
-# Prints the VM's check lines, then "linux-vm: PASS|FAIL ..." and a
-# "qtest: P passed, F failed" line; exits non-zero on failure.
+# Prints the VM's check lines, then "linux-vm: PASS|FAIL ...", "P passed,
+# F failed" and last "qtest: P passed, F failed"; exits non-zero on failure.
 set -uo pipefail
 HERE=$(cd "$(dirname "$0")" && pwd)
 OUT=${1:-build/linux-vm}
 mkdir -p "$OUT"; OUT=$(cd "$OUT" && pwd)
 BUFSIZ=${QLVM_BUFSIZ:-4093}   # odd on purpose: the port must read it, not assume 4096
 t0=$(date +%s)
-die() { echo "linux-vm: FAIL: $*"; echo "qtest: 0 passed, 1 failed"; exit 1; }
+die() { echo "linux-vm: FAIL: $*"; echo "0 passed, 1 failed"; echo "qtest: 0 passed, 1 failed"; exit 1; }
 SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO=sudo
 
 ABI=$(apt-cache depends linux-image-amd64 2>/dev/null | sed -n 's/.*Depends: linux-image-\([0-9].*-amd64\)$/\1/p' | head -n 1)
@@ -112,5 +112,8 @@ else
   echo "FAIL kernel warnings in dmesg:"; sed -n '/^QLVM KERNEL_WARN/,/^QLVM done/p' "$OUT/vm.txt" | head -n 20; f=$((f + 1))
 fi
 echo "linux-vm: $( [ "$f" -eq 0 ] && echo PASS || echo FAIL ) ($ABI; VM $((te - tb)) s, total $((te - t0)) s; log $OUT/vm.log)"
+# Both spellings of the count: .ci/run reads "N passed, N failed",
+# tests/run.sh the qtest line (which comes last).
+echo "$p passed, $f failed"
 echo "qtest: $p passed, $f failed"
 [ "$f" -eq 0 ]
