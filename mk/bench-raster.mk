@@ -28,7 +28,7 @@ $(BR_BIN): $(BR_SRCS) $(LIB) $(HOST_LIB) $(ASSETS_LIB) mk/bench-raster.mk
 
 $(BR_DIR)/su/%.o: src/%.c
 	@mkdir -p $(dir $@)
-	$(CC) $(QL_LIB_FLAGS) $(QL_DEFS) $(CFLAGS) -fstack-usage -fcallgraph-info=su -c $< -o $@
+	$(CC) $(QL_LIB_FLAGS) $(QL_DEFS) $(CFLAGS) -fstack-usage -fcallgraph-info=su -MMD -MP -c $< -o $@
 
 # Only the stack lines of size.sh (its module table is make size's business).
 $(BR_STACK): $(BR_SU_OBJS) tests/mcu/size.sh
@@ -47,8 +47,8 @@ bench-raster-build: $(BR_BIN) $(BR_STACK)
 bench-raster-run: bench-raster-build
 	./$(BR_BIN) --stack $(BR_STACK)
 
-# One callgrind run each of 3 Phong sphere frames (ql_shade per pixel) and
-# 3 Gouraud teapot frames: functions by their own (exclusive) instructions,
+# One callgrind run each of 3 Phong sphere frames (ql_shade per pixel), the
+# same prepared (ql_shade_fast) and 3 Gouraud teapot frames (RGB565 BE): functions by their own (exclusive) instructions,
 # inlined code summed into the function it was written as
 # (callgrind_annotate lists inlined parts under their header's file).
 BR_PROFILE_FRAMES ?= 3
@@ -64,10 +64,14 @@ bench-raster-profile: $(BR_BIN)
 	@command -v valgrind >/dev/null || tools/deps.sh bench
 	valgrind -q --tool=callgrind --callgrind-out-file=$(BR_DIR)/callgrind-phong.out \
 	  ./$(BR_BIN) --profile-phong-sphere $(BR_PROFILE_FRAMES)
+	valgrind -q --tool=callgrind --callgrind-out-file=$(BR_DIR)/callgrind-prepared.out \
+	  ./$(BR_BIN) --profile-prepared-sphere $(BR_PROFILE_FRAMES)
 	valgrind -q --tool=callgrind --callgrind-out-file=$(BR_DIR)/callgrind-gouraud.out \
 	  ./$(BR_BIN) --profile-gouraud-teapot $(BR_PROFILE_FRAMES)
 	@echo "== Phong sphere 240x240: own instructions per function (share of the run)"
 	@$(call BR_PROFILE_TOP,$(BR_DIR)/callgrind-phong.out)
+	@echo "== Phong sphere 240x240, prepared (params.prep, ql_shade_fast): own instructions per function"
+	@$(call BR_PROFILE_TOP,$(BR_DIR)/callgrind-prepared.out)
 	@echo "== Gouraud teapot 320x240: own instructions per function (share of the run)"
 	@$(call BR_PROFILE_TOP,$(BR_DIR)/callgrind-gouraud.out)
 	@echo "(inclusive view: callgrind_annotate --inclusive=yes $(BR_DIR)/callgrind-*.out)"

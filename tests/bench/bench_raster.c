@@ -38,8 +38,8 @@
  *
  * --profile-phong-sphere N: render N frames of the Phong sphere at 240x240
  * (RGB565 BE, ql_shade) and nothing else, for `make bench-raster-profile`
- * (callgrind); --profile-gouraud-teapot N the same for the Gouraud teapot
- * at 320x240.  --quick: fewer, shorter samples.
+ * (callgrind); --profile-prepared-sphere N the same with params.prep
+ * (ql_shade_fast); --profile-gouraud-teapot N the Gouraud teapot at 320x240.  --quick: fewer, shorter samples.
  *
  * Nothing here asserts on time; not part of `make test`.
  */
@@ -672,11 +672,13 @@ int main(int argc, char **argv)
             sample_ns = 3e7;
         } else if (strcmp(argv[i], "--profile-phong-sphere") == 0 && i + 1 < argc)
             return profile("sphere", 240, 240, MODE_PHONG, strtol(argv[++i], NULL, 10));
+        else if (strcmp(argv[i], "--profile-prepared-sphere") == 0 && i + 1 < argc)
+            return profile("sphere", 240, 240, MODE_PHONG_PREP, strtol(argv[++i], NULL, 10));
         else if (strcmp(argv[i], "--profile-gouraud-teapot") == 0 && i + 1 < argc)
             return profile("teapot", 320, 240, MODE_GOURAUD, strtol(argv[++i], NULL, 10));
         else {
             fprintf(stderr, "usage: %s [--stack FILE] [--quick] [--profile-phong-sphere N] "
-                    "[--profile-gouraud-teapot N]\n",
+                    "[--profile-prepared-sphere N] [--profile-gouraud-teapot N]\n",
                     argv[0]);
             return 2;
         }
