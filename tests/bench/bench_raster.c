@@ -604,9 +604,13 @@ static void breakdown(const char *name, int w, int h)
         s.rows = h;
         time_frames_n(&s, fns, 1, &wall, &c_full, &on);
         s.rows = BAND_ROWS;
-        printf("   %-7s %3dx%-3d %-17s %8.3f %8.3f %8.3f %9.3f %6.0f%%\n", name, w, h, mode_name[s.md],
-               c_begin * 1e3, c_band * 1e3, c_full * 1e3, (c_band - c_full) * 1e3,
-               100.0 * c_begin / c_band);
+        s.covered = 0;
+        fixed_frame(&s, count_cb);
+        printf("   %-7s %3dx%-3d %-17s %8.3f %8.3f %8.3f %9.3f %6.0f%% %6u %6.1f %6.0f\n", name, w,
+               h, mode_name[s.md], c_begin * 1e3, c_band * 1e3, c_full * 1e3,
+               (c_band - c_full) * 1e3, 100.0 * c_begin / c_band, (unsigned)s.draw.tris_visible,
+               (double)s.covered / (s.draw.tris_visible ? s.draw.tris_visible : 1),
+               c_band * 1e9 / (double)(s.covered ? s.covered : 1));
     }
     scene_close(&s);
 }
@@ -705,9 +709,11 @@ int main(int argc, char **argv)
     printf("\n== Breakdown (CPU ms per frame, RGB565 BE): vertex pass = ql_draw_begin alone;\n"
            "   banded = the %d-line frame above; one band = the same frame as a single %s-tall band;\n"
            "   band cost = banded - one band (triangles crossing band edges set up again, per-band\n"
-           "   triangle scan); share = vertex pass / banded frame\n", BAND_ROWS, "screen");
-    printf("   %-7s %-7s %-17s %8s %8s %8s %9s %7s\n", "scene", "size", "shading", "vertex",
-           "banded", "one band", "band cost", "share");
+           "   triangle scan); share = vertex pass / banded frame; tris = triangles the vertex pass\n"
+           "   kept (front-facing, on screen); px/tri = covered pixels per such triangle;\n"
+           "   ns/px = banded frame CPU time per covered pixel\n", BAND_ROWS, "screen");
+    printf("   %-7s %-7s %-17s %8s %8s %8s %9s %7s %6s %6s %6s\n", "scene", "size", "shading",
+           "vertex", "banded", "one band", "band cost", "share", "tris", "px/tri", "ns/px");
     breakdown("teapot", 320, 240);
     breakdown("sphere", 240, 240);
     goals();
