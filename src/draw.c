@@ -27,9 +27,20 @@ static unsigned ql__outcode(ql_vec4 v)
     return code;
 }
 
+static bool ql__p_small(ql_vec3 p)
+{
+    return ql__small30(p.x) && ql__small30(p.y) && ql__small30(p.z);
+}
+
 static void ql__vpos(const ql_draw_ctx *c, uint32_t vi, ql_vec4 *clip, ql_draw_vertex *out)
 {
-    ql_vec4 q = ql_mat4_transform(&c->mvp, c->p.mesh->positions[vi]);
+    ql_vec3 p = c->p.mesh->positions[vi];
+    bool fast = c->mvp_small && ql__p_small(p);
+    ql_vec4 q;
+    q.x = ql__row4(c->mvp.m[0], p.x, p.y, p.z, fast);
+    q.y = ql__row4(c->mvp.m[1], p.x, p.y, p.z, fast);
+    q.z = ql__row4(c->mvp.m[2], p.x, p.y, p.z, fast);
+    q.w = ql__row4(c->mvp.m[3], p.x, p.y, p.z, fast);
     out->clip = (uint8_t)ql__outcode(q);
     if (out->clip == 0) {
         ql_screen_pos s = ql_viewport_map(&c->vp, q);
@@ -54,7 +65,11 @@ static ql_vec3 ql__vnormal(const ql_draw_ctx *c, uint32_t vi)
 
 static void ql__vattr(const ql_draw_ctx *c, uint32_t vi, ql_draw_vertex *out)
 {
-    ql_vec3 world = ql_mat4_transform_point(&c->model, c->p.mesh->positions[vi]);
+    ql_vec3 p = c->p.mesh->positions[vi], world;
+    bool fast = c->model_small && ql__p_small(p);
+    world.x = ql__row4(c->model.m[0], p.x, p.y, p.z, fast);
+    world.y = ql__row4(c->model.m[1], p.x, p.y, p.z, fast);
+    world.z = ql__row4(c->model.m[2], p.x, p.y, p.z, fast);
     switch (c->p.shading) {
     case QL_SHADE_GOURAUD: {
         ql_rgb rgb = ql_shade(c->p.scene, c->p.material, world, ql__vnormal(c, vi));
@@ -102,6 +117,12 @@ static int ql__area_sign(const ql_draw_vertex *a, const ql_draw_vertex *b, const
     uint64_t m;
     int32_t x1 = ql__subs(b->x, a->x), y1 = ql__subs(b->y, a->y);
     int32_t x2 = ql__subs(d->x, a->x), y2 = ql__subs(d->y, a->y);
+    /* Differences below 2^15 (2048 px): both products below 2^30, exact in int32. */
+    if ((uint32_t)x1 + 0x7FFFu < 0xFFFFu && (uint32_t)y1 + 0x7FFFu < 0xFFFFu &&
+        (uint32_t)x2 + 0x7FFFu < 0xFFFFu && (uint32_t)y2 + 0x7FFFu < 0xFFFFu) {
+        int32_t ar = x1 * y2 - x2 * y1;
+        return ar == 0 ? 0 : ar < 0 ? -1 : 1;
+    }
     ql__acc_mul(&acc, x1, y2);
     ql__acc_mul(&acc, -ql__sat_mag32(ql__uabs_c(x2), x2 < 0), y1);
     m = ql__acc_mag(&acc, &neg);
@@ -119,7 +140,7 @@ static bool ql__keep(const ql_draw_ctx *c, const ql_draw_vertex *a, const ql_dra
 }
 
 /* Flat colour: centroid and geometric normal of the world triangle. */
-static ql_rgb ql__flat_color(const ql_draw_ctx *c, ql_vec3 p0, ql_vec3 p1, ql_vec3 p2)
+static QL_NOINLINE ql_rgb ql__flat_color(const ql_draw_ctx *c, ql_vec3 p0, ql_vec3 p1, ql_vec3 p2)
 {
     ql_fix e1[3] = { ql__subs(p1.x, p0.x), ql__subs(p1.y, p0.y), ql__subs(p1.z, p0.z) };
     ql_fix e2[3] = { ql__subs(p2.x, p0.x), ql__subs(p2.y, p0.y), ql__subs(p2.z, p0.z) };
@@ -206,7 +227,8 @@ static void ql__clip_vertex(const ql_draw_ctx *c, const ql_clip_vertex *cv,
 
 /* A triangle with a vertex outside a clip plane: recompute its vertices
  * from the mesh, clip, and draw the polygon as a fan. */
-static uint32_t ql__draw_clipped(const ql_draw_ctx *c, const ql_band *band, ql_raster_state *st,
+/* Kept out of line: its polygon buffers stay off the common path's stack. */
+static QL_NOINLINE uint32_t ql__draw_clipped(const ql_draw_ctx *c, const ql_band *band, ql_raster_state *st,
                                  const uint32_t vi[3])
 {
     ql_draw_vertex d[3];
@@ -318,6 +340,8 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
     if (p->view) ql_mat4_mul(&vp, &vp, p->view);
     ql_mat4_mul(&ctx->mvp, &vp, &ctx->model);
     (void)ql_mat4_normal_matrix(&ctx->normal, &ctx->model);
+    ctx->mvp_small = ql__all_small(&ctx->mvp.m[0][0], 16);
+    ctx->model_small = ql__all_small(&ctx->model.m[0][0], 12);
     ctx->ready = true;
 
     bc = p->bound_center;
@@ -384,15 +408,9 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
 static unsigned ql__band_side(const ql_draw_ctx *c, ql_vec3 p, int32_t y0, int32_t y1)
 {
     const ql_mat4 *m = &c->mvp;
-    ql__acc ay = { 0, 0 }, aw = { 0, 0 };
-    ql_fix yc, w;
+    bool fast = c->mvp_small && ql__p_small(p);
+    ql_fix yc = ql__row4(m->m[1], p.x, p.y, p.z, fast), w = ql__row4(m->m[3], p.x, p.y, p.z, fast);
     int32_t H = c->vp.height;
-    ql__acc_mul(&ay, m->m[1][0], p.x); ql__acc_mul(&ay, m->m[1][1], p.y);
-    ql__acc_mul(&ay, m->m[1][2], p.z); ql__acc_add16(&ay, m->m[1][3]);
-    ql__acc_mul(&aw, m->m[3][0], p.x); ql__acc_mul(&aw, m->m[3][1], p.y);
-    ql__acc_mul(&aw, m->m[3][2], p.z); ql__acc_add16(&aw, m->m[3][3]);
-    yc = ql__acc_q16(&ay);
-    w = ql__acc_q16(&aw);
     if (w <= 0 || yc == QL_FIX_MAX || yc == QL_FIX_MIN || w == QL_FIX_MAX)
         return 0;
     /* screen row sy = (1 - yc/w) H / 2:  sy < K  <=>  (w - yc) H - 2 K w < 0. */

@@ -141,57 +141,42 @@ void ql_mat4_perspective(ql_mat4 *out, ql_angle fovy, ql_fix aspect, ql_fix znea
     out->m[3][2] = -QL_FIX_ONE;
 }
 
+/* Rows through the fast exact path when every operand is within
+ * [-2^30, 2^30] (bit-identical to the general path, see ql_geom.h). */
+static bool ql__vec_small(ql_vec3 p)
+{
+    return ql__small30(p.x) && ql__small30(p.y) && ql__small30(p.z);
+}
+
 ql_vec4 ql_mat4_transform(const ql_mat4 *m, ql_vec3 p)
 {
-    ql_fix r[4];
-    int i;
-    for (i = 0; i < 4; i++) {
-        ql__acc acc = {0, 0};
-        ql__acc_mul(&acc, m->m[i][0], p.x);
-        ql__acc_mul(&acc, m->m[i][1], p.y);
-        ql__acc_mul(&acc, m->m[i][2], p.z);
-        ql__acc_add16(&acc, m->m[i][3]);
-        r[i] = ql__acc_q16(&acc);
-    }
-    {
-        ql_vec4 v = { r[0], r[1], r[2], r[3] };
-        return v;
-    }
+    bool fast = ql__vec_small(p) && ql__all_small(&m->m[0][0], 16);
+    ql_vec4 v;
+    v.x = ql__row4(m->m[0], p.x, p.y, p.z, fast);
+    v.y = ql__row4(m->m[1], p.x, p.y, p.z, fast);
+    v.z = ql__row4(m->m[2], p.x, p.y, p.z, fast);
+    v.w = ql__row4(m->m[3], p.x, p.y, p.z, fast);
+    return v;
 }
 
 ql_vec3 ql_mat4_transform_point(const ql_mat4 *m, ql_vec3 p)
 {
-    ql_fix r[3];
-    int i;
-    for (i = 0; i < 3; i++) {
-        ql__acc acc = {0, 0};
-        ql__acc_mul(&acc, m->m[i][0], p.x);
-        ql__acc_mul(&acc, m->m[i][1], p.y);
-        ql__acc_mul(&acc, m->m[i][2], p.z);
-        ql__acc_add16(&acc, m->m[i][3]);
-        r[i] = ql__acc_q16(&acc);
-    }
-    {
-        ql_vec3 v = { r[0], r[1], r[2] };
-        return v;
-    }
+    bool fast = ql__vec_small(p) && ql__all_small(&m->m[0][0], 12);
+    ql_vec3 v;
+    v.x = ql__row4(m->m[0], p.x, p.y, p.z, fast);
+    v.y = ql__row4(m->m[1], p.x, p.y, p.z, fast);
+    v.z = ql__row4(m->m[2], p.x, p.y, p.z, fast);
+    return v;
 }
 
 ql_vec3 ql_mat3_transform(const ql_mat3 *n, ql_vec3 v)
 {
-    ql_fix r[3];
-    int i;
-    for (i = 0; i < 3; i++) {
-        ql__acc acc = {0, 0};
-        ql__acc_mul(&acc, n->m[i][0], v.x);
-        ql__acc_mul(&acc, n->m[i][1], v.y);
-        ql__acc_mul(&acc, n->m[i][2], v.z);
-        r[i] = ql__acc_q16(&acc);
-    }
-    {
-        ql_vec3 o = { r[0], r[1], r[2] };
-        return o;
-    }
+    bool fast = ql__vec_small(v) && ql__all_small(&n->m[0][0], 9);
+    ql_vec3 o;
+    o.x = ql__row3(n->m[0], v.x, v.y, v.z, fast);
+    o.y = ql__row3(n->m[1], v.x, v.y, v.z, fast);
+    o.z = ql__row3(n->m[2], v.x, v.y, v.z, fast);
+    return o;
 }
 
 int ql_mat4_normal_matrix(ql_mat3 *out, const ql_mat4 *m)

@@ -14,6 +14,12 @@
 
 #include "ql_internal.h"
 
+#if defined(__GNUC__)
+#define QL_NOINLINE __attribute__((noinline))
+#else
+#define QL_NOINLINE
+#endif
+
 typedef struct { uint64_t pos, neg; } ql__acc;
 
 QL_INLINE uint32_t ql__uabs_c(int32_t a)
@@ -85,3 +91,75 @@ QL_INLINE unsigned ql__bits64(uint64_t v)
 }
 
 #endif /* QL_GEOM_H */
+
+/*
+ * Fast path for sums of at most four products whose operands all lie in
+ * [-2^30, 2^30]: each product is below 2^60 in magnitude and the sum below
+ * 2^62, so plain modular uint64 arithmetic holds it exactly and its top
+ * bit is its sign.  The result is bit-identical to the ql__acc path.
+ */
+QL_INLINE bool ql__small30(int32_t v)
+{
+    return (uint32_t)v + 0x40000000u <= 0x80000000u;
+}
+
+/* a * b modulo 2^64 (two's complement), from the unsigned product. */
+QL_INLINE uint64_t ql__smul_mod(int32_t a, int32_t b)
+{
+#if QL_CONFIG_WIDE_MUL
+    return (uint64_t)((int64_t)a * b);
+#else
+    uint32_t ua = (uint32_t)a, ub = (uint32_t)b;
+    uint32_t corr = (a < 0 ? ub : 0u) + (b < 0 ? ua : 0u);
+    return ql__umul64(ua, ub) - ((uint64_t)corr << 32);
+#endif
+}
+
+/* round(s / 2^16), ties away from zero, saturating; s a signed sum below 2^62 held mod 2^64. */
+QL_INLINE int32_t ql__mod_q16(uint64_t s)
+{
+    bool neg = (s >> 63) != 0;
+    uint64_t m = neg ? 0u - s : s;
+    return ql__sat_mag64((m + 0x8000u) >> 16, neg);
+}
+
+/* m[0] x + m[1] y + m[2] z + m[3] (x 2^16), fast when every operand is small. */
+QL_INLINE int32_t ql__row4(const int32_t m[4], int32_t x, int32_t y, int32_t z, bool fast)
+{
+    if (fast) {
+        uint64_t s = ql__smul_mod(m[0], x) + ql__smul_mod(m[1], y) + ql__smul_mod(m[2], z) +
+                     ((uint64_t)(uint32_t)m[3] << 16) - (m[3] < 0 ? (uint64_t)1 << 48 : 0u);
+        return ql__mod_q16(s);
+    } else {
+        ql__acc acc = {0, 0};
+        ql__acc_mul(&acc, m[0], x);
+        ql__acc_mul(&acc, m[1], y);
+        ql__acc_mul(&acc, m[2], z);
+        ql__acc_add16(&acc, m[3]);
+        return ql__acc_q16(&acc);
+    }
+}
+
+/* The same for three products (no translation). */
+QL_INLINE int32_t ql__row3(const int32_t m[3], int32_t x, int32_t y, int32_t z, bool fast)
+{
+    if (fast) {
+        return ql__mod_q16(ql__smul_mod(m[0], x) + ql__smul_mod(m[1], y) + ql__smul_mod(m[2], z));
+    } else {
+        ql__acc acc = {0, 0};
+        ql__acc_mul(&acc, m[0], x);
+        ql__acc_mul(&acc, m[1], y);
+        ql__acc_mul(&acc, m[2], z);
+        return ql__acc_q16(&acc);
+    }
+}
+
+/* Whether every element of an n-element array is small (ql__small30). */
+QL_INLINE bool ql__all_small(const int32_t *v, unsigned n)
+{
+    unsigned i;
+    for (i = 0; i < n; i++)
+        if (!ql__small30(v[i]))
+            return false;
+    return true;
+}

@@ -116,6 +116,7 @@ typedef struct {
     /* Figures of the vertex pass (for benchmarks and tests). */
     uint32_t        tris_visible; /* triangles with a non-empty row range */
     uint32_t        tris_clipped; /* triangles taking the clipping path */
+    bool            mvp_small, model_small;   /* internal: fast exact transform rows */
 } ql_draw_ctx;
 
 /* ql_draw_begin results */
