@@ -11,6 +11,18 @@
 
 #define ONE28 (1 << 28)
 
+/* The products of this file.  Where they are formed from 16x16 partials,
+ * out of line: inlined, their 64-bit temporaries made ql_shade's Cortex-M0
+ * frame 800 bytes deep (280 now). */
+#if QL_CONFIG_WIDE_MUL
+#define QL__MULFN QL_INLINE
+#else
+#define QL__MULFN QL_NOINLINE static
+#endif
+QL__MULFN int32_t mul16(int32_t a, int32_t b) { return ql__mulsh16(a, b); }
+QL__MULFN int32_t mul30(int32_t a, int32_t b) { return ql__mulsh30(a, b); }
+QL__MULFN int32_t mul4(int32_t a, int32_t b) { return ql__mulsh4(a, b); }
+
 /* Channel of Q4.28 -> Q16.16 clamped to [0, 1]. */
 static ql_fix channel_out(int32_t acc28)
 {
@@ -21,7 +33,7 @@ static ql_fix channel_out(int32_t acc28)
 }
 
 /* f_att = min(1, 1 / (c1 + c2 d + c3 d^2)) in Q4.28; negative c's count as 0. */
-static int32_t attenuation28(const ql_light *lt, ql_fix d)
+QL_NOINLINE static int32_t attenuation28(const ql_light *lt, ql_fix d)
 {
     uint32_t c1 = lt->c1 > 0 ? (uint32_t)lt->c1 : 0u;
     uint32_t c2 = lt->c2 > 0 ? (uint32_t)lt->c2 : 0u;
@@ -61,7 +73,7 @@ static int32_t attenuation28(const ql_light *lt, ql_fix d)
 }
 
 /* R = 2 (N.L) N - L for Q2.30 unit vectors, given nl = N.L. */
-static ql__v30 reflect30(ql__v30 l, ql__v30 n, int32_t nl)
+QL_NOINLINE static ql__v30 reflect30(ql__v30 l, ql__v30 n, int32_t nl)
 {
     ql__v30 r = {
         ql__subs(ql__mulsh29(nl, n.x), l.x),
@@ -88,9 +100,9 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
         return out;
 
     /* Ambient: Ia ka Od. */
-    int32_t acc_r = ql__mulsh16(ql__mulsh4(scene->ambient.r, m->ka), m->diffuse.r);
-    int32_t acc_g = ql__mulsh16(ql__mulsh4(scene->ambient.g, m->ka), m->diffuse.g);
-    int32_t acc_b = ql__mulsh16(ql__mulsh4(scene->ambient.b, m->ka), m->diffuse.b);
+    int32_t acc_r = mul16(mul4(scene->ambient.r, m->ka), m->diffuse.r);
+    int32_t acc_g = mul16(mul4(scene->ambient.g, m->ka), m->diffuse.g);
+    int32_t acc_b = mul16(mul4(scene->ambient.b, m->ka), m->diffuse.b);
 
     ql__v30 N, V;
     if (ql__normalize30(normal, &N, 0) && scene->lights) {
@@ -118,7 +130,7 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
                     int32_t cs = ql__subs(0, ql__dot30(L, D));
                     if (cs < fix_to_30(lt->spot_cos_cutoff))
                         continue;
-                    f28 = ql__mulsh16(f28, ql__pow30(cs, lt->spot_exponent));
+                    f28 = mul16(f28, ql__pow30(cs, lt->spot_exponent));
                 }
             } else {
                 continue; /* unknown type: no light */
@@ -129,7 +141,7 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
                 continue;
 
             /* Scalars of this light: a = f kd (N.L), b = f ks S, in Q4.28. */
-            int32_t a28 = ql__mulsh30(ql__mulsh16(f28, m->kd), nl);
+            int32_t a28 = mul30(mul16(f28, m->kd), nl);
             int32_t b28 = 0;
             if (have_v && m->ks != 0) {
                 /* S = max(0, c)^n: with n = 0 that is 1 wherever N.L > 0. */
@@ -144,18 +156,18 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
                     c = ql__dot30(reflect30(L, N, nl), V);
                 }
                 if (have_s)
-                    b28 = ql__mulsh16(ql__mulsh16(f28, m->ks), ql__pow30(c, m->shininess));
+                    b28 = mul16(mul16(f28, m->ks), ql__pow30(c, m->shininess));
             }
 
             /* Ip (a Od + b Os) per channel. */
-            acc_r = ql__adds(acc_r, ql__mulsh16(ql__adds(ql__mulsh16(a28, m->diffuse.r),
-                                                         ql__mulsh16(b28, m->specular.r)),
+            acc_r = ql__adds(acc_r, mul16(ql__adds(mul16(a28, m->diffuse.r),
+                                                         mul16(b28, m->specular.r)),
                                                 lt->intensity.r));
-            acc_g = ql__adds(acc_g, ql__mulsh16(ql__adds(ql__mulsh16(a28, m->diffuse.g),
-                                                         ql__mulsh16(b28, m->specular.g)),
+            acc_g = ql__adds(acc_g, mul16(ql__adds(mul16(a28, m->diffuse.g),
+                                                         mul16(b28, m->specular.g)),
                                                 lt->intensity.g));
-            acc_b = ql__adds(acc_b, ql__mulsh16(ql__adds(ql__mulsh16(a28, m->diffuse.b),
-                                                         ql__mulsh16(b28, m->specular.b)),
+            acc_b = ql__adds(acc_b, mul16(ql__adds(mul16(a28, m->diffuse.b),
+                                                         mul16(b28, m->specular.b)),
                                                 lt->intensity.b));
         }
     }

@@ -21,6 +21,14 @@
  * file, -O2 inlines the hot ones). */
 #define QL_INLINE static inline
 
+/* Kept out of line: a function whose 64-bit temporaries would otherwise
+ * spill into its caller's frame (stack depth matters on 16 KB parts). */
+#if defined(__GNUC__)
+#define QL_NOINLINE __attribute__((noinline))
+#else
+#define QL_NOINLINE
+#endif
+
 /* |a| as unsigned: exact for INT32_MIN too. */
 QL_INLINE uint32_t ql__uabs(int32_t a)
 {
