@@ -176,7 +176,13 @@ static void ql__fill16(uint16_t *p, size_t n, uint16_t v)
     {
         uint32_t *w = (uint32_t *)(void *)p, vv = (uint32_t)v * 0x10001u;
         size_t i, m = n >> 1;
-        for (i = 0; i < m; i++)
+        for (i = 0; i + 4 <= m; i += 4) {
+            w[i] = vv;
+            w[i + 1] = vv;
+            w[i + 2] = vv;
+            w[i + 3] = vv;
+        }
+        for (; i < m; i++)
             w[i] = vv;
         p += 2 * m;
     }

@@ -30,11 +30,13 @@
 #define QL__SAFE    (2048L * QL_SUBPIXEL) /* bbox extent for the unclamped loops */
 #define QL__CHUNK   1024                  /* packed RGB565 spans re-anchor this often */
 
-/* Span loops stay out of line: each gets the registers to itself. */
+/* Span bodies are inlined into one row walker per kind (see ql__walk_rows),
+ * so a row costs no call and the triangle's state stays in registers. */
+#define QL__SPAN QL_INLINE void
 #if defined(__GNUC__)
-#define QL__SPAN static __attribute__((noinline)) void
+#define QL__NOINLINE __attribute__((noinline))
 #else
-#define QL__SPAN static void
+#define QL__NOINLINE
 #endif
 
 /* floor(a / 2^s), 0 <= s <= 31, without shifting a negative value. */
@@ -82,17 +84,46 @@ typedef struct {
 
 /* Edge from (xt, yt) down to (xb, yb), yt < yb, set up at row `row` whose
  * centre 16 row + 8 lies in [yt, yb).  All values below 2^26 in magnitude. */
+/* floor(n / d) and n mod d when n < 16 d (d < 2^27): four restoring
+ * steps, cheaper than a division on cores without one and on x86 alike. */
+QL_INLINE uint32_t ql__div16(uint32_t n, uint32_t d, uint32_t *rem)
+{
+    uint32_t q = 0;
+    if (n >= d << 3) { n -= d << 3; q += 8; }
+    if (n >= d << 2) { n -= d << 2; q += 4; }
+    if (n >= d << 1) { n -= d << 1; q += 2; }
+    if (n >= d) { n -= d; q += 1; }
+    *rem = n;
+    return q;
+}
+
 static void ql__edge_init(ql__edge *e, int32_t xt, int32_t yt, int32_t xb, int32_t yb,
                           int32_t row)
 {
     int32_t dy = yb - yt, dx = xb - xt;
     int32_t k = 16 * row + 8 - yt;             /* [0, dy) */
-    int32_t s = dx / dy, m, b, f;
-    uint32_t j, rem;
-    if (dx % dy < 0)
-        s--;
-    m = dx - s * dy;                           /* [0, dy) */
-    if ((((uint32_t)k | (uint32_t)m) >> 16) == 0) {
+    int32_t s, m, b, f;
+    uint32_t j, rem, adx = ql__uabs(dx);
+    /* s = floor(dx / dy), m = dx - s dy in [0, dy) */
+    if (adx < 16u * (uint32_t)dy) {
+        uint32_t q = ql__div16(adx, (uint32_t)dy, &rem);
+        if (dx >= 0 || rem == 0) {
+            s = dx >= 0 ? (int32_t)q : -(int32_t)q;
+            m = (int32_t)rem;
+        } else {
+            s = -(int32_t)q - 1;
+            m = dy - (int32_t)rem;
+        }
+    } else {
+        s = dx / dy;
+        if (dx % dy < 0)
+            s--;
+        m = dx - s * dy;
+    }
+    if (k < 16) {
+        /* The edge starts on this row or the one before: k m < 16 dy. */
+        j = ql__div16((uint32_t)(k * m), (uint32_t)dy, &rem);
+    } else if ((((uint32_t)k | (uint32_t)m) >> 16) == 0) {
         uint32_t km = (uint32_t)k * (uint32_t)m;
         j = km / (uint32_t)dy;
         rem = km - j * (uint32_t)dy;
@@ -645,6 +676,64 @@ QL__SPAN ql__span_phong(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
     }
 }
 
+/* The row walk of one triangle: two edges, the middle row where the short
+ * side changes, and the band's rows [ra, rb). */
+typedef struct {
+    ql__edge el, es;           /* long edge v0-v2, short edge v0-v1 then v1-v2 */
+    int32_t ra, rm, rb;
+    int32_t xm, ym, xb, yb;    /* v1 and v2, to start v1-v2 at row rm */
+    bool longleft;
+} ql__walk;
+
+enum { QL__K_FLAT, QL__K_G565, QL__K_G888, QL__K_GANY, QL__K_PHONG };
+
+QL_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
+{
+    const ql__bandv *v = t->v;
+    uint32_t n = 0;
+    int32_t row;
+    for (row = w->ra; row < w->rb; row++) {
+        int32_t xl, xr;
+        if (row == w->rm && row != w->ra)
+            ql__edge_init(&w->es, w->xm, w->ym, w->xb, w->yb, row);
+        xl = w->longleft ? w->el.f : w->es.f;
+        xr = w->longleft ? w->es.f : w->el.f;
+        if (xl < 0) xl = 0;
+        if (xr > v->w) xr = v->w;
+        if (xl < xr) {
+            uint8_t *rowp = v->pix + (size_t)(row - v->y0) * v->stride;
+            uint16_t *zp = v->depth ? v->depth + (size_t)(row - v->y0) * (size_t)v->w : 0;
+            n += (uint32_t)(xr - xl);
+            switch (kind) {
+            case QL__K_G565: ql__span_g565(t, row, xl, xr, rowp, zp); break;
+            case QL__K_G888: ql__span_g888(t, row, xl, xr, rowp, zp); break;
+            case QL__K_GANY: ql__span_gany(t, row, xl, xr, rowp, zp); break;
+            case QL__K_PHONG: ql__span_phong(t, row, xl, xr, rowp, zp); break;
+            default:
+                if (v->dither) {
+                    int32_t k;
+                    for (k = 0; k < 4; k++)
+                        t->flat[(uint32_t)(xl + k) & 3u] = ql__pack(v, t->st->flat_color, xl + k, row);
+                }
+                ql__span_flat(t, row, xl, xr, rowp, zp);
+                break;
+            }
+        }
+        if (row + 1 < w->rb) {
+            ql__edge_step(&w->el);
+            if (row + 1 != w->rm)
+                ql__edge_step(&w->es);
+        }
+    }
+    return n;
+}
+
+static QL__NOINLINE uint32_t ql__rows_flat(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_FLAT); }
+static QL__NOINLINE uint32_t ql__rows_g565(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_G565); }
+static QL__NOINLINE uint32_t ql__rows_g888(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_G888); }
+static QL__NOINLINE uint32_t ql__rows_gany(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_GANY); }
+static QL__NOINLINE uint32_t ql__rows_phong(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_PHONG); }
+
 /* Extra fraction bits so that the largest |value| stays below 2^26. */
 static unsigned ql__fbits(const ql_fix *a, const ql_fix *b, const ql_fix *c)
 {
@@ -678,10 +767,9 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
     const ql_raster_vertex *s[3] = { p0, p1, p2 }, *tmp;
     ql__tri t;
     int64_t o;
-    bool flip = false, longleft;
-    int32_t ytop, ymid, ybot, ra, rm, rb, row, x0, y0;
-    uint32_t n = 0;
-    ql__edge el, es;
+    bool flip = false;
+    int32_t ytop, ymid, ybot, ra, rm, rb, x0, y0;
+    ql__walk w;
     unsigned k;
 
     /* Sort by y; track the permutation's parity for the winding. */
@@ -817,52 +905,31 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
     }
 
     /* Walk the rows: the long edge v0-v2 on one side, v0-v1 then v1-v2. */
-    longleft = o > 0;
-    ql__edge_init(&el, x0, ytop, s[2]->x, ybot, ra);
+    w.longleft = o > 0;
+    w.ra = ra;
+    w.rm = rm;
+    w.rb = rb;
+    w.xm = s[1]->x;
+    w.ym = ymid;
+    w.xb = s[2]->x;
+    w.yb = ybot;
+    ql__edge_init(&w.el, x0, ytop, s[2]->x, ybot, ra);
     if (ra < rm)
-        ql__edge_init(&es, x0, ytop, s[1]->x, ymid, ra);
+        ql__edge_init(&w.es, x0, ytop, s[1]->x, ymid, ra);
     else
-        ql__edge_init(&es, s[1]->x, ymid, s[2]->x, ybot, ra);
-    for (row = ra; row < rb; row++) {
-        int32_t xl, xr;
-        if (row == rm && row != ra)
-            ql__edge_init(&es, s[1]->x, ymid, s[2]->x, ybot, row);
-        xl = longleft ? el.f : es.f;
-        xr = longleft ? es.f : el.f;
-        if (xl < 0) xl = 0;
-        if (xr > v->w) xr = v->w;
-        if (xl < xr) {
-            uint8_t *rowp = v->pix + (size_t)(row - v->y0) * v->stride;
-            uint16_t *zp = v->depth ? v->depth + (size_t)(row - v->y0) * (size_t)v->w : 0;
-            n += (uint32_t)(xr - xl);
-            switch (st->shading) {
-            case QL_SHADE_GOURAUD:
-                if (t.safe && !v->dither && !v->gamma && v->bpp == 2)
-                    ql__span_g565(&t, row, xl, xr, rowp, zp);
-                else if (t.safe && !v->gamma && v->fmt == QL_FMT_RGB888)
-                    ql__span_g888(&t, row, xl, xr, rowp, zp);
-                else
-                    ql__span_gany(&t, row, xl, xr, rowp, zp);
-                break;
-            case QL_SHADE_PHONG:
-                ql__span_phong(&t, row, xl, xr, rowp, zp);
-                break;
-            default:
-                if (v->dither)
-                    for (k = 0; k < 4; k++)
-                        t.flat[(uint32_t)(xl + (int32_t)k) & 3u] =
-                            ql__pack(v, st->flat_color, xl + (int32_t)k, row);
-                ql__span_flat(&t, row, xl, xr, rowp, zp);
-                break;
-            }
-        }
-        if (row + 1 < rb) {
-            ql__edge_step(&el);
-            if (row + 1 != rm)
-                ql__edge_step(&es);
-        }
+        ql__edge_init(&w.es, s[1]->x, ymid, s[2]->x, ybot, ra);
+    switch (st->shading) {
+    case QL_SHADE_GOURAUD:
+        if (t.safe && !v->dither && !v->gamma && v->bpp == 2)
+            return ql__rows_g565(&t, &w);
+        if (t.safe && !v->gamma && v->fmt == QL_FMT_RGB888)
+            return ql__rows_g888(&t, &w);
+        return ql__rows_gany(&t, &w);
+    case QL_SHADE_PHONG:
+        return ql__rows_phong(&t, &w);
+    default:
+        return ql__rows_flat(&t, &w);
     }
-    return n;
 }
 
 /* --------------------------------------------------- huge coordinates */
