@@ -47,6 +47,15 @@ static uint32_t vmag_or(ql_vec3 v)
 
 typedef struct { int32_t x, y, z; } v16;
 
+/* a - b modulo 2^32 per component: exact for the bounded coordinates a
+ * prepared triangle holds; never undefined for others. */
+static inline ql_vec3 vsub(ql_vec3 a, ql_vec3 b)
+{
+    ql_vec3 r = { (int32_t)((uint32_t)a.x - (uint32_t)b.x), (int32_t)((uint32_t)a.y - (uint32_t)b.y),
+                  (int32_t)((uint32_t)a.z - (uint32_t)b.z) };
+    return r;
+}
+
 /*
  * Per-pixel products and sums in modular 32-bit arithmetic: with a
  * triangle's own scaling nothing wraps (components below 2^WBITS + 1, unit
@@ -262,7 +271,7 @@ ql_rgb ql_shade_fast(const ql_shade_prep *p, const ql_shade_tri *t, ql_vec3 poin
                scale_down(normal.z, t->sh_n), &n)) {
         bool have_v;
         if (p->local_viewer) {
-            ql_vec3 d = ql_vec3_sub(p->eye, point);
+            ql_vec3 d = vsub(p->eye, point);
             have_v = unit15(scale_down(d.x, t->sh_v), scale_down(d.y, t->sh_v),
                             scale_down(d.z, t->sh_v), &v);
         } else {
@@ -277,7 +286,7 @@ ql_rgb ql_shade_fast(const ql_shade_prep *p, const ql_shade_tri *t, ql_vec3 poin
             const ql_prep_light *pl = &p->light[i];
             v16 l;
             if (pl->point) {
-                ql_vec3 d = ql_vec3_sub(pl->pos, point);
+                ql_vec3 d = vsub(pl->pos, point);
                 int s = t->sh_l[i];
                 if (!unit15(scale_down(d.x, s), scale_down(d.y, s), scale_down(d.z, s), &l))
                     continue;
