@@ -25,6 +25,15 @@
  *   <stdbool.h> and <limits.h>, uses no float or double and calls nothing
  *   from libc except what the compiler may emit for struct copies (memcpy,
  *   memset, memmove, memcmp).
+ * Geometry, fill rule, pixel formats, bands.  See raster.h (its contract
+ *   block: y-down screen, pixel centres at +1/2, top-left fill rule,
+ *   counter-clockwise front faces, formats and byte order, the promise
+ *   never to write outside a band), mat.h and draw.h (right-handed world
+ *   and view space, camera looking down -z, clip-space near-plane
+ *   clipping) and panel.h (the display bus seam).
+ * Failures.  Math and raster calls cannot fail: they saturate, clamp or
+ *   clip.  Setup calls (band, frame, mesh, draw, panel) return 0 or a
+ *   negative error and say so in their headers.
  * ABI.  Public structs may grow at the end in minor versions; initialise
  *   them with = {0} or memset so that new fields start at zero, and zero is
  *   always their neutral value.
@@ -41,5 +50,12 @@
 #include <qlight/vec.h>
 #include <qlight/pow.h>
 #include <qlight/light.h>
+#include <qlight/trig.h>
+#include <qlight/mat.h>
+#include <qlight/mesh.h>
+#include <qlight/raster.h>
+#include <qlight/frame.h>
+#include <qlight/draw.h>
+#include <qlight/panel.h>
 
 #endif /* QLIGHT_QLIGHT_H */

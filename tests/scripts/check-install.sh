@@ -7,7 +7,7 @@ trap 'rm -rf "$dest"' EXIT
 make --no-print-directory -s install DESTDIR="$dest" PREFIX=/usr >/dev/null
 pc="$dest/usr/lib/pkgconfig/qlight.pc"
 [ -f "$pc" ] || { echo "FAIL: no $pc"; exit 1; }
-for h in qlight fix vec pow light config; do
+for h in qlight fix vec pow light config trig mat mesh raster frame draw panel; do
   [ -f "$dest/usr/include/qlight/$h.h" ] || { echo "FAIL: $h.h not installed"; exit 1; }
 done
 ver=$(PKG_CONFIG_SYSROOT_DIR="$dest" PKG_CONFIG_LIBDIR="$dest/usr/lib/pkgconfig" pkg-config --modversion qlight)
