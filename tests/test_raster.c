@@ -482,7 +482,7 @@ static void test_guard(void)
                      (unsigned long long)i, (int)f, w, h, y0, rows);
         }
     }
-    printf("  %llu triangles, %llu pixels written, %ld guard failures\n",
+    printf("  %llu triangles, %llu pixels covered, %ld guard failures\n",
            (unsigned long long)i, (unsigned long long)drawn, broken);
     QT_CHECK(drawn > 100000, "too few pixels drawn (%llu) for the test to mean much",
              (unsigned long long)drawn);
