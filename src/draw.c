@@ -32,15 +32,34 @@ static bool ql__p_small(ql_vec3 p)
     return ql__small30(p.x) && ql__small30(p.y) && ql__small30(p.z);
 }
 
+static bool ql__p_tiny(ql_vec3 p, ql__split s[3])
+{
+    if (!(ql__small22(p.x) && ql__small22(p.y) && ql__small22(p.z)))
+        return false;
+    s[0] = ql__split16(p.x);
+    s[1] = ql__split16(p.y);
+    s[2] = ql__split16(p.z);
+    return true;
+}
+
 static void ql__vpos(const ql_draw_ctx *c, uint32_t vi, ql_vec4 *clip, ql_draw_vertex *out)
 {
     ql_vec3 p = c->p.mesh->positions[vi];
-    bool fast = c->mvp_small && ql__p_small(p);
+    ql__split ps[3];
     ql_vec4 q;
-    q.x = ql__row4(c->mvp.m[0], p.x, p.y, p.z, fast);
-    q.y = ql__row4(c->mvp.m[1], p.x, p.y, p.z, fast);
-    q.z = ql__row4(c->mvp.m[2], p.x, p.y, p.z, fast);
-    q.w = ql__row4(c->mvp.m[3], p.x, p.y, p.z, fast);
+    if (c->mvp_tiny && ql__p_tiny(p, ps)) {
+        const ql__split *m = c->mvp_split;
+        q.x = ql__row_small(m, ps, true);
+        q.y = ql__row_small(m + 4, ps, true);
+        q.z = ql__row_small(m + 8, ps, true);
+        q.w = ql__row_small(m + 12, ps, true);
+    } else {
+        bool fast = c->mvp_small && ql__p_small(p);
+        q.x = ql__row4(c->mvp.m[0], p.x, p.y, p.z, fast);
+        q.y = ql__row4(c->mvp.m[1], p.x, p.y, p.z, fast);
+        q.z = ql__row4(c->mvp.m[2], p.x, p.y, p.z, fast);
+        q.w = ql__row4(c->mvp.m[3], p.x, p.y, p.z, fast);
+    }
     out->clip = (uint8_t)ql__outcode(q);
     if (out->clip == 0) {
         ql_screen_pos s = ql_viewport_map(&c->vp, q);
@@ -66,10 +85,18 @@ static ql_vec3 ql__vnormal(const ql_draw_ctx *c, uint32_t vi)
 static void ql__vattr(const ql_draw_ctx *c, uint32_t vi, ql_draw_vertex *out)
 {
     ql_vec3 p = c->p.mesh->positions[vi], world;
-    bool fast = c->model_small && ql__p_small(p);
-    world.x = ql__row4(c->model.m[0], p.x, p.y, p.z, fast);
-    world.y = ql__row4(c->model.m[1], p.x, p.y, p.z, fast);
-    world.z = ql__row4(c->model.m[2], p.x, p.y, p.z, fast);
+    ql__split ps[3];
+    if (c->model_tiny && ql__p_tiny(p, ps)) {
+        const ql__split *m = c->model_split;
+        world.x = ql__row_small(m, ps, true);
+        world.y = ql__row_small(m + 4, ps, true);
+        world.z = ql__row_small(m + 8, ps, true);
+    } else {
+        bool fast = c->model_small && ql__p_small(p);
+        world.x = ql__row4(c->model.m[0], p.x, p.y, p.z, fast);
+        world.y = ql__row4(c->model.m[1], p.x, p.y, p.z, fast);
+        world.z = ql__row4(c->model.m[2], p.x, p.y, p.z, fast);
+    }
     switch (c->p.shading) {
     case QL_SHADE_GOURAUD: {
         ql_rgb rgb = ql_shade(c->p.scene, c->p.material, world, ql__vnormal(c, vi));
@@ -115,8 +142,10 @@ static int ql__area_sign(const ql_draw_vertex *a, const ql_draw_vertex *b, const
     ql__acc acc = { 0, 0 };
     bool neg;
     uint64_t m;
-    int32_t x1 = ql__subs(b->x, a->x), y1 = ql__subs(b->y, a->y);
-    int32_t x2 = ql__subs(d->x, a->x), y2 = ql__subs(d->y, a->y);
+    /* Vertices inside the guard band (outcode 0) have |x|, |y| < 2^25: the
+     * differences cannot overflow. */
+    int32_t x1 = b->x - a->x, y1 = b->y - a->y;
+    int32_t x2 = d->x - a->x, y2 = d->y - a->y;
     /* Differences below 2^15 (2048 px): both products below 2^30, exact in int32. */
     if ((uint32_t)x1 + 0x7FFFu < 0xFFFFu && (uint32_t)y1 + 0x7FFFu < 0xFFFFu &&
         (uint32_t)x2 + 0x7FFFu < 0xFFFFu && (uint32_t)y2 + 0x7FFFu < 0xFFFFu) {
@@ -342,6 +371,17 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
     (void)ql_mat4_normal_matrix(&ctx->normal, &ctx->model);
     ctx->mvp_small = ql__all_small(&ctx->mvp.m[0][0], 16);
     ctx->model_small = ql__all_small(&ctx->model.m[0][0], 12);
+    ctx->mvp_tiny = ctx->model_tiny = true;
+    for (i = 0; i < 16; i++) {
+        int32_t e = ctx->mvp.m[i >> 2][i & 3];
+        ctx->mvp_split[i] = ql__split16(e);
+        if (!ql__small22(e)) ctx->mvp_tiny = false;
+        if (i < 12) {
+            e = ctx->model.m[i >> 2][i & 3];
+            ctx->model_split[i] = ql__split16(e);
+            if (!ql__small22(e)) ctx->model_tiny = false;
+        }
+    }
     ctx->ready = true;
 
     bc = p->bound_center;
@@ -366,34 +406,29 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
     for (t = 0; t < mesh->triangle_count; t++) {
         const ql_index *ix = mesh->indices + 3u * t;
         uint32_t a = ix[0], b = ix[1], d = ix[2];
-        tris[t].row0 = tris[t].row1 = 0;
+        int32_t r0 = 0, r1 = height;
         if (a >= mesh->vertex_count || b >= mesh->vertex_count || d >= mesh->vertex_count)
             continue;
         if (verts[a].clip | verts[b].clip | verts[d].clip) {
             if (verts[a].clip & verts[b].clip & verts[d].clip)
                 continue;
-            tris[t].row0 = 0;           /* clipped later, on every band */
-            tris[t].row1 = (int16_t)height;
-            ctx->tris_clipped++;
-            ctx->tris_visible++;
-            continue;
-        }
-        if (!ql__keep(ctx, &verts[a], &verts[b], &verts[d]))
-            continue;
-        {
+            ctx->tris_clipped++;        /* clipped later, on every band (full rows) */
+        } else {
             ql_raster_vertex r[3];
-            int32_t r0, r1;
+            if (!ql__keep(ctx, &verts[a], &verts[b], &verts[d]))
+                continue;
             ql__to_raster(ctx, &verts[a], &r[0]);
             ql__to_raster(ctx, &verts[b], &r[1]);
             ql__to_raster(ctx, &verts[d], &r[2]);
             ql_raster_rows(&r[0], &r[1], &r[2], height, &r0, &r1);
             if (r0 >= r1)
                 continue;
-            tris[t].row0 = (int16_t)r0;
-            tris[t].row1 = (int16_t)r1;
+            verts[a].used = verts[b].used = verts[d].used = 1;
         }
+        tris[ctx->tris_visible].tri = t;
+        tris[ctx->tris_visible].row0 = (int16_t)r0;
+        tris[ctx->tris_visible].row1 = (int16_t)r1;
         ctx->tris_visible++;
-        verts[a].used = verts[b].used = verts[d].used = 1;
     }
     for (i = 0; i < mesh->vertex_count; i++)
         if (verts[i].used)
@@ -468,12 +503,14 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
     st = ql__state(ctx);
     if (ctx->verts) {
         const ql_draw_vertex *v = ctx->verts;
-        for (t = 0; t < ctx->triangle_count; t++) {
+        const ql_draw_tri *tl = ctx->tris;
+        uint32_t k, n = ctx->tris_visible;
+        for (k = 0; k < n; k++) {
             const ql_index *ix;
-            uint32_t vi[3];
-            if (ctx->tris[t].row1 <= y0 || ctx->tris[t].row0 >= y1)
+            uint32_t vi[3], ti = tl[k].tri;
+            if (tl[k].row1 <= y0 || tl[k].row0 >= y1 || ti >= mesh->triangle_count)
                 continue;
-            ix = mesh->indices + 3u * t;
+            ix = mesh->indices + 3u * ti;
             vi[0] = ix[0]; vi[1] = ix[1]; vi[2] = ix[2];
             if (vi[0] >= nv || vi[1] >= nv || vi[2] >= nv)
                 continue;

@@ -13,6 +13,7 @@
 #define QL_GEOM_H
 
 #include "ql_internal.h"
+#include <qlight/mat.h>
 
 #if defined(__GNUC__)
 #define QL_NOINLINE __attribute__((noinline))
@@ -162,4 +163,49 @@ QL_INLINE bool ql__all_small(const int32_t *v, unsigned n)
         if (!ql__small30(v[i]))
             return false;
     return true;
+}
+
+/*
+ * Fastest path, for operands all below 2^22 in magnitude (64.0 in Q16):
+ * both factors split into a signed high and an unsigned low 16-bit half,
+ * every partial product and every partial sum fits 32 bits, so a row costs
+ * twelve 32-bit multiplies (one instruction each on Cortex-M0) and no
+ * 64-bit arithmetic.  Exact, rounded once (ties away from zero): the same
+ * bits as ql__row4.
+ */
+typedef ql_split16 ql__split;
+
+QL_INLINE bool ql__small22(int32_t v)
+{
+    return (uint32_t)v + 0x00400000u < 0x00800000u;
+}
+
+QL_INLINE ql__split ql__split16(int32_t v)
+{
+    ql__split s;
+    s.h = (int16_t)((int32_t)(((uint32_t)v + 0x80000000u) >> 16) - 0x8000);   /* floor(v / 2^16) */
+    s.l = (uint16_t)((uint32_t)v & 0xFFFFu);
+    return s;
+}
+
+/* m[0] x + m[1] y + m[2] z + (m[3] if translate) in Q16; all |.| < 2^22. */
+QL_INLINE int32_t ql__row_small(const ql__split m[4], const ql__split p[3], bool translate)
+{
+    int32_t a = 0;
+    uint32_t bh = 0, bl = 0;
+    int k;
+    for (k = 0; k < 3; k++) {
+        uint32_t ll = (uint32_t)m[k].l * p[k].l;
+        a += (int32_t)m[k].h * p[k].h * 65536 + (int32_t)m[k].h * (int32_t)p[k].l +
+             (int32_t)m[k].l * (int32_t)p[k].h;
+        bh += ll >> 16;
+        bl += ll & 0xFFFFu;
+    }
+    if (translate)
+        a += (int32_t)m[3].h * 65536 + (int32_t)m[3].l;
+    {
+        int32_t q = a + (int32_t)bh + (int32_t)(bl >> 16);
+        uint32_t r = bl & 0xFFFFu;
+        return q + (r > 0x8000u || (r == 0x8000u && q >= 0) ? 1 : 0);
+    }
 }

@@ -23,6 +23,7 @@
 #include <qlight/qlight.h>
 #include <qlight/trig.h>
 #include <qlight/mat.h>
+#include "../src/ql_geom.h"   /* the internal fast rows, judged here directly */
 
 #define SEED 0x3A7C0FFEE2026ull
 
@@ -148,6 +149,54 @@ static void test_mul_transform(void)
             if (!QT_CHECK(bad == 0, "case %d (wild %d): %d mismatches", n, wild, bad))
                 break;
         }
+    qt_end();
+}
+
+/* The internal transform rows: general, 2^30 fast path, 2^22 split path:
+ * every one equal to the exact value rounded once, ties away from zero. */
+static void test_rows(void)
+{
+    qt_rng r = { SEED + 11 };
+    long n, fast = 0, tiny = 0;
+    qt_case("rows: the three exact row paths (general, < 2^30, < 2^22 split) agree with __int128");
+    for (n = 0; n < (long)qt_scaled(2000000); n++) {
+        int32_t m[4], p[3];
+        int k, lim = (int)(n % 3);
+        ql__split ms[4], ps[3];
+        i128 s3, s4;
+        int32_t want3, want4;
+        bool f30, f22;
+        for (k = 0; k < 4; k++) {
+            int32_t v = lim == 0 ? rnd_fix(&r) : lim == 1 ? qt_range(&r, -(1 << 30), 1 << 30)
+                                                          : qt_range(&r, -(1 << 22) + 1, (1 << 22) - 1);
+            if (qt_u32(&r) % 16u == 0) v = (int32_t)(qt_u32(&r) % 3u) * 32768 - 32768;  /* ties */
+            m[k] = v;
+            if (k < 3) p[k] = lim == 2 ? qt_range(&r, -(1 << 22) + 1, (1 << 22) - 1) : rnd_fix(&r);
+        }
+        if (n % 5 == 0) { p[0] = 32768; p[1] = 0; p[2] = 0; m[1] = m[2] = 0; m[3] = 0; }   /* exact halves */
+        s3 = (i128)cl(m[0]) * cl(p[0]) + (i128)cl(m[1]) * cl(p[1]) + (i128)cl(m[2]) * cl(p[2]);
+        s4 = s3 + (i128)cl(m[3]) * 65536;
+        want3 = round_sat(s3);
+        want4 = round_sat(s4);
+        f30 = ql__all_small(m, 4) && ql__all_small(p, 3);
+        f22 = ql__small22(m[0]) && ql__small22(m[1]) && ql__small22(m[2]) && ql__small22(m[3]) &&
+              ql__small22(p[0]) && ql__small22(p[1]) && ql__small22(p[2]);
+        fast += f30;
+        tiny += f22;
+        if (!QT_CHECK(ql__row4(m, p[0], p[1], p[2], false) == want4 && ql__row3(m, p[0], p[1], p[2], false) == want3,
+                      "general row %ld", n)) break;
+        if (f30 && !QT_CHECK(ql__row4(m, p[0], p[1], p[2], true) == want4 && ql__row3(m, p[0], p[1], p[2], true) == want3,
+                             "2^30 row %ld: %d want %d", n, ql__row4(m, p[0], p[1], p[2], true), want4)) break;
+        if (f22) {
+            for (k = 0; k < 4; k++) ms[k] = ql__split16(m[k]);
+            for (k = 0; k < 3; k++) ps[k] = ql__split16(p[k]);
+            if (!QT_CHECK(ql__row_small(ms, ps, true) == want4 && ql__row_small(ms, ps, false) == want3,
+                          "split row %ld: %d want %d (m %d %d %d %d p %d %d %d)", n, ql__row_small(ms, ps, true), want4,
+                          m[0], m[1], m[2], m[3], p[0], p[1], p[2])) break;
+        }
+    }
+    QT_CHECK(fast > 100000 && tiny > 100000, "paths exercised: %ld fast, %ld split", fast, tiny);
+    printf("  %ld rows: %ld through the 2^30 path, %ld through the split path, all exact\n", n, fast, tiny);
     qt_end();
 }
 
@@ -514,6 +563,7 @@ int main(void)
 {
     test_trig();
     test_mul_transform();
+    test_rows();
     test_builders();
     test_normal_matrix();
     test_clip();

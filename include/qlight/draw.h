@@ -45,7 +45,8 @@
  *   arrays or the caller's buffers, whatever they hold; arithmetic saturates.
  * Memory.  All caller-owned: the context (ql_draw_ctx), the optional vertex
  *   buffer (sizeof(ql_draw_vertex) = 36 bytes per vertex) and triangle
- *   buffer (sizeof(ql_draw_tri) = 4 bytes per triangle).
+ *   buffer (sizeof(ql_draw_tri) = 8 bytes per triangle of the mesh: room for
+ *   all of them, the pass fills as many as it keeps).
  */
 #ifndef QLIGHT_DRAW_H
 #define QLIGHT_DRAW_H
@@ -96,9 +97,12 @@ typedef struct {
     ql_vec3  n;           /* PHONG: unit world normal */
 } ql_draw_vertex;
 
-/* One triangle's screen rows [row0, row1) (empty: culled or off-screen). */
+/* A triangle the vertex pass kept (front-facing or not culled, on screen):
+ * its number in the mesh and its screen rows [row0, row1).  The pass stores
+ * the kept triangles in mesh order, so a band scans only those. */
 typedef struct {
-    int16_t row0, row1;
+    uint32_t tri;
+    int16_t  row0, row1;
 } ql_draw_tri;
 
 /* The state of one mesh draw for one frame: caller-owned, filled by ql_draw_begin. */
@@ -114,9 +118,11 @@ typedef struct {
     bool            visible;      /* false: rejected whole, draws nothing */
     bool            ready;        /* ql_draw_begin succeeded */
     /* Figures of the vertex pass (for benchmarks and tests). */
-    uint32_t        tris_visible; /* triangles with a non-empty row range */
+    uint32_t        tris_visible; /* triangles kept by the vertex pass (entries of tris) */
     uint32_t        tris_clipped; /* triangles taking the clipping path */
     bool            mvp_small, model_small;   /* internal: fast exact transform rows */
+    bool            mvp_tiny, model_tiny;     /* internal: 32-bit-only rows (elements < 64) */
+    ql_split16      mvp_split[16], model_split[12];   /* internal */
 } ql_draw_ctx;
 
 /* ql_draw_begin results */

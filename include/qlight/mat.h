@@ -26,6 +26,10 @@ extern "C" {
 #endif
 
 typedef struct { ql_fix x, y, z, w; } ql_vec4;
+
+/* A Q16 value as floor(v / 2^16) and v mod 2^16 (internal: the draw call's
+ * 32-bit-only transform rows keep matrices in this form). */
+typedef struct { int16_t h; uint16_t l; } ql_split16;
 typedef struct { ql_fix m[4][4]; } ql_mat4;   /* m[row][col] */
 typedef struct { ql_fix m[3][3]; } ql_mat3;   /* m[row][col] */
 
