@@ -352,6 +352,8 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
     ctx->tris = 0;
     ctx->vertex_count = ctx->triangle_count = 0;
     ctx->tris_visible = ctx->tris_clipped = 0;
+    ctx->memo = 0;
+    ctx->memo_bytes = 0;
     if (!p || !p->mesh || width < 1 || height < 1 || width > QL_SCREEN_MAX || height > QL_SCREEN_MAX ||
         (p->shading != QL_SHADE_FLAT && p->shading != QL_SHADE_GOURAUD && p->shading != QL_SHADE_PHONG))
         return QL_DRAW_ERR_PARAM;
@@ -443,31 +445,43 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
 static unsigned ql__band_side(const ql_draw_ctx *c, ql_vec3 p, int32_t y0, int32_t y1)
 {
     const ql_mat4 *m = &c->mvp;
-    bool fast = c->mvp_small && ql__p_small(p);
-    ql_fix yc = ql__row4(m->m[1], p.x, p.y, p.z, fast), w = ql__row4(m->m[3], p.x, p.y, p.z, fast);
+    ql__split ps[3];
+    ql_fix yc, w;
     int32_t H = c->vp.height;
+    if (c->mvp_tiny && ql__p_tiny(p, ps)) {
+        yc = ql__row_small(c->mvp_split + 4, ps, true);
+        w = ql__row_small(c->mvp_split + 12, ps, true);
+    } else {
+        bool fast = c->mvp_small && ql__p_small(p);
+        yc = ql__row4(m->m[1], p.x, p.y, p.z, fast);
+        w = ql__row4(m->m[3], p.x, p.y, p.z, fast);
+    }
     if (w <= 0 || yc == QL_FIX_MAX || yc == QL_FIX_MIN || w == QL_FIX_MAX)
         return 0;
     /* screen row sy = (1 - yc/w) H / 2:  sy < K  <=>  (w - yc) H - 2 K w < 0. */
     {
-        ql__acc a = { 0, 0 };
-        bool neg;
-        uint64_t mag;
-        int32_t k2 = 2 * (y0 - 2);
-        ql__acc_mul(&a, w, H);
-        ql__acc_mul(&a, yc, -H);
-        ql__acc_mul(&a, w, -k2);
-        mag = ql__acc_mag(&a, &neg);
-        if (neg && mag)
-            return 1;
-        a.pos = a.neg = 0;
-        k2 = 2 * (y1 + 2);
-        ql__acc_mul(&a, w, H);
-        ql__acc_mul(&a, yc, -H);
-        ql__acc_mul(&a, w, -k2);
-        mag = ql__acc_mag(&a, &neg);
-        if (!neg && mag)
-            return 2;
+        int k;
+        for (k = 0; k < 2; k++) {
+            int32_t k2 = k == 0 ? 2 * (y0 - 2) : 2 * (y1 + 2);
+            bool neg;
+            uint64_t mag;
+            if (ql__small30(w) && ql__small30(yc)) {
+                /* products below 2^46: exact in modular 64 bits */
+                uint64_t sum = ql__smul_mod(w, H) + ql__smul_mod(yc, -H) + ql__smul_mod(w, -k2);
+                neg = (sum >> 63) != 0;
+                mag = sum;
+            } else {
+                ql__acc a = { 0, 0 };
+                ql__acc_mul(&a, w, H);
+                ql__acc_mul(&a, yc, -H);
+                ql__acc_mul(&a, w, -k2);
+                mag = ql__acc_mag(&a, &neg);
+            }
+            if (k == 0 && neg && mag)
+                return 1;
+            if (k == 1 && !neg && mag)
+                return 2;
+        }
     }
     return 0;
 }
@@ -522,6 +536,11 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
         return px;
     }
     /* Per-band vertex work. */
+    if (ctx->memo) {
+        uint32_t b;
+        for (b = 0; b < ctx->memo_bytes; b++)
+            ctx->memo[b] = 0;
+    }
     for (t = 0; t < ctx->triangle_count && t < mesh->triangle_count; t++) {
         const ql_index *ix = mesh->indices + 3u * t;
         uint32_t vi[3];
@@ -530,8 +549,20 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
         vi[0] = ix[0]; vi[1] = ix[1]; vi[2] = ix[2];
         if (vi[0] >= nv || vi[1] >= nv || vi[2] >= nv)
             continue;
-        for (k = 0; k < 3 && side; k++)
-            side &= ql__band_side(ctx, mesh->positions[vi[k]], y0, y1);
+        for (k = 0; k < 3 && side; k++) {
+            if (ctx->memo) {
+                /* 2 bits a vertex: 0 unknown, else band_side + 1 */
+                uint8_t *cell = &ctx->memo[vi[k] >> 2];
+                unsigned shift = (vi[k] & 3u) * 2u, code = (*cell >> shift) & 3u;
+                if (code == 0) {
+                    code = ql__band_side(ctx, mesh->positions[vi[k]], y0, y1) + 1u;
+                    *cell = (uint8_t)(*cell | (code << shift));
+                }
+                side &= code - 1u;
+            } else {
+                side &= ql__band_side(ctx, mesh->positions[vi[k]], y0, y1);
+            }
+        }
         if (side)
             continue;                   /* wholly above or below the band */
         for (k = 0; k < 3; k++)
@@ -547,6 +578,19 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
         px += ql__draw_tri(ctx, band, &st, &d[0], &d[1], &d[2]);
     }
     return px;
+}
+
+void ql_draw_set_memo(ql_draw_ctx *ctx, uint8_t *memo, uint32_t bytes)
+{
+    if (!ctx)
+        return;
+    if (!memo || bytes < QL_DRAW_MEMO_BYTES(ctx->vertex_count) || ctx->verts) {
+        ctx->memo = 0;
+        ctx->memo_bytes = 0;
+        return;
+    }
+    ctx->memo = memo;
+    ctx->memo_bytes = QL_DRAW_MEMO_BYTES(ctx->vertex_count);
 }
 
 int ql_draw_vertex_screen(const ql_draw_ctx *ctx, uint32_t i, ql_screen_pos *out)

@@ -3,12 +3,14 @@
  *
  * - Bands: rendering band by band (heights 1, 7, 16, 53) gives the full
  *   frame's bytes bit for bit, for every format, dither setting and shading
- *   mode, on the sphere (64 x 32) and the teapot; and the per-band vertex
- *   work gives the same bytes as the per-frame vertex buffer.
+ *   mode (and Phong through ql_shade_fast), on the sphere (64 x 32) and the
+ *   teapot; and the per-band vertex work (with and without its memo) gives
+ *   the same bytes as the per-frame vertex buffer.
  * - Safety: meshes with out-of-range indices draw exactly what the mesh
  *   without those triangles draws, and read only their arrays (exact-size
  *   heap copies: the ASan run catches any stray read; guard words around
- *   the caller's vertex and triangle buffers catch stray writes).
+ *   the caller's vertex and triangle buffers and the per-band memo catch
+ *   stray writes).
  * - Watertight: a closed convex mesh covers each pixel of its silhouette
  *   exactly once with culling (pixels written == pixels covered), twice
  *   without culling or depth, and leaves no hole inside the silhouette.
@@ -112,10 +114,14 @@ static uint8_t *render(const ql_draw_params *p, ql_format fmt, int dither, int b
     memset(verts, 0x77, sizeof *verts * nv);
     memcpy((uint8_t *)(verts + nv), &(uint32_t){ GUARD }, 4);
     memcpy((uint8_t *)(tris + nt), &(uint32_t){ GUARD }, 4);
+    uint8_t *memo = malloc(QL_DRAW_MEMO_BYTES(nv) + 1);
     rc = per_band ? ql_draw_begin(&ctx, p, w, h, NULL, 0, NULL, 0)
                   : ql_draw_begin(&ctx, p, w, h, verts, nv, tris, nt);
     if (rc != QL_DRAW_OK)
         printf("  ql_draw_begin: %d\n", rc);
+    memo[QL_DRAW_MEMO_BYTES(nv)] = 0xA5;
+    if (per_band == 2)
+        ql_draw_set_memo(&ctx, memo, QL_DRAW_MEMO_BYTES(nv));
     for (y = 0; y < h; y += band_rows) {
         int rows = h - y < band_rows ? h - y : band_rows;
         ql_band b;
@@ -130,8 +136,10 @@ static uint8_t *render(const ql_draw_params *p, ql_format fmt, int dither, int b
         uint32_t g1, g2;
         memcpy(&g1, (uint8_t *)(verts + nv), 4);
         memcpy(&g2, (uint8_t *)(tris + nt), 4);
-        *guard_ok = vraw[8] == GUARD && traw[0] == GUARD && g1 == GUARD && g2 == GUARD;
+        *guard_ok = vraw[8] == GUARD && traw[0] == GUARD && g1 == GUARD && g2 == GUARD &&
+                    memo[QL_DRAW_MEMO_BYTES(nv)] == 0xA5;
     }
+    free(memo);
     free(px); free(depth); free(vraw); free(traw);
     return frame;
 }
@@ -168,11 +176,11 @@ static void test_bands(const char *name, const ql_mesh *m, ql_vec3 eye)
                 QT_CHECK(wfull > 500 && covered > 500, "the mesh is drawn (%u writes)", wfull);
                 for (hi = 0; hi < 4; hi++) {
                     int pb;
-                    for (pb = 0; pb < 2; pb++) {
+                    for (pb = 0; pb < 3; pb++) {
                         uint8_t *img = render(&p, fmts[f], d, heights[hi], pb, W, H, &w2, &gok);
                         QT_CHECK(memcmp(img, full, (size_t)W * H * bpp) == 0,
                                  "shading %d format %d dither %d: %d-row bands (%s) differ from the full frame",
-                                 sh, f, d, heights[hi], pb ? "per-band work" : "vertex buffer");
+                                 sh, f, d, heights[hi], pb == 2 ? "per-band work with memo" : pb ? "per-band work" : "vertex buffer");
                         QT_CHECK(w2 == wfull, "writes %u vs %u", w2, wfull);
                         QT_CHECK(gok, "guard words");
                         free(img);
@@ -225,7 +233,7 @@ static void test_bad_indices(const ql_mesh *m)
         uint8_t *a, *b, *c;
         make_params(&p, &s, &bad, (ql_shading)sh);
         a = render(&p, QL_FMT_RGB888, 0, 16, 0, W, H, &w1, &g1);
-        c = render(&p, QL_FMT_RGB888, 0, 16, 1, W, H, &w3, &g3);
+        c = render(&p, QL_FMT_RGB888, 0, 16, 1 + (sh & 1), W, H, &w3, &g3);
         p.mesh = &good;
         b = render(&p, QL_FMT_RGB888, 0, 16, 0, W, H, &w2, &g2);
         QT_CHECK(memcmp(a, b, (size_t)W * H * 3) == 0 && memcmp(c, b, (size_t)W * H * 3) == 0,
@@ -390,7 +398,7 @@ static void test_clip_ground(void)
     make_params(&p, &s, &g, QL_SHADE_GOURAUD);
     p.flags = QL_DRAW_NO_CULL;
     img = render(&p, QL_FMT_GRAY8, 0, 16, 0, w, h, &wr, &gok);
-    img2 = render(&p, QL_FMT_GRAY8, 0, 7, 1, w, h, &wr2, &gok);
+    img2 = render(&p, QL_FMT_GRAY8, 0, 7, 2, w, h, &wr2, &gok);
     img3 = render(&p, QL_FMT_GRAY8, 0, h, 0, w, h, &wr3, &gok);
     QT_CHECK(memcmp(img, img2, (size_t)w * h) == 0 && memcmp(img, img3, (size_t)w * h) == 0 && wr == wr2,
              "clipped: bands and per-band work equal the full frame");
@@ -493,7 +501,7 @@ static void test_wild(void)
         p.shading = (ql_shading)sh;
         p.flags = n & 8 ? QL_DRAW_NO_CULL : 0;
         a = render(&p, QL_FMT_RGB565, 1, 5, 0, 48, 40, &w1, &g1);
-        b = render(&p, QL_FMT_RGB565, 1, 40, 1, 48, 40, &w2, &g2);
+        b = render(&p, QL_FMT_RGB565, 1, 40, 1 + (n & 1), 48, 40, &w2, &g2);
         if (!QT_CHECK(g1 && g2 && w1 == w2 && memcmp(a, b, 48 * 40 * 2) == 0,
                       "case %d: guards %d %d, writes %u %u, images %s", n, g1, g2, w1, w2,
                       memcmp(a, b, 48 * 40 * 2) ? "differ" : "equal")) {

@@ -123,6 +123,8 @@ typedef struct {
     bool            mvp_small, model_small;   /* internal: fast exact transform rows */
     bool            mvp_tiny, model_tiny;     /* internal: 32-bit-only rows (elements < 64) */
     ql_split16      mvp_split[16], model_split[12];   /* internal */
+    uint8_t        *memo;         /* per-band work: 2 bits a vertex, or NULL */
+    uint32_t        memo_bytes;
 } ql_draw_ctx;
 
 /* ql_draw_begin results */
@@ -154,6 +156,19 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
  * @return pixels written
  */
 uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band);
+
+/* Bytes of the per-band memo for a mesh of n vertices (2 bits a vertex). */
+#define QL_DRAW_MEMO_BYTES(n) (((n) + 3u) / 4u)
+
+/**
+ * Give per-band vertex work a small scratch buffer (2 bits a vertex:
+ * QL_DRAW_MEMO_BYTES(vertex_count) bytes, 500 for the 64 x 32 sphere) in
+ * which each band remembers which vertices lie wholly above or below it,
+ * so the band test runs once per vertex instead of once per triangle
+ * corner.  Optional (NULL or too small: none); same pixels either way.
+ * Call after ql_draw_begin; the buffer must stay valid while drawing.
+ */
+void ql_draw_set_memo(ql_draw_ctx *ctx, uint8_t *memo, uint32_t bytes);
 
 /**
  * Snapped screen position of vertex i from the vertex pass (for the
