@@ -354,6 +354,9 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
     ctx->tris_visible = ctx->tris_clipped = 0;
     ctx->memo = 0;
     ctx->memo_bytes = 0;
+    ctx->cache = 0;
+    ctx->cache_tags = 0;
+    ctx->cache_mask = 0;
     if (!p || !p->mesh || width < 1 || height < 1 || width > QL_SCREEN_MAX || height > QL_SCREEN_MAX ||
         (p->shading != QL_SHADE_FLAT && p->shading != QL_SHADE_GOURAUD && p->shading != QL_SHADE_PHONG))
         return QL_DRAW_ERR_PARAM;
@@ -498,6 +501,25 @@ static uint32_t ql__draw_tri(const ql_draw_ctx *c, const ql_band *band, ql_raste
     return ql_raster_triangle(band, st, &r0, &r1, &r2);
 }
 
+/* Vertex vi through the per-band cache (attributes too when attr). */
+static const ql_draw_vertex *ql__cached(const ql_draw_ctx *c, uint32_t vi, bool attr)
+{
+    /* multiplicative hash: meshes walk rows of vertices with a fixed
+     * stride, which a plain vi & mask would map onto the same slots */
+    uint32_t slot = ((vi * 0x9E3779B1u) >> 16) & c->cache_mask;
+    ql_draw_vertex *e = &c->cache[slot];
+    if (c->cache_tags[slot] != vi + 1u) {
+        ql__vpos(c, vi, 0, e);
+        e->used = 0;
+        c->cache_tags[slot] = vi + 1u;
+    }
+    if (attr && !e->used) {
+        ql__vattr(c, vi, e);
+        e->used = 1;
+    }
+    return e;
+}
+
 uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
 {
     const ql_mesh *mesh;
@@ -565,6 +587,22 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
         }
         if (side)
             continue;                   /* wholly above or below the band */
+        if (ctx->cache) {
+            /* copy each vertex out before the next fetch: two of them may
+             * share a slot */
+            for (k = 0; k < 3; k++)
+                d[k] = *ql__cached(ctx, vi[k], false);
+            if (d[0].clip | d[1].clip | d[2].clip) {
+                px += ql__draw_clipped(ctx, band, &st, vi);
+                continue;
+            }
+            if (!ql__keep(ctx, &d[0], &d[1], &d[2]))
+                continue;
+            for (k = 0; k < 3; k++)
+                d[k] = *ql__cached(ctx, vi[k], true);
+            px += ql__draw_tri(ctx, band, &st, &d[0], &d[1], &d[2]);
+            continue;
+        }
         for (k = 0; k < 3; k++)
             ql__vpos(ctx, vi[k], 0, &d[k]);
         if (d[0].clip | d[1].clip | d[2].clip) {
@@ -591,6 +629,25 @@ void ql_draw_set_memo(ql_draw_ctx *ctx, uint8_t *memo, uint32_t bytes)
     }
     ctx->memo = memo;
     ctx->memo_bytes = QL_DRAW_MEMO_BYTES(ctx->vertex_count);
+}
+
+void ql_draw_set_cache(ql_draw_ctx *ctx, ql_draw_vertex *slots, uint32_t *tags, uint32_t count)
+{
+    uint32_t n = 1, i;
+    if (!ctx)
+        return;
+    ctx->cache = 0;
+    ctx->cache_tags = 0;
+    ctx->cache_mask = 0;
+    if (!slots || !tags || count == 0 || ctx->verts)
+        return;
+    while (n <= count / 2u)
+        n <<= 1;
+    for (i = 0; i < n; i++)
+        tags[i] = 0;
+    ctx->cache = slots;
+    ctx->cache_tags = tags;
+    ctx->cache_mask = n - 1u;
 }
 
 int ql_draw_vertex_screen(const ql_draw_ctx *ctx, uint32_t i, ql_screen_pos *out)

@@ -4,7 +4,7 @@
  * - Bands: rendering band by band (heights 1, 7, 16, 53) gives the full
  *   frame's bytes bit for bit, for every format, dither setting and shading
  *   mode (and Phong through ql_shade_fast), on the sphere (64 x 32) and the
- *   teapot; and the per-band vertex work (with and without its memo) gives
+ *   teapot; and the per-band vertex work (with and without memo and cache) gives
  *   the same bytes as the per-frame vertex buffer.
  * - Safety: meshes with out-of-range indices draw exactly what the mesh
  *   without those triangles draws, and read only their arrays (exact-size
@@ -119,9 +119,16 @@ static uint8_t *render(const ql_draw_params *p, ql_format fmt, int dither, int b
                   : ql_draw_begin(&ctx, p, w, h, verts, nv, tris, nt);
     if (rc != QL_DRAW_OK)
         printf("  ql_draw_begin: %d\n", rc);
+    /* cache: 16 slots (many collisions) with a guard slot and tag after them */
+    ql_draw_vertex *cache = malloc(sizeof *cache * 17);
+    uint32_t *tags = malloc(sizeof *tags * 17);
+    memset(&cache[16], 0x5A, sizeof cache[16]);
+    tags[16] = GUARD;
     memo[QL_DRAW_MEMO_BYTES(nv)] = 0xA5;
-    if (per_band == 2)
+    if (per_band == 2) {
         ql_draw_set_memo(&ctx, memo, QL_DRAW_MEMO_BYTES(nv));
+        ql_draw_set_cache(&ctx, cache, tags, 16);
+    }
     for (y = 0; y < h; y += band_rows) {
         int rows = h - y < band_rows ? h - y : band_rows;
         ql_band b;
@@ -136,10 +143,15 @@ static uint8_t *render(const ql_draw_params *p, ql_format fmt, int dither, int b
         uint32_t g1, g2;
         memcpy(&g1, (uint8_t *)(verts + nv), 4);
         memcpy(&g2, (uint8_t *)(tris + nt), 4);
+        uint8_t pat[sizeof(ql_draw_vertex)];
+        memset(pat, 0x5A, sizeof pat);
         *guard_ok = vraw[8] == GUARD && traw[0] == GUARD && g1 == GUARD && g2 == GUARD &&
-                    memo[QL_DRAW_MEMO_BYTES(nv)] == 0xA5;
+                    memo[QL_DRAW_MEMO_BYTES(nv)] == 0xA5 && tags[16] == GUARD &&
+                    memcmp(&cache[16], pat, sizeof pat) == 0;
     }
     free(memo);
+    free(cache);
+    free(tags);
     free(px); free(depth); free(vraw); free(traw);
     return frame;
 }
@@ -180,7 +192,7 @@ static void test_bands(const char *name, const ql_mesh *m, ql_vec3 eye)
                         uint8_t *img = render(&p, fmts[f], d, heights[hi], pb, W, H, &w2, &gok);
                         QT_CHECK(memcmp(img, full, (size_t)W * H * bpp) == 0,
                                  "shading %d format %d dither %d: %d-row bands (%s) differ from the full frame",
-                                 sh, f, d, heights[hi], pb == 2 ? "per-band work with memo" : pb ? "per-band work" : "vertex buffer");
+                                 sh, f, d, heights[hi], pb == 2 ? "per-band work with memo and cache" : pb ? "per-band work" : "vertex buffer");
                         QT_CHECK(w2 == wfull, "writes %u vs %u", w2, wfull);
                         QT_CHECK(gok, "guard words");
                         free(img);

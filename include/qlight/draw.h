@@ -125,6 +125,9 @@ typedef struct {
     ql_split16      mvp_split[16], model_split[12];   /* internal */
     uint8_t        *memo;         /* per-band work: 2 bits a vertex, or NULL */
     uint32_t        memo_bytes;
+    ql_draw_vertex *cache;        /* per-band work: vertex cache, or NULL */
+    uint32_t       *cache_tags;   /* vertex number + 1 per slot (0 = empty) */
+    uint32_t        cache_mask;   /* slots - 1 */
 } ql_draw_ctx;
 
 /* ql_draw_begin results */
@@ -169,6 +172,16 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band);
  * Call after ql_draw_begin; the buffer must stay valid while drawing.
  */
 void ql_draw_set_memo(ql_draw_ctx *ctx, uint8_t *memo, uint32_t bytes);
+
+/**
+ * Give per-band vertex work a direct-mapped vertex cache: `slots` entries
+ * (a power of two; others are rounded down) of transformed, projected and
+ * lit vertices, kept across the bands of the frame, so a vertex shared by
+ * several triangles is not redone for each.  sizeof(ql_draw_vertex) + 4
+ * bytes a slot (40: 64 slots are 2.5 KB).  Optional (NULL: none); same
+ * pixels either way.  Call after ql_draw_begin (which forgets any cache).
+ */
+void ql_draw_set_cache(ql_draw_ctx *ctx, ql_draw_vertex *slots, uint32_t *tags, uint32_t count);
 
 /**
  * Snapped screen position of vertex i from the vertex pass (for the
