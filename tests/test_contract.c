@@ -1,7 +1,7 @@
 /*
  * tests/test_contract.c - one check per sentence of the headers' contract
- * blocks (qlight.h, config.h, fix.h, vec.h, pow.h, light.h, trig.h,
- * panel.h).  Each case is named after the header and the sentence it
+ * blocks (qlight.h, config.h, fix.h, vec.h, pow.h, light.h, trig.h, mat.h,
+ * raster.h, frame.h, mesh.h, draw.h, panel.h).  Each case is named after the header and the sentence it
  * checks (quoted, shortened).  Expected values come from the sentence
  * itself or from hand arithmetic, never from the code under test.
  * Sentences that a C test cannot check (documentation promises, include
@@ -22,6 +22,20 @@
 #include <qlight/trig.h>
 #define HAVE_TRIG 1
 #endif
+#if __has_include(<qlight/raster.h>) && __has_include(<qlight/frame.h>)
+#include <qlight/raster.h>
+#include <qlight/frame.h>
+#define HAVE_RASTER 1
+#endif
+#if __has_include(<qlight/mat.h>)
+#include <qlight/mat.h>
+#define HAVE_MAT 1
+#endif
+#if __has_include(<qlight/mesh.h>) && __has_include(<qlight/draw.h>) && defined(HAVE_RASTER) && defined(HAVE_MAT)
+#include <qlight/mesh.h>
+#include <qlight/draw.h>
+#define HAVE_DRAW 1
+#endif
 #if __has_include(<qlight/panel.h>) && __has_include("panel_emu.h")
 #include <qlight/panel.h>
 #include "panel_emu.h"
@@ -33,6 +47,15 @@
 #endif
 #ifndef HAVE_PANEL
 #define HAVE_PANEL 0
+#endif
+#ifndef HAVE_RASTER
+#define HAVE_RASTER 0
+#endif
+#ifndef HAVE_MAT
+#define HAVE_MAT 0
+#endif
+#ifndef HAVE_DRAW
+#define HAVE_DRAW 0
 #endif
 
 static const int32_t edges[] = {
@@ -1060,6 +1083,674 @@ static void contract_panel(void)
 }
 #endif
 
+
+/* ------------------------------------------------------------ trig.h, mat.h */
+#if HAVE_TRIG
+static void contract_trig(void)
+{
+    qt_case("trig.h: 'Results are Q16.16 in [-1, 1] (QL_FIX_ONE exactly at 0, 90, 180, 270 degrees, sin(0) = 0 exactly)'");
+    QT_CHECK(ql_sin(0) == 0 && ql_cos(0) == QL_FIX_ONE && ql_sin(16384) == QL_FIX_ONE && ql_cos(16384) == 0 &&
+                 ql_sin(32768) == 0 && ql_cos(32768) == -QL_FIX_ONE && ql_sin(49152) == -QL_FIX_ONE &&
+                 ql_cos(49152) == 0,
+             "quadrant values: sin 90 = %d, cos 180 = %d, sin 270 = %d", ql_sin(16384), ql_cos(32768), ql_sin(49152));
+    {
+        int bad = 0;
+        for (int32_t a = 0; a < 65536; a++) {
+            ql_fix sv = ql_sin(a), cv = ql_cos(a);
+            bad += sv < -QL_FIX_ONE || sv > QL_FIX_ONE || cv < -QL_FIX_ONE || cv > QL_FIX_ONE;
+        }
+        QT_CHECK(bad == 0, "%d angles outside [-1, 1]", bad);
+    }
+    qt_end();
+}
+#endif
+
+#if HAVE_MAT
+static void contract_mat(void)
+{
+    ql_mat4 T, S, M, Rm;
+    ql_vec3 one_x = v3(QL_FIX_ONE, 0, 0);
+
+    qt_case("mat.h: 'column vectors (p' = M p), ql_mat4_mul(out, a, b) = a * b applies b first'");
+    ql_mat4_translate(&T, v3(QL_FIX_ONE, 0, 0));
+    ql_mat4_scale(&S, v3(2 * QL_FIX_ONE, 2 * QL_FIX_ONE, 2 * QL_FIX_ONE));
+    ql_mat4_mul(&M, &T, &S);
+    {
+        ql_vec3 q = ql_mat4_transform_point(&M, one_x); /* scale to 2, then +1 = 3 */
+        QT_CHECK(q.x == 3 * QL_FIX_ONE && q.y == 0 && q.z == 0, "T*S (1,0,0) = (%f, %f, %f), want (3, 0, 0)", d(q.x), d(q.y), d(q.z));
+    }
+    qt_end();
+
+    qt_case("mat.h: 'A rotation by a positive angle is counter-clockwise when looking from the positive axis'");
+    ql_mat4_rotate_z(&Rm, 16384);
+    {
+        ql_vec3 q = ql_mat4_transform_point(&Rm, one_x);
+        QT_CHECK(abs(q.x) <= 1 && abs(q.y - QL_FIX_ONE) <= 1, "rotate_z(90) (1,0,0) = (%d, %d)", q.x, q.y);
+        ql_mat4_rotate_x(&Rm, 16384);
+        q = ql_mat4_transform_point(&Rm, v3(0, QL_FIX_ONE, 0)); /* y -> z */
+        QT_CHECK(abs(q.z - QL_FIX_ONE) <= 1 && abs(q.y) <= 1, "rotate_x(90) (0,1,0) = (%d, %d, %d)", q.x, q.y, q.z);
+        ql_mat4_rotate_y(&Rm, 16384);
+        q = ql_mat4_transform_point(&Rm, v3(0, 0, QL_FIX_ONE)); /* z -> x */
+        QT_CHECK(abs(q.x - QL_FIX_ONE) <= 1 && abs(q.z) <= 1, "rotate_y(90) (0,0,1) = (%d, %d, %d)", q.x, q.y, q.z);
+    }
+    qt_end();
+
+    qt_case("mat.h: 'The camera looks down -z ... -w <= x, y, z <= w inside; screen y grows downwards'");
+    ql_mat4_perspective(&M, 16384, QL_FIX_ONE, QL_FIX_ONE, 10 * QL_FIX_ONE); /* 90 degrees, near 1, far 10 */
+    {
+        ql_vec4 n = ql_mat4_transform(&M, v3(0, 0, -QL_FIX_ONE)), f = ql_mat4_transform(&M, v3(0, 0, -10 * QL_FIX_ONE));
+        QT_CHECK(n.w > 0 && abs(n.z + n.w) <= 2 && f.w > 0 && abs(f.z - f.w) <= 16,
+                 "near plane z/w = %f, far plane z/w = %f (want -1, 1)", d(n.z) / d(n.w), d(f.z) / d(f.w));
+        ql_vec4 top = ql_mat4_transform(&M, v3(0, QL_FIX_ONE, -QL_FIX_ONE)); /* on the top plane: y = w */
+        QT_CHECK(abs(top.y - top.w) <= 2 && ql_clip_outcode(top, QL_CLIP_ALL, QL_FIX_ONE) == 0,
+                 "top of the frustum: y %d w %d", top.y, top.w);
+        ql_viewport vp = { 100, 50 };
+        ql_screen_pos sp = ql_viewport_map(&vp, top);
+        QT_CHECK(abs(sp.y) <= 1 && abs(sp.x - 50 * 16) <= 1, "top maps to screen (%d, %d)/16, want (50, 0)", sp.x, sp.y);
+    }
+    qt_end();
+
+    qt_case("mat.h: 'exact sum of its products rounded once, saturating'; 'INT32_MIN operands count as -INT32_MAX'");
+    {
+        ql_mat4_identity(&M);
+        M.m[0][3] = QL_FIX_MAX;
+        ql_vec3 q = ql_mat4_transform_point(&M, v3(QL_FIX_MAX, 3, QL_FIX_HALF));
+        QT_CHECK(q.x == QL_FIX_MAX && q.y == 3 && q.z == QL_FIX_HALF, "saturation: (%d, %d, %d)", q.x, q.y, q.z);
+        ql_mat4_identity(&M);
+        M.m[0][0] = QL_FIX_MIN;
+        q = ql_mat4_transform_point(&M, one_x);
+        QT_CHECK(q.x == -INT32_MAX, "MIN * 1: %d, want -INT32_MAX", q.x);
+        ql_mat4_identity(&M);
+        M.m[1][0] = 1;
+        M.m[1][1] = 1;
+        q = ql_mat4_transform_point(&M, v3(QL_FIX_HALF, QL_FIX_HALF, 0)); /* 0.5 + 0.5 LSB: one rounding -> 1 */
+        QT_CHECK(q.y == 1, "two half-LSB products rounded once: %d, want 1", q.y);
+    }
+    qt_end();
+
+    qt_case("mat.h: 'Every function accepts every input; the builders clamp parameters outside their domains'");
+    {
+        ql_mat4 P1, P2;
+        ql_mat4_perspective(&P1, 0, -5, -QL_FIX_ONE, QL_FIX_MIN);
+        ql_mat4_perspective(&P2, 2, QL_FIX_ONE, 256, 512); /* the documented clamp targets */
+        QT_CHECK(memcmp(&P1, &P2, sizeof P1) == 0, "perspective(0, -5, -1, MIN) != perspective(2, 1, 1/256, 2/256)");
+        QT_CHECK(ql_mat4_look_at(&M, v3(1, 2, 3), v3(1, 2, 3), v3(0, QL_FIX_ONE, 0)) == -1, "eye == target accepted");
+        QT_CHECK(M.m[0][3] == -1 && M.m[1][3] == -2 && M.m[2][3] == -3 && M.m[0][0] == QL_FIX_ONE, "not a translation by -eye");
+    }
+    qt_end();
+
+    qt_case("mat.h: 'No function allocates or keeps state; outputs may alias inputs'");
+    {
+        ql_mat4 A, B, C;
+        ql_mat4_rotate_y(&A, 1234);
+        ql_mat4_translate(&B, v3(5, -7, 9));
+        ql_mat4_mul(&C, &A, &B);
+        ql_mat4_mul(&A, &A, &B);
+        QT_CHECK(memcmp(&A, &C, sizeof A) == 0, "mul(a, a, b) differs");
+        ql_mat4_rotate_y(&A, 1234);
+        ql_mat4_mul(&B, &A, &B);
+        QT_CHECK(memcmp(&B, &C, sizeof B) == 0, "mul(b, a, b) differs");
+    }
+    qt_end();
+}
+#endif
+
+/* ------------------------------------------------------------ raster.h, frame.h */
+#if HAVE_RASTER
+static ql_raster_vertex rv(int32_t x, int32_t y, uint16_t z)
+{
+    ql_raster_vertex v;
+    memset(&v, 0, sizeof v);
+    v.x = x;
+    v.y = y;
+    v.z = z;
+    return v;
+}
+
+static uint8_t gray[16 * 16];
+
+static ql_band gray_band(void)
+{
+    ql_band b;
+    memset(gray, 0, sizeof gray);
+    ql_band_init(&b, QL_FMT_GRAY8, 16, 16, 0, 16, gray, NULL);
+    return b;
+}
+
+static ql_raster_state flat_white(void)
+{
+    ql_raster_state st;
+    memset(&st, 0, sizeof st);
+    st.shading = QL_SHADE_FLAT;
+    st.flat_color = rgb(QL_FIX_ONE, QL_FIX_ONE, QL_FIX_ONE);
+    return st;
+}
+
+static int lit_count(void)
+{
+    int n = 0;
+    for (int i = 0; i < 256; i++) n += gray[i] != 0;
+    return n;
+}
+
+static void contract_raster(void)
+{
+    ql_band b;
+    ql_raster_state st = flat_white();
+
+    qt_case("raster.h Screen: 'A W x H logical screen, 1 <= W, H <= QL_SCREEN_MAX'");
+    {
+        static uint8_t one[4];
+        QT_CHECK(ql_band_init(&b, QL_FMT_GRAY8, 0, 1, 0, 1, one, NULL) == -1 &&
+                     ql_band_init(&b, QL_FMT_GRAY8, 1, QL_SCREEN_MAX + 1, 0, 1, one, NULL) == -1 &&
+                     ql_band_init(&b, QL_FMT_GRAY8, QL_SCREEN_MAX + 1, 1, 0, 0, one, NULL) == -1,
+                 "out-of-range screens accepted");
+        QT_CHECK(ql_band_init(&b, QL_FMT_GRAY8, 1, QL_SCREEN_MAX, QL_SCREEN_MAX - 1, 1, one, NULL) == 0,
+                 "1 x QL_SCREEN_MAX refused");
+    }
+    qt_end();
+
+    qt_case("raster.h Screen: 'x grows to the right, y grows DOWN; pixel (col, row) covers [col, col+1) x [row, row+1), centre (col + 1/2, row + 1/2)'");
+    b = gray_band();
+    {
+        /* a small triangle around the centre (5.5, 2.5) of pixel (5, 2) only */
+        ql_raster_vertex a = rv(5 * 16 + 4, 2 * 16 + 4, 0), c = rv(5 * 16 + 12, 2 * 16 + 4, 0), e = rv(5 * 16 + 8, 2 * 16 + 12, 0);
+        uint32_t n = ql_raster_triangle(&b, &st, &a, &c, &e);
+        QT_CHECK(n == 1 && gray[2 * 16 + 5] == 255 && lit_count() == 1, "%u pixels, (5, 2) = %d", n, gray[2 * 16 + 5]);
+    }
+    qt_end();
+
+    qt_case("raster.h Fill rule: 'drawn when its centre is inside, or on a left edge or a flat top edge; not on a right edge or a flat bottom edge'");
+    b = gray_band();
+    {
+        /* square with corners on the pixel centres (1.5, 1.5) .. (3.5, 3.5): left and top
+         * edges through the centres of columns 1 and rows 1 (drawn), right and bottom edges through
+         * column 3 and row 3 (not drawn): pixels (1..2, 1..2) */
+        ql_raster_vertex p00 = rv(24, 24, 0), p10 = rv(56, 24, 0), p01 = rv(24, 56, 0), p11 = rv(56, 56, 0);
+        uint32_t n = ql_raster_triangle(&b, &st, &p00, &p01, &p11) + ql_raster_triangle(&b, &st, &p00, &p11, &p10);
+        int ok = n == 4 && lit_count() == 4;
+        for (int y = 1; y <= 2; y++)
+            for (int x = 1; x <= 2; x++) ok &= gray[y * 16 + x] == 255;
+        QT_CHECK(ok, "%u pixels written, %d lit (want (1..2) x (1..2))", n, lit_count());
+    }
+    qt_end();
+
+    qt_case("raster.h Fill rule: 'triangles that share an edge never both draw a pixel and never leave a gap'; 'A zero-area triangle draws nothing'");
+    b = gray_band();
+    {
+        /* a fan of 12 triangles around (7.3, 8.1) covering a 12-gon: every pixel once */
+        qt_rng g = { 77 };
+        int32_t cx = 7 * 16 + 5, cy = 8 * 16 + 2;
+        ql_raster_vertex ring[12];
+        for (int k = 0; k < 12; k++) {
+            double a = k * 2 * 3.14159265358979 / 12;
+            ring[k] = rv(cx + (int32_t)lround(100 * cos(a)) + (int32_t)(qt_u32(&g) % 5), cy - (int32_t)lround(100 * sin(a)), 0);
+        }
+        ql_raster_vertex ctr = rv(cx, cy, 0);
+        uint32_t n = 0;
+        for (int k = 0; k < 12; k++) n += ql_raster_triangle(&b, &st, &ctr, &ring[k], &ring[(k + 1) % 12]);
+        int holes = 0;
+        for (int y = 0; y < 16; y++)
+            for (int x = 0; x < 16; x++) {
+                double px = (x + 0.5) * 16 - cx, py = (y + 0.5) * 16 - cy;
+                holes += sqrt(px * px + py * py) < 90 && gray[y * 16 + x] == 0; /* well inside the 12-gon */
+            }
+        QT_CHECK(n == (uint32_t)lit_count() && holes == 0, "%u writes for %d pixels (double hits), %d holes", n, lit_count(), holes);
+        ql_raster_vertex a = rv(3, 3, 0), c = rv(100, 100, 0), e = rv(200, 200, 0); /* collinear */
+        QT_CHECK(ql_raster_triangle(&b, &st, &a, &c, &e) == 0 && ql_raster_triangle(&b, &st, &a, &a, &c) == 0,
+                 "zero-area triangles drew");
+    }
+    qt_end();
+
+    qt_case("raster.h Winding: 'Front-facing means (x1-x0)(y2-y0) - (x2-x0)(y1-y0) < 0; culling on request'");
+    {
+        ql_raster_vertex a = rv(16, 16, 0), c = rv(16, 160, 0), e = rv(160, 16, 0); /* expression < 0: front */
+        ql_raster_state cs = st;
+        cs.cull_back = true;
+        b = gray_band();
+        QT_CHECK(ql_raster_triangle(&b, &cs, &a, &c, &e) > 0, "front face culled");
+        b = gray_band();
+        QT_CHECK(ql_raster_triangle(&b, &cs, &a, &e, &c) == 0, "back face drawn with cull_back");
+        b = gray_band();
+        QT_CHECK(ql_raster_triangle(&b, &st, &a, &e, &c) > 0, "back face culled without cull_back");
+    }
+    qt_end();
+
+    qt_case("raster.h Depth: '0 = near, a pixel passes when its depth is LESS than the stored value (which it then replaces)'");
+    {
+        static uint16_t zb[16 * 16];
+        ql_band_init(&b, QL_FMT_GRAY8, 16, 16, 0, 16, gray, zb);
+        memset(gray, 0, sizeof gray);
+        ql_band_clear(&b, rgb(0, 0, 0), QL_DEPTH_FAR);
+        ql_raster_state ds = st;
+        ds.depth_test = true;
+        ql_raster_vertex a = rv(0, 0, 1000), c = rv(0, 256, 1000), e = rv(256, 0, 1000);
+        uint32_t n1 = ql_raster_triangle(&b, &ds, &a, &c, &e);
+        QT_CHECK(n1 > 0 && zb[0] == 1000 && zb[16 + 1] == 1000, "depth not written: %u", zb[0]);
+        /* same depth, another colour: nothing may change (equal is not less) */
+        ds.flat_color = rgb(QL_FIX_ONE / 2, QL_FIX_ONE / 2, QL_FIX_ONE / 2);
+        (void)ql_raster_triangle(&b, &ds, &a, &c, &e);
+        int changed = 0;
+        for (int k = 0; k < 256; k++) changed += gray[k] != 0 && gray[k] != 255;
+        QT_CHECK(changed == 0, "equal depth passed: %d pixels rewritten", changed);
+        a.z = c.z = e.z = 999;
+        uint32_t n3 = ql_raster_triangle(&b, &ds, &a, &c, &e);
+        QT_CHECK(n3 == n1 && zb[0] == 999 && gray[0] == 128, "nearer depth: %u of %u pixels, z %u, gray %d", n3, n1, zb[0], gray[0]);
+    }
+    qt_end();
+
+    qt_case("raster.h Colours: 'each is clamped to [0, 1] before packing'; PACKING 8-bit, RGB565, GRAY8 formulas");
+    {
+        uint16_t b565[4];
+        ql_band_init(&b, QL_FMT_RGB565, 2, 2, 0, 2, b565, NULL);
+        ql_rgb c = { 2 * QL_FIX_ONE, -QL_FIX_ONE, QL_FIX_HALF };
+        uint32_t v = ql_pack(&b, c, 0, 0);
+        /* r5 = 31, g6 = 0, b5 = (31 * 32768 + 32768) >> 16 = 16 */
+        QT_CHECK(v == (31u << 11 | 0u << 5 | 16u), "RGB565 of (2, -1, 0.5) = %#x", v);
+        uint8_t b888[12];
+        ql_band_init(&b, QL_FMT_RGB888, 2, 2, 0, 2, b888, NULL);
+        v = ql_pack(&b, rgb(QL_FIX_HALF, QL_FIX_ONE, 0), 1, 1);
+        QT_CHECK(v == (128u << 16 | 255u << 8 | 0u), "RGB888 of (0.5, 1, 0) = %#x", v); /* (255*32768+32768)>>16 = 128 */
+        uint8_t g8[4];
+        ql_band_init(&b, QL_FMT_GRAY8, 2, 2, 0, 2, g8, NULL);
+        v = ql_pack(&b, rgb(QL_FIX_ONE, 0, 0), 0, 0); /* Y = 19595/65536 (exact), 255 Y -> (255*19595+32768)>>16 = 76 */
+        QT_CHECK(v == 76u, "GRAY8 of red = %u, want 76", v);
+        uint8_t px888[3];
+        uint16_t p = (uint16_t)(21u << 11 | 42u << 5 | 5u);
+        ql_pixel_rgb888(QL_FMT_RGB565, &p, px888); /* r8 = 21<<3 | 21>>2 = 173, g8 = 42<<2 | 42>>4 = 170, b8 = 41 */
+        QT_CHECK(px888[0] == 173 && px888[1] == 170 && px888[2] == 41, "bit replication: %d %d %d", px888[0], px888[1], px888[2]);
+    }
+    qt_end();
+
+    qt_case("raster.h PACKING: 'Dither: (31 I + 4096 B + 2048) >> 16 keyed to SCREEN coordinates'");
+    {
+        static const int bayer[4][4] = { { 0, 8, 2, 10 }, { 12, 4, 14, 6 }, { 3, 11, 1, 9 }, { 15, 7, 13, 5 } };
+        uint16_t b565[4 * 4];
+        ql_band_init(&b, QL_FMT_RGB565, 4, 9, 5, 4, b565, NULL); /* a band starting at screen row 5 */
+        b.dither = true;
+        int bad = 0;
+        ql_fix I = 21000;
+        for (int y = 5; y < 9; y++)
+            for (int x = 0; x < 4; x++) {
+                uint32_t r5 = (uint32_t)(31 * I + 4096 * bayer[y & 3][x & 3] + 2048) >> 16;
+                uint32_t g6 = (uint32_t)(63 * I + 4096 * bayer[y & 3][x & 3] + 2048) >> 16;
+                bad += ql_pack(&b, rgb(I, I, I), x, y) != (r5 << 11 | g6 << 5 | r5);
+            }
+        QT_CHECK(bad == 0, "%d dithered values differ", bad);
+    }
+    qt_end();
+
+    qt_case("raster.h PACKING: 'Gamma: g = t[i] + ((t[i+1] - t[i]) f + 128) >> 8, I' = 2 g'");
+    {
+        uint8_t b888[3];
+        ql_band_init(&b, QL_FMT_RGB888, 1, 1, 0, 1, b888, NULL);
+        b.gamma = ql_gamma_srgb;
+        int bad = 0;
+        for (ql_fix I = 0; I <= QL_FIX_ONE; I += 997) {
+            int i = I >> 8, f = I & 255;
+            int32_t g = ql_gamma_srgb[i] + (i < 256 ? ((ql_gamma_srgb[i + 1] - ql_gamma_srgb[i]) * f + 128) >> 8 : 0);
+            int32_t Ip = 2 * g > QL_FIX_ONE ? QL_FIX_ONE : 2 * g;
+            uint32_t c8 = (uint32_t)(255 * Ip + 32768) >> 16;
+            bad += ql_pack(&b, rgb(I, I, I), 0, 0) != (c8 << 16 | c8 << 8 | c8);
+        }
+        QT_CHECK(bad == 0 && ql_gamma_srgb[256] == 32768 && ql_gamma_srgb[0] == 0, "%d gamma values differ", bad);
+    }
+    qt_end();
+
+    qt_case("raster.h PACKING: 'Memory layout: RGB565 native uint16_t, RGB565_BE high byte first, RGB888 R, G, B, GRAY8 one byte; stride'");
+    {
+        uint16_t n16[2 * 3];
+        uint8_t be[2 * 2 * 3], c3[3 * 2 * 2 + 2], gb[3 * 2];
+        ql_rgb c = rgb(QL_FIX_ONE, QL_FIX_HALF, 0);
+        ql_band_init(&b, QL_FMT_RGB565, 2, 2, 0, 2, n16, NULL);
+        b.stride = 6; /* 3 uint16_t a row */
+        ql_band_put(&b, 1, 1, c);
+        uint16_t w = (uint16_t)(31u << 11 | 32u << 5); /* g6 = (63*32768+32768)>>16 = 32 */
+        QT_CHECK(n16[3 + 1] == w, "native RGB565 at row 1 (stride 6): %#x want %#x", n16[4], w);
+        ql_band_init(&b, QL_FMT_RGB565_BE, 2, 2, 0, 2, be, NULL);
+        ql_band_put(&b, 1, 0, c);
+        QT_CHECK(be[2] == (w >> 8) && be[3] == (w & 0xFF), "BE bytes %02x %02x", be[2], be[3]);
+        memset(c3, 0, sizeof c3);
+        ql_band_init(&b, QL_FMT_RGB888, 2, 2, 0, 2, c3, NULL);
+        b.stride = 7;
+        ql_band_put(&b, 1, 1, c);
+        QT_CHECK(c3[7 + 3] == 255 && c3[7 + 4] == 128 && c3[7 + 5] == 0, "RGB888 bytes %d %d %d", c3[10], c3[11], c3[12]);
+        QT_CHECK(ql_format_bytes(QL_FMT_RGB565) == 2 && ql_format_bytes(QL_FMT_RGB565_BE) == 2 &&
+                     ql_format_bytes(QL_FMT_RGB888) == 3 && ql_format_bytes(QL_FMT_GRAY8) == 1 &&
+                     ql_format_bytes((ql_format)4) == 0 && ql_format_bytes((ql_format)-1) == 0,
+                 "format bytes");
+        (void)gb;
+    }
+    qt_end();
+
+    qt_case("raster.h Safety: 'No function here writes outside the band, whatever the input ... invalid bands draw nothing'");
+    {
+        static uint8_t buf[64 + 4 * 8 * 3 + 64];
+        static uint16_t zb[32 + 4 * 8 + 32];
+        qt_rng g = { 991 };
+        int bad = 0;
+        for (uint64_t i = 0; i < qt_scaled(20000) + 200; i++) {
+            memset(buf, 0xA5, sizeof buf);
+            for (size_t k = 0; k < sizeof zb / 2; k++) zb[k] = 0xA5A5;
+            ql_band_init(&b, (ql_format)(i & 3), 8, 12, (int32_t)(qt_u32(&g) % 16) - 2, 4, buf + 64, zb + 32);
+            ql_raster_state rs;
+            memset(&rs, 0, sizeof rs);
+            rs.shading = (ql_shading)(i % 3);
+            rs.depth_test = (i & 4) != 0;
+            rs.flat_color = rgb(QL_FIX_ONE, 0, QL_FIX_ONE);
+            ql_raster_vertex vv[3];
+            for (int k = 0; k < 3; k++) {
+                vv[k] = rv((i & 8) ? (int32_t)qt_u32(&g) : qt_range(&g, -300, 300), (i & 16) ? (int32_t)qt_u32(&g) : qt_range(&g, -300, 300), (uint16_t)qt_u32(&g));
+                vv[k].color = rgb((ql_fix)qt_u32(&g), QL_FIX_ONE, 0);
+            }
+            ql_raster_triangle(&b, &rs, &vv[0], &vv[1], &vv[2]);
+            for (int k = 0; k < 64; k++) bad += buf[k] != 0xA5 || buf[64 + 4 * 8 * 3 + k] != 0xA5;
+            for (int k = 0; k < 32; k++) bad += zb[k] != 0xA5A5 || zb[32 + 32 + k] != 0xA5A5;
+        }
+        QT_CHECK(bad == 0, "%d guard bytes changed", bad);
+        uint8_t g8[16];
+        memset(g8, 0x11, sizeof g8);
+        ql_band inv;
+        ql_band_init(&inv, QL_FMT_GRAY8, 4, 4, 0, 4, g8, NULL);
+        inv.rows = -1;
+        ql_raster_vertex a = rv(0, 0, 0), c = rv(0, 64, 0), e = rv(64, 0, 0);
+        uint32_t n = ql_raster_triangle(&inv, &st, &a, &c, &e);
+        ql_band_clear(&inv, rgb(0, 0, 0), 0);
+        inv.rows = 4;
+        inv.stride = 3; /* below width */
+        n += ql_raster_triangle(&inv, &st, &a, &c, &e);
+        ql_band_fill_rect(&inv, 0, 0, 4, 4, rgb(0, 0, 0));
+        int changed = 0;
+        for (int k = 0; k < 16; k++) changed += g8[k] != 0x11;
+        QT_CHECK(n == 0 && changed == 0, "invalid bands drew: %u pixels, %d bytes changed", n, changed);
+    }
+    qt_end();
+
+    qt_case("raster.h Bands: 'Drawing into a band gives exactly the pixels of the full frame on those rows' (ql_raster_rows bounds them)");
+    {
+        static uint8_t full[16 * 3 * 16], part[16 * 3 * 5];
+        ql_band fb, pb;
+        ql_band_init(&fb, QL_FMT_RGB888, 16, 16, 0, 16, full, NULL);
+        ql_band_init(&pb, QL_FMT_RGB888, 16, 16, 6, 5, part, NULL);
+        ql_band_clear(&fb, rgb(0, 0, 0), 0);
+        ql_band_clear(&pb, rgb(0, 0, 0), 0);
+        ql_raster_state gs;
+        memset(&gs, 0, sizeof gs);
+        gs.shading = QL_SHADE_GOURAUD;
+        ql_raster_vertex a = rv(5, 3, 0), c = rv(40, 250, 0), e = rv(250, 77, 0);
+        a.color = rgb(QL_FIX_ONE, 0, 0);
+        c.color = rgb(0, QL_FIX_ONE, 0);
+        e.color = rgb(0, 0, QL_FIX_ONE);
+        ql_raster_triangle(&fb, &gs, &a, &c, &e);
+        ql_raster_triangle(&pb, &gs, &a, &c, &e);
+        QT_CHECK(memcmp(full + 6 * 48, part, sizeof part) == 0, "band rows 6..10 differ from the full frame");
+        int32_t r0, r1;
+        ql_raster_rows(&a, &c, &e, 16, &r0, &r1);
+        QT_CHECK(r0 <= 0 && r1 >= 16 && r1 <= 16, "rows [%d, %d)", r0, r1);
+        ql_raster_vertex f0 = rv(0, 40, 0), f1 = rv(0, 70, 0), f2 = rv(100, 50, 0);
+        ql_raster_rows(&f0, &f1, &f2, 16, &r0, &r1);
+        QT_CHECK(r0 <= 2 && r1 >= 4 && r0 >= 0 && r1 <= 16, "rows of y in [40, 70]/16: [%d, %d)", r0, r1);
+    }
+    qt_end();
+}
+
+typedef struct {
+    int32_t next, flushes, W, H, bad;
+    ql_frame *f;
+} fr_rec;
+
+static void fr_flush_rec(void *user, int32_t x0, int32_t y0, int32_t x1, int32_t y1, const void *px)
+{
+    fr_rec *r = user;
+    r->bad += x0 != 0 || x1 != r->W - 1 || y0 != r->next || y1 < y0 || y1 >= r->H || px == NULL;
+    r->next = y1 + 1;
+    r->flushes++;
+    if (r->f)
+        ql_frame_flush_done(r->f); /* double buffering: the transfer is complete at once */
+}
+
+static void contract_frame(void)
+{
+    static uint8_t px[2][16 * 3 * 40];
+    static ql_frame_band st[64];
+    ql_frame f;
+    ql_frame_config c;
+    fr_rec r;
+
+    qt_case("frame.h: 'bands of band_rows rows (0 means QL_FRAME_DEFAULT_ROWS; a value above H means one band); the last band may be shorter'");
+    {
+        static const int32_t rows[] = { 0, 1, 7, 16, 39, 40, 41, 1000, INT32_MAX };
+        int bad = 0;
+        for (unsigned i = 0; i < sizeof rows / sizeof rows[0]; i++) {
+            memset(&c, 0, sizeof c);
+            c.format = QL_FMT_GRAY8;
+            c.width = 16;
+            c.height = 40;
+            c.band_rows = rows[i];
+            c.pixels[0] = px[0];
+            c.flush = fr_flush_rec;
+            memset(&r, 0, sizeof r);
+            r.W = 16;
+            r.H = 40;
+            c.user = &r;
+            int32_t eff = rows[i] == 0 ? QL_FRAME_DEFAULT_ROWS : rows[i] > 40 ? 40 : rows[i];
+            bad += ql_frame_init(&f, &c) != 0 || ql_frame_band_count(&f) != (40 + eff - 1) / eff;
+            bad += ql_frame_render(&f) != 0 || r.next != 40 || r.bad != 0 || r.flushes != (40 + eff - 1) / eff;
+        }
+        QT_CHECK(bad == 0, "%d wrong band walks", bad);
+        c.band_rows = -1;
+        QT_CHECK(ql_frame_init(&f, &c) == -1 && ql_frame_render(&f) == -1, "band_rows -1 accepted");
+    }
+    qt_end();
+
+    qt_case("frame.h: 'skips a band marked clean; hashes ... skips the flush when equal; ql_frame_invalidate sends everything'");
+    {
+        memset(&c, 0, sizeof c);
+        memset(st, 0, sizeof st);
+        c.format = QL_FMT_RGB888;
+        c.width = 16;
+        c.height = 40;
+        c.band_rows = 10;
+        c.pixels[0] = px[0];
+        c.pixels[1] = px[1];
+        c.bands = st;
+        c.flush = fr_flush_rec;
+        c.clear_color = rgb(QL_FIX_HALF, 0, 0);
+        memset(&r, 0, sizeof r);
+        r.W = 16;
+        r.H = 40;
+        c.user = &r;
+        QT_CHECK(ql_frame_init(&f, &c) == 0, "init");
+        r.f = &f;
+        ql_frame_render(&f);
+        int first = r.flushes;
+        r.next = 0;
+        r.flushes = 0;
+        ql_frame_render(&f);
+        int second = r.flushes, unchanged = f.stats.unchanged;
+        ql_frame_mark_clean(&f, 10, 20);
+        ql_frame_invalidate(&f);
+        r.next = 0;
+        r.flushes = 0;
+        r.bad = 0;
+        ql_frame_render(&f);
+        QT_CHECK(first == 4 && second == 0 && unchanged == 4, "first %d, second %d flushes (%d unchanged)", first, second, unchanged);
+        QT_CHECK(r.flushes == 3 && f.stats.skipped == 1, "after invalidate + clean: %d flushes, %d skipped", r.flushes, f.stats.skipped);
+    }
+    qt_end();
+}
+#endif
+
+/* ------------------------------------------------------------ mesh.h, draw.h */
+#if HAVE_DRAW
+static void contract_draw(void)
+{
+    static const ql_vec3 P[4] = { { 0, 0, 0 }, { QL_FIX_ONE, 0, 0 }, { 0, QL_FIX_ONE, 0 }, { 0, 0, QL_FIX_ONE } };
+    static const ql_index good[6] = { 0, 1, 2, 0, 2, 3 }, bad_idx[6] = { 0, 1, 2, 0, 2, 4 };
+    ql_mesh m = { P, NULL, good, 4, 2 };
+    uint32_t bad = 99;
+
+    qt_case("mesh.h: 'Check a mesh once with ql_mesh_validate' (results QL_MESH_OK / ERR_NULL / ERR_COUNT / ERR_INDEX)");
+    QT_CHECK(ql_mesh_validate(&m, &bad) == QL_MESH_OK && bad == 0, "good mesh");
+    m.indices = bad_idx;
+    QT_CHECK(ql_mesh_validate(&m, &bad) == QL_MESH_ERR_INDEX && bad == 1, "bad index: triangle %u", bad);
+    m.indices = NULL;
+    QT_CHECK(ql_mesh_validate(&m, &bad) == QL_MESH_ERR_NULL && ql_mesh_validate(NULL, &bad) == QL_MESH_ERR_NULL, "NULL arrays");
+    m.indices = good;
+    m.vertex_count = QL_MESH_MAX_VERTICES + 1;
+    QT_CHECK(ql_mesh_validate(&m, &bad) == QL_MESH_ERR_COUNT, "vertex count beyond 16-bit indices");
+    m.vertex_count = 4;
+    m.triangle_count = QL_MESH_MAX_TRIANGLES + 1;
+    QT_CHECK(ql_mesh_validate(&m, &bad) == QL_MESH_ERR_COUNT, "triangle count");
+    m.triangle_count = 2;
+    qt_end();
+
+    qt_case("mesh.h: 'Generators ... return -1 when a parameter is outside its range or a buffer is too small (nothing is written then)'");
+    {
+        static ql_vec3 pos[64], nrm[64];
+        static ql_index idx[3 * 64];
+        ql_mesh out;
+        memset(pos, 0x5A, sizeof pos);
+        int e = ql_mesh_sphere(&out, pos, nrm, idx, 64, 64, 2, 2, QL_FIX_ONE) + ql_mesh_sphere(&out, pos, nrm, idx, 64, 64, 8, 1, QL_FIX_ONE) +
+                ql_mesh_sphere(&out, pos, nrm, idx, 64, 64, 8, 8, 0) + ql_mesh_sphere(&out, pos, nrm, idx, 10, 64, 8, 8, QL_FIX_ONE) +
+                ql_mesh_torus(&out, pos, nrm, idx, 64, 64, 4, 4, QL_FIX_ONE, QL_FIX_ONE) + ql_mesh_cube(&out, pos, nrm, idx, 23, 12, QL_FIX_ONE) +
+                ql_mesh_cube(&out, pos, nrm, idx, 24, 12, 0);
+        int touched = 0;
+        for (size_t k = 0; k < sizeof pos; k++) touched += ((uint8_t *)pos)[k] != 0x5A;
+        QT_CHECK(e == -7 && touched == 0, "sum of results %d (want -7), %d bytes written", e, touched);
+        QT_CHECK(ql_mesh_cube(&out, pos, nrm, idx, 24, 12, QL_FIX_ONE) == 0 && out.vertex_count == 24 && out.triangle_count == 12 &&
+                     ql_mesh_validate(&out, NULL) == QL_MESH_OK,
+                 "cube");
+    }
+    qt_end();
+
+    /* a camera at (0, 0, 3) looking at the origin, 16 x 16 */
+    ql_mat4 view, proj;
+    ql_mat4_look_at(&view, v3(0, 0, 3 * QL_FIX_ONE), v3(0, 0, 0), v3(0, QL_FIX_ONE, 0));
+    ql_mat4_perspective(&proj, 8192, QL_FIX_ONE, QL_FIX_ONE / 2, 10 * QL_FIX_ONE);
+    ql_light lt;
+    memset(&lt, 0, sizeof lt);
+    lt.type = QL_LIGHT_DIRECTIONAL;
+    lt.position = v3(0, 0, QL_FIX_ONE);
+    lt.intensity = rgb(QL_FIX_ONE, QL_FIX_ONE, QL_FIX_ONE);
+    ql_scene sc;
+    memset(&sc, 0, sizeof sc);
+    sc.lights = &lt;
+    sc.light_count = 1;
+    sc.viewer = v3(0, 0, 3 * QL_FIX_ONE);
+    sc.local_viewer = 1;
+    sc.ambient = rgb(QL_FIX_ONE / 4, QL_FIX_ONE / 4, QL_FIX_ONE / 4);
+    ql_material mat;
+    memset(&mat, 0, sizeof mat);
+    mat.diffuse = rgb(QL_FIX_ONE, QL_FIX_ONE, QL_FIX_ONE);
+    mat.ka = QL_FIX_ONE;
+    mat.kd = QL_FIX_ONE;
+    /* a quad facing +z (counter-clockwise from the camera), and the same quad wound the other way */
+    static const ql_vec3 Q[4] = { { -QL_FIX_ONE / 2, -QL_FIX_ONE / 2, 0 }, { QL_FIX_ONE / 2, -QL_FIX_ONE / 2, 0 },
+                                  { QL_FIX_ONE / 2, QL_FIX_ONE / 2, 0 }, { -QL_FIX_ONE / 2, QL_FIX_ONE / 2, 0 } };
+    static const ql_index front[6] = { 0, 1, 2, 0, 2, 3 }, back[6] = { 0, 2, 1, 0, 3, 2 }, wild[6] = { 0, 1, 2, 0, 60000, 3 };
+    ql_mesh q = { Q, NULL, front, 4, 2 };
+    ql_draw_params p;
+    memset(&p, 0, sizeof p);
+    p.mesh = &q;
+    p.view = &view;
+    p.proj = &proj;
+    p.scene = &sc;
+    p.material = &mat;
+    p.shading = QL_SHADE_FLAT;
+    static uint8_t g[16 * 16];
+    static uint16_t zb[16 * 16];
+    ql_band band;
+    ql_draw_ctx ctx;
+    static ql_draw_vertex vb[8];
+    static ql_draw_tri tb[8];
+#define DRAW(vbuf, tbuf) (memset(g, 0, sizeof g), ql_band_init(&band, QL_FMT_GRAY8, 16, 16, 0, 16, g, zb), \
+                          ql_band_clear(&band, rgb(0, 0, 0), QL_DEPTH_FAR), \
+                          ql_draw_begin(&ctx, &p, 16, 16, vbuf, 8, tbuf, 8), ql_draw_band(&ctx, &band))
+
+    qt_case("draw.h Culling: 'Back faces (clockwise on screen) are culled unless QL_DRAW_NO_CULL'");
+    {
+        uint32_t nf = DRAW(vb, tb);
+        q.indices = back;
+        uint32_t nb = DRAW(vb, tb);
+        p.flags = QL_DRAW_NO_CULL;
+        uint32_t nb2 = DRAW(vb, tb);
+        p.flags = 0;
+        q.indices = front;
+        QT_CHECK(nf > 20 && nb == 0 && nb2 == nf, "front %u, back %u, back with NO_CULL %u", nf, nb, nb2);
+    }
+    qt_end();
+
+    qt_case("draw.h Depth: 'the band's depth buffer is tested and written unless QL_DRAW_NO_DEPTH'");
+    {
+        uint32_t n1 = DRAW(vb, tb);
+        uint8_t first[256];
+        memcpy(first, g, sizeof first);
+        mat.diffuse = rgb(0, 0, 0); /* the same quad in black at the same depths */
+        ql_draw_begin(&ctx, &p, 16, 16, vb, 8, tb, 8);
+        (void)ql_draw_band(&ctx, &band);
+        int same = memcmp(first, g, sizeof first) == 0;
+        p.flags = QL_DRAW_NO_DEPTH;
+        ql_draw_begin(&ctx, &p, 16, 16, vb, 8, tb, 8);
+        (void)ql_draw_band(&ctx, &band);
+        int black = 0;
+        for (int k = 0; k < 256; k++) black += first[k] != 0 && g[k] == 0;
+        p.flags = 0;
+        mat.diffuse = rgb(QL_FIX_ONE, QL_FIX_ONE, QL_FIX_ONE);
+        QT_CHECK(n1 > 20 && same && black == (int)n1, "depth test: unchanged %d; NO_DEPTH overwrote %d of %u", same, black, n1);
+    }
+    qt_end();
+
+    qt_case("draw.h: 'Two ways to do the vertex work, same pixels bit for bit' (and NULL scene = black)");
+    {
+        for (int s = 0; s < 3; s++) {
+            p.shading = (ql_shading)s;
+            DRAW(vb, tb);
+            uint8_t a[256];
+            memcpy(a, g, sizeof a);
+            DRAW(NULL, NULL);
+            QT_CHECK(memcmp(a, g, sizeof a) == 0, "shading %d: per-band work differs from the vertex pass", s);
+        }
+        p.shading = QL_SHADE_GOURAUD;
+        p.scene = NULL;
+        uint32_t n = DRAW(vb, tb);
+        int lit = 0;
+        for (int k = 0; k < 256; k++) lit += g[k] != 0;
+        QT_CHECK(n > 0 && lit == 0, "NULL scene: %u pixels, %d not black", n, lit);
+        p.scene = &sc;
+        p.shading = QL_SHADE_FLAT;
+    }
+    qt_end();
+
+    qt_case("draw.h Safety: 'Every index is checked against vertex_count at draw time; a triangle with a bad index is skipped'");
+    {
+        uint32_t n_one;
+        q.triangle_count = 1;
+        n_one = DRAW(vb, tb);
+        q.triangle_count = 2;
+        q.indices = wild;
+        uint32_t n_wild = DRAW(vb, tb), n_wild2 = DRAW(NULL, NULL);
+        q.indices = front;
+        QT_CHECK(n_wild == n_one && n_wild2 == n_one, "bad triangle drawn: %u / %u vs %u", n_wild, n_wild2, n_one);
+    }
+    qt_end();
+
+    qt_case("draw.h: 'Whole-mesh rejection: a mesh entirely outside draws nothing'");
+    {
+        ql_mat4 far;
+        ql_mat4_translate(&far, v3(0, 100 * QL_FIX_ONE, 0));
+        p.model = &far;
+        uint32_t n = DRAW(vb, tb);
+        QT_CHECK(n == 0 && !ctx.visible, "mesh far outside: %u pixels, visible %d", n, ctx.visible);
+        p.model = NULL;
+        DRAW(vb, tb);
+        QT_CHECK(ctx.visible, "NULL model (identity) rejected");
+    }
+    qt_end();
+#undef DRAW
+}
+#endif
+
 int main(void)
 {
     contract_qlight();
@@ -1068,6 +1759,19 @@ int main(void)
     contract_vec();
     contract_pow();
     contract_light();
+#if HAVE_TRIG
+    contract_trig();
+#endif
+#if HAVE_MAT
+    contract_mat();
+#endif
+#if HAVE_RASTER
+    contract_raster();
+    contract_frame();
+#endif
+#if HAVE_DRAW
+    contract_draw();
+#endif
 #if HAVE_PANEL
     contract_panel();
 #endif
