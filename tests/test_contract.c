@@ -1747,6 +1747,26 @@ static void contract_draw(void)
         QT_CHECK(ctx.visible, "NULL model (identity) rejected");
     }
     qt_end();
+
+    qt_case("draw.h Memory: 'sizeof(ql_draw_vertex) = 36 bytes per vertex, sizeof(ql_draw_tri) = 8 bytes per triangle'");
+    (void)QT_CHECK(sizeof(ql_draw_vertex) == 36 && sizeof(ql_draw_tri) == 8, "%zu, %zu", sizeof(ql_draw_vertex), sizeof(ql_draw_tri));
+    qt_end();
+
+    qt_case("mesh.h: 'normals may be NULL: vertices then have a zero normal (lit by the ambient term only in Gouraud and Phong)'");
+    {
+        int nbad = 0, lit = 0;
+        for (int s2 = 1; s2 < 3; s2++) {
+            p.shading = (ql_shading)s2;
+            DRAW(vb, tb); /* q has no normals; ambient 0.25 * ka 1 * Od 1 -> gray round(255/4) = 64 */
+            for (int k = 0; k < 256; k++) {
+                lit += g[k] != 0;
+                nbad += g[k] != 0 && g[k] != 64;
+            }
+        }
+        p.shading = QL_SHADE_FLAT;
+        QT_CHECK(lit > 20 && nbad == 0, "%d of %d pixels not the ambient level", nbad, lit);
+    }
+    qt_end();
 #undef DRAW
 }
 #endif
