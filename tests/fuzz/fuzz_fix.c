@@ -14,7 +14,8 @@
  *   spec_pow: x clamped to [0, 1], n to QL_SHININESS_MAX, within 16 LSB of
  *     x^n; dot and cross: the exact sum rounded once, saturating;
  *   normalize: each component within 1 LSB of v/|v|, zero -> zero;
- *   length: within 1 LSB, saturating; reflect of unit vectors within 2 LSB.
+ *   length: within 1 LSB, saturating; reflect of unit vectors within 2 LSB,
+ *     and for any inputs the exact 2 (N.L) N - L rounded once, saturating.
  * Each input is a sequence of (op, operands) records.
  */
 #include <math.h>
@@ -190,8 +191,20 @@ static void check_norm(ql_vec3 v)
 
 static void check_reflect(ql_vec3 l0, ql_vec3 n0)
 {
-    ql_vec3 r0 = ql_vec3_reflect(l0, n0); /* any input: defined (UBSan watches) */
-    (void)r0;
+    /* any input: the exact 2 (N.L) N - L rounded once, saturated by its sign */
+    ql_vec3 r0 = ql_vec3_reflect(l0, n0);
+    {
+        i128 S = dot128(l0, n0);
+        const int32_t nn[3] = { n0.x, n0.y, n0.z }, ll[3] = { l0.x, l0.y, l0.z }, rr[3] = { r0.x, r0.y, r0.z };
+        for (int i = 0; i < 3; i++) {
+            i128 num = 2 * S * nn[i] - (i128)ll[i] * ((i128)1 << 32); /* R_i * 2^32, exact (|num| < 2^98) */
+            i128 m = num < 0 ? -num : num;
+            i128 q = (m + ((i128)1 << 31)) >> 32;
+            int32_t want = sat128(num < 0 ? -q : q);
+            FZ_CHECK(rr[i] == want, "reflect((%d,%d,%d), (%d,%d,%d))[%d] = %d, exact rounded %d", l0.x, l0.y,
+                     l0.z, n0.x, n0.y, n0.z, i, rr[i], want);
+        }
+    }
     ql_vec3 l = ql_vec3_normalize(l0), n = ql_vec3_normalize(n0);
     if ((l.x | l.y | l.z) == 0 || (n.x | n.y | n.z) == 0)
         return;
