@@ -108,3 +108,4 @@ TEST_BINS += $(BUILD)/tests/test_regress_panel
 TEST_BINS += $(BUILD)/tests/test_contract
 TEST_BINS += $(BUILD)/tests/test_regress_reflect
 TEST_BINS += $(BUILD)/tests/test_regress_raster
+TEST_BINS += $(BUILD)/tests/test_regress_frame
