@@ -15,6 +15,15 @@
 # the tree (header present and source listed in qlight.mk), so a target is
 # never skipped-as-passed: it is either built and run, or absent.
 
+# Tests of this part, in every run of the suite (make test, test-sanitize-gcc,
+# test-valgrind): one case per contract sentence, and a regression test for
+# every bug the fuzzers found (inputs in tests/fuzz/crashes).
+TEST_BINS += $(BUILD)/tests/test_contract
+TEST_BINS += $(BUILD)/tests/test_regress_panel
+TEST_BINS += $(BUILD)/tests/test_regress_reflect
+TEST_BINS += $(BUILD)/tests/test_regress_raster
+TEST_BINS += $(BUILD)/tests/test_regress_frame
+
 FUZZ_SECONDS ?= 10
 FUZZ_JOBS ?= 2
 FUZZ_BUILD := build/fuzz
@@ -104,8 +113,3 @@ test-valgrind:
 	else echo "FAIL: build of the suite"; echo "0 1" >> $(VALGRIND_TOTALS); fi; \
 	echo "test-valgrind: took $$(( $$(date +%s) - start )) s"
 	@awk '{p += $$1; f += $$2} END {printf "%d passed, %d failed\n", p, f; exit (f > 0)}' $(VALGRIND_TOTALS)
-TEST_BINS += $(BUILD)/tests/test_regress_panel
-TEST_BINS += $(BUILD)/tests/test_contract
-TEST_BINS += $(BUILD)/tests/test_regress_reflect
-TEST_BINS += $(BUILD)/tests/test_regress_raster
-TEST_BINS += $(BUILD)/tests/test_regress_frame
