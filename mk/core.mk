@@ -10,3 +10,11 @@ TEST_BINS += $(MINIMAL_BIN)
 TEST_CHECKS += "tests/scripts/check-example.sh $(MINIMAL_BIN)"
 TEST_CHECKS += "tests/scripts/check-install.sh"
 TEST_CORE_BINS += $(BUILD)/tests/test_shade_fast
+
+# The README's rendering example: a banded draw of a lit sphere.
+RENDER_BIN := $(BUILD)/examples/minimal-render
+$(RENDER_BIN): examples/minimal/render.c $(LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(QL_HOST_FLAGS) $(CFLAGS) $(SAN) $< -o $@ $(LIB) $(LDFLAGS)
+TEST_BINS += $(RENDER_BIN)
+TEST_CHECKS += "tests/scripts/check-render-example.sh $(RENDER_BIN)"
