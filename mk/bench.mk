@@ -37,3 +37,4 @@ bench:
 	@$(MAKE) --no-print-directory bench-build
 	./$(BENCH_BIN)
 	@$(MAKE) --no-print-directory bench-raster-run
+	@$(MAKE) --no-print-directory bench-panel
