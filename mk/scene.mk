@@ -60,7 +60,9 @@ $(OBJ2C): tools/obj2c.c $(HOST_LIB) $(LIB)
 	$(CC) $(QL_HOST_FLAGS) $(CFLAGS) $(SAN) -MMD -MP $< -o $@ $(HOST_LIB) $(LIB) $(LDFLAGS) -lm
 .PHONY: obj2c
 obj2c: $(OBJ2C)
+ifeq ($(CROSS_COMPILE),)
 all: $(OBJ2C)
+endif
 TEST_BINS += $(BUILD)/tests/test_obj
 # test_obj runs BUILD/obj2c: build it first.
 $(BUILD)/tests/test_obj: $(OBJ2C)
