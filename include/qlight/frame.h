@@ -43,10 +43,12 @@ extern "C" {
 
 #define QL_FRAME_DEFAULT_ROWS 16
 
-/* Bands a screen of height h has at band_rows rows (0 = default). */
+/* Bands a screen of height h (>= 1) has at band_rows rows (0 = default;
+ * any value above h means one band; no overflow for any int32 band_rows). */
+#define QL__FRAME_ROWS(band_rows) ((band_rows) > 0 ? (band_rows) : QL_FRAME_DEFAULT_ROWS)
 #define QL_FRAME_BAND_COUNT(h, band_rows)                                      \
-    (((h) + ((band_rows) > 0 ? (band_rows) : QL_FRAME_DEFAULT_ROWS) - 1) /     \
-     ((band_rows) > 0 ? (band_rows) : QL_FRAME_DEFAULT_ROWS))
+    (QL__FRAME_ROWS(band_rows) >= (h) ? 1                                     \
+                                      : ((h) - 1) / QL__FRAME_ROWS(band_rows) + 1)
 
 /* Per-band state, one per band, caller-owned (zero-initialise). */
 typedef struct {
