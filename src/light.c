@@ -72,15 +72,115 @@ QL_NOINLINE static int32_t attenuation28(const ql_light *lt, ql_fix d)
     return (int32_t)ql__divfrac(1u << 16, dn, 28);
 }
 
-/* R = 2 (N.L) N - L for Q2.30 unit vectors, given nl = N.L. */
-QL_NOINLINE static ql__v30 reflect30(ql__v30 l, ql__v30 n, int32_t nl)
+/*
+ * Fast geometry for ql_shade: 32-bit words only, products from three 16x16
+ * partials (the low one dropped), each short of the exact high word by
+ * less than 3 units.  Directions come out within about 2^-26 of the exact
+ * unit vectors, dot products of them within about 2^-27: far below what an
+ * 8-bit channel can show even at shininess 255 (255 * 2^-26 < 2^-17).
+ */
+
+/* About a*b / 2^32: short of floor(a*b / 2^32) by 0..2. */
+QL_INLINE uint32_t hi3(uint32_t a, uint32_t b)
 {
-    ql__v30 r = {
-        ql__subs(ql__mulsh29(nl, n.x), l.x),
-        ql__subs(ql__mulsh29(nl, n.y), l.y),
-        ql__subs(ql__mulsh29(nl, n.z), l.z),
-    };
-    return r;
+    uint32_t ah = a >> 16, al = a & 0xFFFFu, bh = b >> 16, bl = b & 0xFFFFu;
+    return ah * bh + ((al * bh) >> 16) + ((ah * bl) >> 16);
+}
+
+/* About u^2 / 2^32 for u < 2^31 (short by 0..1). */
+QL_INLINE uint32_t sq3(uint32_t u)
+{
+    uint32_t uh = u >> 16, ul = u & 0xFFFFu;
+    return uh * uh + ((uh * ul) >> 15);
+}
+
+/* 2^30 / sqrt(x / 2^32) for x in [2^30, 2^32), relative error about 2^-26:
+ * the seed of ql__rsqrt_norm and one Newton step from short products. */
+QL_INLINE uint32_t rsq_fast(uint32_t x)
+{
+    unsigned i = (unsigned)(x >> 24) - 64u;
+    uint32_t f = (x >> 8) & 0xFFFFu;
+    uint32_t t0 = ql__rsqrt_table[i], t1 = ql__rsqrt_table[i + 1];
+    uint32_t y = 0x40000000u + ((t0 - (((t0 - t1) * f) >> 16)) << 14);
+    uint32_t u = hi3(x, hi3(y, y)); /* X y^2 in Q4.28 */
+    uint32_t d = u <= 0x10000000u ? 0x10000000u - u : u - 0x10000000u;
+    if (d > 0xFFFFu)
+        d = 0xFFFFu;
+    uint32_t c = ((y >> 15) * d) >> 14;
+    return u <= 0x10000000u ? y + c : y - c;
+}
+
+/* v / |v| in Q2.30 (and |v| in Q16.16 if len), like ql__normalize30 with
+ * short products: any v, false and zero for v == 0. */
+static bool nrm30f(ql_vec3 v, ql__v30 *out, ql_fix *len)
+{
+    uint32_t ux = ql__uabs(v.x), uy = ql__uabs(v.y), uz = ql__uabs(v.z);
+    uint32_t m = ux | uy | uz;
+    if (m == 0) {
+        out->x = out->y = out->z = 0;
+        return false;
+    }
+    int sh;
+    unsigned s = ql__clz32(m);
+    if (s == 0) {
+        ux >>= 1;
+        uy >>= 1;
+        uz >>= 1;
+        sh = -1;
+    } else {
+        sh = (int)s - 1;
+        ux <<= sh;
+        uy <<= sh;
+        uz <<= sh;
+    }
+    uint32_t S = sq3(ux) + sq3(uy) + sq3(uz); /* [2^28 - 2, 3 * 2^30) */
+    unsigned k = S < 0x40000000u;
+    uint32_t x = S << (2 * k);
+    if (x < 0x40000000u)
+        x = 0x40000000u; /* S short of 2^28 by the truncation */
+    uint32_t y = rsq_fast(x);
+    uint32_t cx = hi3(ux << k, y), cy = hi3(uy << k, y), cz = hi3(uz << k, y);
+    out->x = v.x < 0 ? -(int32_t)cx : (int32_t)cx;
+    out->y = v.y < 0 ? -(int32_t)cy : (int32_t)cy;
+    out->z = v.z < 0 ? -(int32_t)cz : (int32_t)cz;
+    if (len) {
+        uint32_t L = hi3(x, y);
+        int e = (int)k + sh - 2;
+        if (e <= -2)
+            *len = QL_FIX_MAX;
+        else if (e == -1)
+            *len = L >= 0x40000000u ? QL_FIX_MAX : (ql_fix)(L << 1);
+        else if (e == 0)
+            *len = (ql_fix)L;
+        else
+            *len = (ql_fix)((L + (1u << (e - 1))) >> e);
+    }
+    return true;
+}
+
+/* a*b / 2^32 of two Q2.30 values as a modular word (Q4.28 units). */
+QL_INLINE uint32_t pm(int32_t a, int32_t b)
+{
+    uint32_t p = hi3(ql__uabs(a), ql__uabs(b));
+    return (a < 0) != (b < 0) ? 0u - p : p;
+}
+
+/* a.b of Q2.30 unit vectors in Q2.30 (modular beyond [-2, 2): defined). */
+static int32_t dot30f(ql__v30 a, ql__v30 b)
+{
+    uint32_t acc = pm(a.x, b.x) + pm(a.y, b.y) + pm(a.z, b.z);
+    return (int32_t)(acc << 2);
+}
+
+/* Fast channel arithmetic, for non-negative factors below 2^18 (4.0):
+ * every term is non-negative, so clamping at 2^29 (2.0 in Q4.28) changes
+ * nothing of the result (clamped to 1.0 at the end). */
+#define CLAMP29(v) ((v) > (1u << 29) ? (1u << 29) : (v))
+/* floor(x c / 2^16) for x <= 2^29, c < 2^18 (c's 2 low bits dropped in
+ * the low half: 2^-16 relative). */
+QL_INLINE uint32_t mulc(uint32_t x, uint32_t c)
+{
+    return (x >> 16) * c + (((x & 0xFFFFu) * (c >> 2)) >> 14);
 }
 
 /* Q16.16 -> Q2.30 clamped to the representable [-2, 2). */
@@ -99,15 +199,36 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
     if (!scene || !m)
         return out;
 
-    /* Ambient: Ia ka Od. */
-    int32_t acc_r = mul16(mul4(scene->ambient.r, m->ka), m->diffuse.r);
-    int32_t acc_g = mul16(mul4(scene->ambient.g, m->ka), m->diffuse.g);
-    int32_t acc_b = mul16(mul4(scene->ambient.b, m->ka), m->diffuse.b);
+    /* Fast channel arithmetic when every colour factor is in [0, 4). */
+    uint32_t any = (uint32_t)scene->ambient.r | (uint32_t)scene->ambient.g |
+                   (uint32_t)scene->ambient.b | (uint32_t)m->ka | (uint32_t)m->kd |
+                   (uint32_t)m->ks | (uint32_t)m->diffuse.r | (uint32_t)m->diffuse.g |
+                   (uint32_t)m->diffuse.b | (uint32_t)m->specular.r |
+                   (uint32_t)m->specular.g | (uint32_t)m->specular.b;
+    bool fast = (any >> 18) == 0;
+
+    int32_t acc_r, acc_g, acc_b;
+    if (fast) {
+        uint32_t ka = (uint32_t)m->ka;
+        acc_r = (int32_t)CLAMP29(mulc(CLAMP29(mulc((uint32_t)scene->ambient.r << 12, ka)),
+                                      (uint32_t)m->diffuse.r));
+        acc_g = (int32_t)CLAMP29(mulc(CLAMP29(mulc((uint32_t)scene->ambient.g << 12, ka)),
+                                      (uint32_t)m->diffuse.g));
+        acc_b = (int32_t)CLAMP29(mulc(CLAMP29(mulc((uint32_t)scene->ambient.b << 12, ka)),
+                                      (uint32_t)m->diffuse.b));
+    } else {
+        /* Ambient: Ia ka Od. */
+        acc_r = mul16(mul4(scene->ambient.r, m->ka), m->diffuse.r);
+        acc_g = mul16(mul4(scene->ambient.g, m->ka), m->diffuse.g);
+        acc_b = mul16(mul4(scene->ambient.b, m->ka), m->diffuse.b);
+    }
 
     ql__v30 N, V;
-    if (ql__normalize30(normal, &N, 0) && scene->lights) {
+    if (nrm30f(normal, &N, 0) && scene->lights) {
         ql_vec3 to_viewer = scene->local_viewer ? ql_vec3_sub(scene->viewer, point) : scene->viewer;
-        bool have_v = ql__normalize30(to_viewer, &V, 0);
+        bool have_v = nrm30f(to_viewer, &V, 0) && m->ks != 0;
+        bool phong = scene->specular_model != QL_SPECULAR_BLINN;
+        int32_t nv = have_v && phong ? dot30f(N, V) : 0;
 
         for (unsigned i = 0; i < scene->light_count; i++) {
             const ql_light *lt = &scene->lights[i];
@@ -115,19 +236,21 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
             int32_t f28 = ONE28;
 
             if (lt->type == QL_LIGHT_DIRECTIONAL) {
-                if (!ql__normalize30(lt->position, &L, 0))
+                if (!nrm30f(lt->position, &L, 0))
                     continue;
             } else if (lt->type == QL_LIGHT_POINT || lt->type == QL_LIGHT_SPOT) {
-                ql_fix d;
-                if (!ql__normalize30(ql_vec3_sub(lt->position, point), &L, &d))
+                ql_fix d = 0;
+                bool need_d = (lt->c2 > 0) || (lt->c3 > 0);
+                if (!nrm30f(ql_vec3_sub(lt->position, point), &L, need_d ? &d : 0))
                     continue; /* light at the point: dropped */
-                f28 = attenuation28(lt, d);
+                if (lt->c1 > QL_FIX_ONE || need_d)
+                    f28 = attenuation28(lt, d);
                 if (lt->type == QL_LIGHT_SPOT) {
                     ql__v30 D;
-                    if (!ql__normalize30(lt->spot_direction, &D, 0))
+                    if (!nrm30f(lt->spot_direction, &D, 0))
                         continue;
                     /* -L.D: the direction from the light to the point against the axis. */
-                    int32_t cs = ql__subs(0, ql__dot30(L, D));
+                    int32_t cs = ql__subs(0, dot30f(L, D));
                     if (cs < fix_to_30(lt->spot_cos_cutoff))
                         continue;
                     f28 = mul16(f28, ql__pow30(cs, lt->spot_exponent));
@@ -136,28 +259,51 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
                 continue; /* unknown type: no light */
             }
 
-            int32_t nl = ql__dot30(N, L);
+            int32_t nl = dot30f(N, L);
             if (nl <= 0)
                 continue;
 
-            /* Scalars of this light: a = f kd (N.L), b = f ks S, in Q4.28. */
-            int32_t a28 = mul30(mul16(f28, m->kd), nl);
-            int32_t b28 = 0;
-            if (have_v && m->ks != 0) {
-                /* S = max(0, c)^n: with n = 0 that is 1 wherever N.L > 0. */
+            /* S = max(0, c)^n: with n = 0 that is 1 wherever N.L > 0. */
+            int32_t S = 0;
+            if (have_v) {
                 int32_t c;
                 bool have_s = true;
-                if (scene->specular_model == QL_SPECULAR_BLINN) {
+                if (!phong) {
                     ql_vec3 h = { L.x / 2 + V.x / 2, L.y / 2 + V.y / 2, L.z / 2 + V.z / 2 };
                     ql__v30 H;
-                    have_s = ql__normalize30(h, &H, 0); /* L + V = 0: no half vector, S = 0 */
-                    c = have_s ? ql__dot30(N, H) : 0;
+                    have_s = nrm30f(h, &H, 0); /* L + V = 0: no half vector, S = 0 */
+                    c = have_s ? dot30f(N, H) : 0;
                 } else {
-                    c = ql__dot30(reflect30(L, N, nl), V);
+                    /* R.V = 2 (N.L)(N.V) - L.V (nl > 0), modular: the result is in range. */
+                    uint32_t t = hi3((uint32_t)nl, ql__uabs(nv)) << 3;
+                    c = (int32_t)((nv < 0 ? 0u - t : t) - (uint32_t)dot30f(L, V));
                 }
                 if (have_s)
-                    b28 = mul16(mul16(f28, m->ks), ql__pow30(c, m->shininess));
+                    S = ql__pow30(c, m->shininess);
             }
+
+            if (fast && ((((uint32_t)lt->intensity.r | (uint32_t)lt->intensity.g |
+                           (uint32_t)lt->intensity.b) >> 18) == 0)) {
+                /* a = f kd (N.L), b = f ks S in Q4.28, non-negative, <= 2^29. */
+                uint32_t f = (uint32_t)f28;
+                uint32_t a = CLAMP29(hi3(CLAMP29(mulc(f, (uint32_t)m->kd)), (uint32_t)nl) << 2);
+                uint32_t b = CLAMP29(mulc(CLAMP29(mulc(f, (uint32_t)m->ks)), (uint32_t)S));
+#define CH(acc, od, os, ip)                                                                  \
+    {                                                                                        \
+        uint32_t t = CLAMP29(mulc(a, (uint32_t)(od))) + CLAMP29(mulc(b, (uint32_t)(os)));     \
+        uint32_t v = (uint32_t)(acc) + CLAMP29(mulc(CLAMP29(t), (uint32_t)(ip)));            \
+        acc = (int32_t)CLAMP29(v);                                                           \
+    }
+                CH(acc_r, m->diffuse.r, m->specular.r, lt->intensity.r)
+                CH(acc_g, m->diffuse.g, m->specular.g, lt->intensity.g)
+                CH(acc_b, m->diffuse.b, m->specular.b, lt->intensity.b)
+#undef CH
+                continue;
+            }
+
+            /* Scalars of this light: a = f kd (N.L), b = f ks S, in Q4.28. */
+            int32_t a28 = mul30(mul16(f28, m->kd), nl);
+            int32_t b28 = have_v ? mul16(mul16(f28, m->ks), S) : 0;
 
             /* Ip (a Od + b Os) per channel. */
             acc_r = ql__adds(acc_r, mul16(ql__adds(mul16(a28, m->diffuse.r),

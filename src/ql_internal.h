@@ -50,13 +50,26 @@ QL_INLINE int32_t ql__sat_mag64(uint64_t mag, bool neg)
     return mag > 0x7FFFFFFFu ? INT32_MAX : (int32_t)(uint32_t)mag;
 }
 
-/* Saturating int32 add/sub through int64 (add and compare only). */
+/* Saturating int32 add/sub in 32-bit unsigned arithmetic: the sum wraps
+ * exactly when both operands have the same sign and the result's differs. */
 QL_INLINE int32_t ql__sat64(int64_t v)
 {
     return v > INT32_MAX ? INT32_MAX : v < INT32_MIN ? INT32_MIN : (int32_t)v;
 }
-QL_INLINE int32_t ql__adds(int32_t a, int32_t b) { return ql__sat64((int64_t)a + b); }
-QL_INLINE int32_t ql__subs(int32_t a, int32_t b) { return ql__sat64((int64_t)a - b); }
+QL_INLINE int32_t ql__adds(int32_t a, int32_t b)
+{
+    uint32_t ua = (uint32_t)a, r = ua + (uint32_t)b;
+    if (((ua ^ r) & ((uint32_t)b ^ r)) >> 31)
+        return a < 0 ? INT32_MIN : INT32_MAX;
+    return (int32_t)r;
+}
+QL_INLINE int32_t ql__subs(int32_t a, int32_t b)
+{
+    uint32_t ua = (uint32_t)a, r = ua - (uint32_t)b;
+    if (((ua ^ (uint32_t)b) & (ua ^ r)) >> 31)
+        return a < 0 ? INT32_MIN : INT32_MAX;
+    return (int32_t)r;
+}
 
 /* Count leading zeros, x != 0.  The portable form is the reference and is
  * tested against the builtin; targets without a clz instruction use it. */
@@ -112,6 +125,7 @@ QL_INLINE uint32_t ql__umulhi(uint32_t a, uint32_t b)
  * round(a*b / 2^S), ties away from zero, saturating, for the fixed shifts
  * the library uses (a constant shift keeps 64-bit shifts inline).
  */
+#if QL_CONFIG_WIDE_MUL
 #define QL__DEFINE_MULSH(S)                                                   \
     QL_INLINE int32_t ql__mulsh##S(int32_t a, int32_t b)                      \
     {                                                                         \
@@ -119,6 +133,27 @@ QL_INLINE uint32_t ql__umulhi(uint32_t a, uint32_t b)
         return ql__sat_mag64((p + ((uint64_t)1 << ((S) - 1))) >> (S),         \
                              (a < 0) != (b < 0));                             \
     }
+#else
+/* 32-bit words only: the 64-bit product as hi:lo from four partials with
+ * explicit carries, rounded, shifted, saturated (same bits as above). */
+#define QL__DEFINE_MULSH(S)                                                   \
+    QL_INLINE int32_t ql__mulsh##S(int32_t a, int32_t b)                      \
+    {                                                                         \
+        bool neg = (a < 0) != (b < 0);                                        \
+        uint32_t ua = ql__uabs(a), ub = ql__uabs(b);                          \
+        uint32_t al = ua & 0xFFFFu, ah = ua >> 16, bl = ub & 0xFFFFu, bh = ub >> 16; \
+        uint32_t lh = al * bh, mid = lh + ah * bl;                            \
+        uint32_t hi = ah * bh + (mid >> 16) + (mid < lh ? 0x10000u : 0u);     \
+        uint32_t ll = al * bl, lo = ll + (mid << 16);                         \
+        hi += lo < ll;                                                        \
+        uint32_t lr = lo + (1u << ((S) - 1));                                 \
+        hi += lr < lo;                                                        \
+        if (hi >= (1u << ((S) - 1)))                                          \
+            return neg ? INT32_MIN : INT32_MAX;                               \
+        uint32_t mag = (hi << (32 - (S))) | (lr >> (S));                      \
+        return neg ? -(int32_t)mag : (int32_t)mag;                            \
+    }
+#endif
 QL__DEFINE_MULSH(4)
 QL__DEFINE_MULSH(14)
 QL__DEFINE_MULSH(16)
