@@ -299,30 +299,7 @@ firmware: fw-deps
 	@$(MAKE) --no-print-directory $(foreach t,$(FW_TARGETS),$(foreach o,$(FW_OPTS),$(FWB)/lib/$(t)-$(o)/libqlight.a)) $(FW_MAIN_ELFS)
 	@for e in $(FW_MAIN_ELFS); do echo "firmware: $$e"; done
 
-# ---------------------------------------------------------------- test-mcu
-# 1. tests/mcu/test_mcu_core.c on every machine and on the host (gcc,
-#    clang); its digests must be equal everywhere;
-# 2. the example firmware (main.c, library -O2) on every machine, under
-#    -icount (so its instruction counts are the real ones), and on the host:
-#    the six frame CRCs must be equal everywhere, the microbit rendering
-#    8-line bands with per-band vertex work, the others 16-line bands with
-#    the per-frame vertex buffer.
-FW_LOGS := $(FWB)/logs
-FW_TEST_CMDS = \
-	$(foreach m,$(FW_MACHINES),"tests/mcu/qemu.sh --log $(FW_LOGS)/core-$(m).txt $(m) $(FWB)/$(m)/test_mcu_core.elf") \
-	$(foreach c,$(FW_HOST_CCS),"set -o pipefail; $(FWB)/host-$(c)/test_mcu_core | tee $(FW_LOGS)/core-host-$(c).txt") \
-	"tests/mcu/same_digests.sh $(foreach c,$(FW_HOST_CCS),$(FW_LOGS)/core-host-$(c).txt) $(foreach m,$(FW_MACHINES),$(FW_LOGS)/core-$(m).txt)" \
-	$(foreach m,$(FW_MACHINES),"tests/mcu/qemu.sh --icount $(FW_SHIFT_$(m)) --log $(FW_LOGS)/frames-$(m).txt $(m) $(FWB)/$(m)/main-O2.elf") \
-	$(foreach c,$(FW_HOST_CCS),"set -o pipefail; $(FWB)/host-$(c)/main | tee $(FW_LOGS)/frames-host-$(c).txt") \
-	"tests/mcu/same_digests.sh $(foreach c,$(FW_HOST_CCS),$(FW_LOGS)/frames-host-$(c).txt) $(foreach m,$(FW_MACHINES),$(FW_LOGS)/frames-$(m).txt)"
 
-.PHONY: fw-test-build
-fw-test-build: $(FW_CORE_ELFS) $(FW_HOST_BINS) $(foreach m,$(FW_MACHINES),$(FWB)/$(m)/main-O2.elf) $(FW_HOST_MAINS)
-
-test-mcu: fw-deps
-	@$(MAKE) --no-print-directory fw-test-build
-	@rm -rf $(FW_LOGS); mkdir -p $(FW_LOGS)
-	@tests/run.sh $(FW_TEST_CMDS)
 
 # ---------------------------------------------------------------- size
 # Per module and target at -Os and -O2 (tests/mcu/size.sh), and the deepest
@@ -340,3 +317,74 @@ size: fw-deps
 	@echo; echo "== the example firmware (examples/firmware/main.c: draw, frame, panel; after --gc-sections)"
 	@$(foreach m,$(FW_MACHINES),$(foreach o,Os O2,echo "   $(m) -$(o):" && tests/mcu/linked_size.sh $(FWB)/$(m)/main-$(o).map \
 	  $(FWB)/$(m)/main-$(o).elf $(if $(filter virt,$(m)),$(FW_SIZE_rv32),$(FW_SIZE_arm)) &&)) true
+
+# ---------------------------------------------------------------- unit tests on targets
+# The project's unit tests that need no 128-bit reference (ports/host/ref
+# uses __int128, which 32-bit targets lack) and no files, cross-built as
+# they are against newlib (Arm) or picolibc (RISC-V) with the system calls
+# of tests/mcu/sys_hosted.c, QL_TEST_SCALE = FW_TEST_SCALE.  They run on
+# the 4 MB+ machines; the 16 KB microbit runs test_mcu_core and the frames.
+# test_raster and test_draw are left out: at a qemu-friendly scale their
+# own minimum-coverage checks fail (drawn > 100000 pixels; both rejection
+# outcomes seen), and unscaled they take minutes; the frame CRCs cover
+# raster, draw, frame, pack and panel bit for bit on every target instead.
+FW_UNIT_TESTS := test_contract test_mesh test_shade_fast \
+	test_regress_raster test_regress_reflect test_regress_panel
+FW_UNIT_MACHINES := mps2-an385 mps2-an386 virt
+FW_TEST_SCALE ?= 0.01
+FW_HOSTED_INC_rv32 := -isystem /usr/lib/picolibc/riscv64-unknown-elf/include
+FW_HOSTED_LIBS_m0plus := -lc -lm
+FW_HOSTED_LIBS_m4 := -lc -lm
+FW_HOSTED_LIBS_rv32 := -L$(FW_PICOLIBC) -lc
+FW_HOSTED_CFLAGS = -std=c99 -D_POSIX_C_SOURCE=200809L -O2 -g -Wall -Wno-unused-function -Wno-format \
+	-ffunction-sections -fdata-sections $(QLIGHT_CPPFLAGS) -Iports/host -Itests -I$(FW_DIR) \
+	-I$(FW_TEAPOT_INC) -DQL_TEST_TEAPOT
+
+define fw_unit
+$(FWB)/$(1)/unit/%.o: tests/%.c $(FW_TEAPOT_H)
+	@mkdir -p $$(dir $$@)
+	$(FW_CC_$(FW_T_$(1))) $$(FW_HOSTED_CFLAGS) $(FW_HOSTED_INC_$(FW_T_$(1))) $(FW_ARCH_$(FW_T_$(1))) \
+		-MMD -MP -c $$< -o $$@
+$(FWB)/$(1)/unit/sys_hosted.o: tests/mcu/sys_hosted.c
+	@mkdir -p $$(dir $$@)
+	$(FW_CC_$(FW_T_$(1))) $$(FW_HOSTED_CFLAGS) $(FW_HOSTED_INC_$(FW_T_$(1))) $(FW_ARCH_$(FW_T_$(1))) \
+		-DFW_TEST_SCALE='"$(FW_TEST_SCALE)"' -c $$< -o $$@
+$(FWB)/$(1)/unit/panel_emu.o: ports/host/panel_emu.c
+	@mkdir -p $$(dir $$@)
+	$(FW_CC_$(FW_T_$(1))) $$(FW_HOSTED_CFLAGS) $(FW_HOSTED_INC_$(FW_T_$(1))) $(FW_ARCH_$(FW_T_$(1))) -c $$< -o $$@
+FW_UNIT_SUPPORT_$(1) := $(FWB)/$(1)/unit/sys_hosted.o $(FWB)/$(1)/unit/panel_emu.o $(FWB)/$(1)/main/teapot.o
+$(FWB)/$(1)/unit/%.elf: $(FWB)/$(1)/unit/%.o $$(FW_UNIT_SUPPORT_$(1)) \
+		$(FWB)/lib/$(FW_T_$(1))-O2/libqlight.a $(FWB)/$(1)/librt-nofloat.a
+	$$(call fw_link_cmd,$(1),$$@,$$< $$(FW_UNIT_SUPPORT_$(1)) $(FWB)/lib/$(FW_T_$(1))-O2/libqlight.a,librt-nofloat,$(FW_HOSTED_LIBS_$(FW_T_$(1))))
+endef
+$(foreach m,$(FW_UNIT_MACHINES),$(eval $(call fw_unit,$(m))))
+FW_UNIT_ELFS := $(foreach m,$(FW_UNIT_MACHINES),$(foreach t,$(FW_UNIT_TESTS),$(FWB)/$(m)/unit/$(t).elf))
+
+# ---------------------------------------------------------------- test-mcu
+# 1. tests/mcu/test_mcu_core.c on every machine and on the host (gcc,
+#    clang); its digests must be equal everywhere;
+# 2. the example firmware (main.c, library -O2) on every machine, under
+#    -icount (so its instruction counts are the real ones), and on the host:
+#    the six frame CRCs must be equal everywhere, the microbit rendering
+#    8-line bands with per-band vertex work, the others 16-line bands with
+#    the per-frame vertex buffer;
+# 3. the project's unit tests that build for 32-bit targets (FW_UNIT_TESTS)
+#    on the machines with RAM for them (FW_UNIT_MACHINES).
+FW_LOGS := $(FWB)/logs
+FW_TEST_CMDS = \
+	$(foreach m,$(FW_MACHINES),"tests/mcu/qemu.sh --log $(FW_LOGS)/core-$(m).txt $(m) $(FWB)/$(m)/test_mcu_core.elf") \
+	$(foreach c,$(FW_HOST_CCS),"set -o pipefail; $(FWB)/host-$(c)/test_mcu_core | tee $(FW_LOGS)/core-host-$(c).txt") \
+	"tests/mcu/same_digests.sh $(foreach c,$(FW_HOST_CCS),$(FW_LOGS)/core-host-$(c).txt) $(foreach m,$(FW_MACHINES),$(FW_LOGS)/core-$(m).txt)" \
+	$(foreach m,$(FW_MACHINES),"tests/mcu/qemu.sh --icount $(FW_SHIFT_$(m)) --log $(FW_LOGS)/frames-$(m).txt $(m) $(FWB)/$(m)/main-O2.elf") \
+	$(foreach c,$(FW_HOST_CCS),"set -o pipefail; $(FWB)/host-$(c)/main | tee $(FW_LOGS)/frames-host-$(c).txt") \
+	"tests/mcu/same_digests.sh $(foreach c,$(FW_HOST_CCS),$(FW_LOGS)/frames-host-$(c).txt) $(foreach m,$(FW_MACHINES),$(FW_LOGS)/frames-$(m).txt)" \
+	$(foreach m,$(FW_UNIT_MACHINES),$(foreach t,$(FW_UNIT_TESTS),"tests/mcu/qemu.sh --timeout 60 $(m) $(FWB)/$(m)/unit/$(t).elf"))
+
+.PHONY: fw-test-build
+fw-test-build: $(FW_CORE_ELFS) $(FW_HOST_BINS) $(foreach m,$(FW_MACHINES),$(FWB)/$(m)/main-O2.elf) $(FW_HOST_MAINS) \
+	$(FW_UNIT_ELFS)
+
+test-mcu: fw-deps
+	@$(MAKE) --no-print-directory fw-test-build
+	@rm -rf $(FW_LOGS); mkdir -p $(FW_LOGS)
+	@tests/run.sh $(FW_TEST_CMDS)

@@ -11,5 +11,8 @@ SECTIONS
             *(.sdata .sdata.*) . = ALIGN(4); _edata = .; } > RAM
   .bss (NOLOAD) : { . = ALIGN(4); _sbss = .; *(.sbss .sbss.* .bss .bss.* COMMON) . = ALIGN(4); _ebss = .; } > RAM
   _estack = ORIGIN(RAM) + LENGTH(RAM);
+  /* picolibc's malloc (unit tests only): the RAM between .bss and the stack */
+  PROVIDE(__heap_start = _ebss);
+  PROVIDE(__heap_end = _estack - FW_STACK_SIZE);
   ASSERT(_ebss + FW_STACK_SIZE <= _estack, "RAM overflow: .data + .bss + stack do not fit")
 }
