@@ -371,6 +371,16 @@ static int32_t ql__to_screen(ql_fix a, ql_fix b, int32_t k)
     ql__acc acc = {0, 0};
     bool neg;
     uint64_t m;
+    /* Fast exact path: |a + b| < 2^23 and 0 < k < 2^15 (every on-screen
+     * vertex): with t = a + b = th 2^16 + tl, t k = th k 2^16 + tl k and
+     * th k 2^16 is a multiple of 2^13, so the rounding needs tl k only
+     * (below 2^31).  Same bits as the exact path below. */
+    if (ql__small22(a) && ql__small22(b) && k > 0 && k < 32768) {
+        int32_t t = a + b;
+        uint32_t mag = ql__uabs(t), mh = mag >> 16, ml = mag & 0xFFFFu;
+        uint32_t r = mh * (uint32_t)k * 8u + ((ml * (uint32_t)k + 4096u) >> 13);
+        return t < 0 ? -(int32_t)r : (int32_t)r;
+    }
     ql__acc_mul(&acc, a, k);
     ql__acc_mul(&acc, b, k);
     m = ql__acc_mag(&acc, &neg);

@@ -28,6 +28,7 @@
 #define SEED 0x3A7C0FFEE2026ull
 
 __extension__ typedef __int128 i128;
+__extension__ typedef unsigned __int128 u128;
 
 static const double TAU = 6.283185307179586476925286766559;
 
@@ -524,6 +525,59 @@ static void test_clip(void)
     qt_end();
 }
 
+/* The viewport mapping exactly as mat.h documents it, in __int128. */
+static int32_t ref_ndc(int32_t c, uint32_t w)
+{
+    int e = __builtin_clz(w);
+    u128 wn = (u128)w << e;
+    u128 r = (((u128)0x7FFFFFFFu) << 32) / wn;
+    u128 p = (u128)(uint32_t)(c == INT32_MIN ? INT32_MAX : (c < 0 ? -c : c)) * r;
+    int s = 47 - e;
+    u128 q = (p + ((u128)1 << (s - 1))) >> s;
+    if (q > 0x7FFFFFFF) q = c < 0 ? 0x80000000u : 0x7FFFFFFF;
+    return c < 0 ? (q == 0x80000000u ? INT32_MIN : -(int32_t)q) : (int32_t)q;
+}
+
+static int32_t ref_screen(int32_t ndc, int32_t k)
+{
+    i128 t = ((i128)(ndc == INT32_MIN ? -INT32_MAX : ndc) + 65536) * k;
+    int neg = t < 0;
+    i128 m = neg ? -t : t;
+    m = (m + 4096) >> 13;
+    if (m > INT32_MAX) m = neg ? (i128)INT32_MAX + 1 : INT32_MAX;
+    return neg ? (int32_t)-m : (int32_t)m;
+}
+
+static void test_viewport_exact(void)
+{
+    qt_rng r = { SEED + 6 };
+    int n;
+    qt_case("viewport: bit-exact against the documented integer algorithm (fast and general paths)");
+    for (n = 0; n < (int)qt_scaled(300000); n++) {
+        ql_viewport vp = { qt_range(&r, 1, 32767), qt_range(&r, 1, 32767) };
+        ql_vec4 c;
+        ql_screen_pos s;
+        int32_t nx, ny;
+        uint32_t w;
+        if (n % 3 == 0) {
+            c.w = rnd_fix(&r); c.x = rnd_fix(&r); c.y = rnd_fix(&r); c.z = rnd_fix(&r);
+        } else {
+            c.w = qt_range(&r, 1, 100 << 16);
+            c.x = qt_range(&r, -c.w, c.w); c.y = qt_range(&r, -c.w, c.w); c.z = qt_range(&r, -c.w, c.w);
+            if (n % 3 == 2) { c.x *= 60; c.y /= 7; }   /* inside the guard band, off screen */
+        }
+        w = c.w > 0 ? (uint32_t)c.w : 1u;
+        nx = ref_ndc(c.x, w);
+        ny = ref_ndc(c.y, w);
+        s = ql_viewport_map(&vp, c);
+        if (!QT_CHECK(s.x == ref_screen(nx, vp.width) && s.y == ref_screen(ny == INT32_MIN ? INT32_MAX : -ny, vp.height),
+                      "case %d: (%d, %d) want (%d, %d)", n, s.x, s.y, ref_screen(nx, vp.width),
+                      ref_screen(ny == INT32_MIN ? INT32_MAX : -ny, vp.height)))
+            break;
+    }
+    qt_end();
+}
+
 static void test_viewport(void)
 {
     qt_rng r = { SEED + 5 };
@@ -568,5 +622,6 @@ int main(void)
     test_normal_matrix();
     test_clip();
     test_viewport();
+    test_viewport_exact();
     return qt_summary();
 }
