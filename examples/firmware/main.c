@@ -15,7 +15,8 @@
  *
  * Configurations (the make file sets them per machine):
  *   FW_BAND_ROWS 8, FW_VERTEX_BUFFER 0: 16 KB RAM (microbit): 7.5 KB of
- *     band buffers, meshes const in flash, vertex work redone per band;
+ *     band buffers, meshes const in flash, vertex work redone per band
+ *     (with the draw call's 2-bit memo and a 64-slot vertex cache, 3 KB);
  *   FW_BAND_ROWS 16, FW_VERTEX_BUFFER 1: the per-frame vertex buffer.
  * The draw call promises the same pixels either way, so every platform
  * and configuration must print the same CRCs; the same file built for the
@@ -66,6 +67,15 @@ static ql_frame_band band_state[QL_FRAME_BAND_COUNT(H, FW_BAND_ROWS)];
 #if FW_VERTEX_BUFFER
 static ql_draw_vertex verts[FW_MAX_VERTICES];
 static ql_draw_tri tris[FW_MAX_TRIANGLES];
+#else
+/* Per-band vertex work: a 2-bit-a-vertex memo (576 B) and a 64-slot
+ * vertex cache (2.5 KB) kept across the bands of a frame. */
+#ifndef FW_CACHE_SLOTS
+#define FW_CACHE_SLOTS 64u
+#endif
+static uint8_t memo[QL_DRAW_MEMO_BYTES(FW_MAX_VERTICES)];
+static ql_draw_vertex cache_slots[FW_CACHE_SLOTS];
+static uint32_t cache_tags[FW_CACHE_SLOTS];
 #endif
 
 typedef struct {
@@ -250,6 +260,8 @@ static int frame(const char *name, qls_scene_id id, const ql_mesh *mesh, ql_shad
         rc = ql_draw_begin(&app.draw, &dp, W, H, 0, 0, 0, 0);
         if (rc == QL_DRAW_ERR_SMALL)
             rc = QL_DRAW_OK;     /* no buffers: per-band vertex work, as intended */
+        ql_draw_set_memo(&app.draw, memo, sizeof memo);
+        ql_draw_set_cache(&app.draw, cache_slots, cache_tags, FW_CACHE_SLOTS);
 #endif
         if (rc != QL_DRAW_OK) {
             OUT("frame %s.%s: ql_draw_begin failed (%d)\n", name, shade_name[shading], rc);
