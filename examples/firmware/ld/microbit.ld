@@ -1,5 +1,5 @@
 /* qemu -M microbit (nRF51822, Cortex-M0): 256 KB flash at 0, 16 KB RAM. */
 MEMORY { FLASH (rx) : ORIGIN = 0x00000000, LENGTH = 256K
          RAM  (rwx) : ORIGIN = 0x20000000, LENGTH = 16K }
-FW_STACK_SIZE = 4K;
+FW_STACK_SIZE = 3K;
 INCLUDE cm_common.ld
