@@ -80,88 +80,10 @@ QL_NOINLINE static int32_t attenuation28(const ql_light *lt, ql_fix d)
  * 8-bit channel can show even at shininess 255 (255 * 2^-26 < 2^-17).
  */
 
-/* About a*b / 2^32: short of floor(a*b / 2^32) by 0..2. */
-QL_INLINE uint32_t hi3(uint32_t a, uint32_t b)
-{
-    uint32_t ah = a >> 16, al = a & 0xFFFFu, bh = b >> 16, bl = b & 0xFFFFu;
-    return ah * bh + ((al * bh) >> 16) + ((ah * bl) >> 16);
-}
-
-/* About u^2 / 2^32 for u < 2^31 (short by 0..1). */
-QL_INLINE uint32_t sq3(uint32_t u)
-{
-    uint32_t uh = u >> 16, ul = u & 0xFFFFu;
-    return uh * uh + ((uh * ul) >> 15);
-}
-
-/* 2^30 / sqrt(x / 2^32) for x in [2^30, 2^32), relative error about 2^-26:
- * the seed of ql__rsqrt_norm and one Newton step from short products. */
-QL_INLINE uint32_t rsq_fast(uint32_t x)
-{
-    unsigned i = (unsigned)(x >> 24) - 64u;
-    uint32_t f = (x >> 8) & 0xFFFFu;
-    uint32_t t0 = ql__rsqrt_table[i], t1 = ql__rsqrt_table[i + 1];
-    uint32_t y = 0x40000000u + ((t0 - (((t0 - t1) * f) >> 16)) << 14);
-    uint32_t u = hi3(x, hi3(y, y)); /* X y^2 in Q4.28 */
-    uint32_t d = u <= 0x10000000u ? 0x10000000u - u : u - 0x10000000u;
-    if (d > 0xFFFFu)
-        d = 0xFFFFu;
-    uint32_t c = ((y >> 15) * d) >> 14;
-    return u <= 0x10000000u ? y + c : y - c;
-}
-
-/* v / |v| in Q2.30 (and |v| in Q16.16 if len), like ql__normalize30 with
- * short products: any v, false and zero for v == 0. */
-static bool nrm30f(ql_vec3 v, ql__v30 *out, ql_fix *len)
-{
-    uint32_t ux = ql__uabs(v.x), uy = ql__uabs(v.y), uz = ql__uabs(v.z);
-    uint32_t m = ux | uy | uz;
-    if (m == 0) {
-        out->x = out->y = out->z = 0;
-        return false;
-    }
-    int sh;
-    unsigned s = ql__clz32(m);
-    if (s == 0) {
-        ux >>= 1;
-        uy >>= 1;
-        uz >>= 1;
-        sh = -1;
-    } else {
-        sh = (int)s - 1;
-        ux <<= sh;
-        uy <<= sh;
-        uz <<= sh;
-    }
-    uint32_t S = sq3(ux) + sq3(uy) + sq3(uz); /* [2^28 - 2, 3 * 2^30) */
-    unsigned k = S < 0x40000000u;
-    uint32_t x = S << (2 * k);
-    if (x < 0x40000000u)
-        x = 0x40000000u; /* S short of 2^28 by the truncation */
-    uint32_t y = rsq_fast(x);
-    uint32_t cx = hi3(ux << k, y), cy = hi3(uy << k, y), cz = hi3(uz << k, y);
-    out->x = v.x < 0 ? -(int32_t)cx : (int32_t)cx;
-    out->y = v.y < 0 ? -(int32_t)cy : (int32_t)cy;
-    out->z = v.z < 0 ? -(int32_t)cz : (int32_t)cz;
-    if (len) {
-        uint32_t L = hi3(x, y);
-        int e = (int)k + sh - 2;
-        if (e <= -2)
-            *len = QL_FIX_MAX;
-        else if (e == -1)
-            *len = L >= 0x40000000u ? QL_FIX_MAX : (ql_fix)(L << 1);
-        else if (e == 0)
-            *len = (ql_fix)L;
-        else
-            *len = (ql_fix)((L + (1u << (e - 1))) >> e);
-    }
-    return true;
-}
-
 /* a*b / 2^32 of two Q2.30 values as a modular word (Q4.28 units). */
 QL_INLINE uint32_t pm(int32_t a, int32_t b)
 {
-    uint32_t p = hi3(ql__uabs(a), ql__uabs(b));
+    uint32_t p = ql__hi3(ql__uabs(a), ql__uabs(b));
     return (a < 0) != (b < 0) ? 0u - p : p;
 }
 
@@ -224,9 +146,9 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
     }
 
     ql__v30 N, V;
-    if (nrm30f(normal, &N, 0) && scene->lights) {
+    if (ql__normalize30(normal, &N, 0) && scene->lights) {
         ql_vec3 to_viewer = scene->local_viewer ? ql_vec3_sub(scene->viewer, point) : scene->viewer;
-        bool have_v = nrm30f(to_viewer, &V, 0) && m->ks != 0;
+        bool have_v = ql__normalize30(to_viewer, &V, 0) && m->ks != 0;
         bool phong = scene->specular_model != QL_SPECULAR_BLINN;
         int32_t nv = have_v && phong ? dot30f(N, V) : 0;
 
@@ -236,18 +158,18 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
             int32_t f28 = ONE28;
 
             if (lt->type == QL_LIGHT_DIRECTIONAL) {
-                if (!nrm30f(lt->position, &L, 0))
+                if (!ql__normalize30(lt->position, &L, 0))
                     continue;
             } else if (lt->type == QL_LIGHT_POINT || lt->type == QL_LIGHT_SPOT) {
                 ql_fix d = 0;
                 bool need_d = (lt->c2 > 0) || (lt->c3 > 0);
-                if (!nrm30f(ql_vec3_sub(lt->position, point), &L, need_d ? &d : 0))
+                if (!ql__normalize30(ql_vec3_sub(lt->position, point), &L, need_d ? &d : 0))
                     continue; /* light at the point: dropped */
                 if (lt->c1 > QL_FIX_ONE || need_d)
                     f28 = attenuation28(lt, d);
                 if (lt->type == QL_LIGHT_SPOT) {
                     ql__v30 D;
-                    if (!nrm30f(lt->spot_direction, &D, 0))
+                    if (!ql__normalize30(lt->spot_direction, &D, 0))
                         continue;
                     /* -L.D: the direction from the light to the point against the axis. */
                     int32_t cs = ql__subs(0, dot30f(L, D));
@@ -271,11 +193,11 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
                 if (!phong) {
                     ql_vec3 h = { L.x / 2 + V.x / 2, L.y / 2 + V.y / 2, L.z / 2 + V.z / 2 };
                     ql__v30 H;
-                    have_s = nrm30f(h, &H, 0); /* L + V = 0: no half vector, S = 0 */
+                    have_s = ql__normalize30(h, &H, 0); /* L + V = 0: no half vector, S = 0 */
                     c = have_s ? dot30f(N, H) : 0;
                 } else {
                     /* R.V = 2 (N.L)(N.V) - L.V (nl > 0), modular: the result is in range. */
-                    uint32_t t = hi3((uint32_t)nl, ql__uabs(nv)) << 3;
+                    uint32_t t = ql__hi3((uint32_t)nl, ql__uabs(nv)) << 3;
                     c = (int32_t)((nv < 0 ? 0u - t : t) - (uint32_t)dot30f(L, V));
                 }
                 if (have_s)
@@ -286,7 +208,7 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
                            (uint32_t)lt->intensity.b) >> 18) == 0)) {
                 /* a = f kd (N.L), b = f ks S in Q4.28, non-negative, <= 2^29. */
                 uint32_t f = (uint32_t)f28;
-                uint32_t a = CLAMP29(hi3(CLAMP29(mulc(f, (uint32_t)m->kd)), (uint32_t)nl) << 2);
+                uint32_t a = CLAMP29(ql__hi3(CLAMP29(mulc(f, (uint32_t)m->kd)), (uint32_t)nl) << 2);
                 uint32_t b = CLAMP29(mulc(CLAMP29(mulc(f, (uint32_t)m->ks)), (uint32_t)S));
 #define CH(acc, od, os, ip)                                                                  \
     {                                                                                        \

@@ -75,13 +75,13 @@ QL_INLINE int32_t ql__subs(int32_t a, int32_t b)
  * tested against the builtin; targets without a clz instruction use it. */
 QL_INLINE unsigned ql__clz32_soft(uint32_t x)
 {
+    /* Leading zeros of a nibble (x >> 28 after the shifts below). */
+    static const uint8_t nib[16] = { 4, 3, 2, 2, 1, 1, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0 };
     unsigned n = 0;
     if (x <= 0x0000FFFFu) { n += 16; x <<= 16; }
     if (x <= 0x00FFFFFFu) { n += 8; x <<= 8; }
     if (x <= 0x0FFFFFFFu) { n += 4; x <<= 4; }
-    if (x <= 0x3FFFFFFFu) { n += 2; x <<= 2; }
-    if (x <= 0x7FFFFFFFu) { n += 1; }
-    return n;
+    return n + nib[x >> 28];
 }
 QL_INLINE unsigned ql__clz32(uint32_t x)
 {
@@ -218,5 +218,36 @@ int32_t ql__pow30(int32_t x30, unsigned n);
 extern const uint16_t ql__rsqrt_table[QL__RSQRT_TABLE_SIZE];
 extern const uint32_t ql__log2_table[QL__LOG2_TABLE_SIZE];
 extern const uint32_t ql__exp2_table[QL__EXP2_TABLE_SIZE];
+
+/* About a*b / 2^32 from three partials (the low one dropped): short of
+ * floor(a*b / 2^32) by 0..2. */
+QL_INLINE uint32_t ql__hi3(uint32_t a, uint32_t b)
+{
+    uint32_t ah = a >> 16, al = a & 0xFFFFu, bh = b >> 16, bl = b & 0xFFFFu;
+    return ah * bh + ((al * bh) >> 16) + ((ah * bl) >> 16);
+}
+
+/* About u^2 / 2^32 for u < 2^31 (short by 0..1). */
+QL_INLINE uint32_t ql__sq3(uint32_t u)
+{
+    uint32_t uh = u >> 16, ul = u & 0xFFFFu;
+    return uh * uh + ((uh * ul) >> 15);
+}
+
+/* 2^30 / sqrt(x / 2^32) for x in [2^30, 2^32), relative error about 2^-26:
+ * the seed of ql__rsqrt_norm and one Newton step from short products. */
+QL_INLINE uint32_t ql__rsq_fast(uint32_t x)
+{
+    unsigned i = (unsigned)(x >> 24) - 64u;
+    uint32_t f = (x >> 8) & 0xFFFFu;
+    uint32_t t0 = ql__rsqrt_table[i], t1 = ql__rsqrt_table[i + 1];
+    uint32_t y = 0x40000000u + ((t0 - (((t0 - t1) * f) >> 16)) << 14);
+    uint32_t u = ql__hi3(x, ql__hi3(y, y) + 1u) + 1u; /* X y^2 in Q4.28 */
+    uint32_t d = u <= 0x10000000u ? 0x10000000u - u : u - 0x10000000u;
+    if (d > 0xFFFFu)
+        d = 0xFFFFu;
+    uint32_t c = ((y >> 15) * d) >> 14;
+    return u <= 0x10000000u ? y + c : y - c;
+}
 
 #endif /* QL_INTERNAL_H */

@@ -106,9 +106,6 @@ bool ql__normalize30(ql_vec3 v, ql__v30 *out, ql_fix *len)
             *len = 0;
         return false;
     }
-    /* Scale so the largest magnitude has bit 30 as its top bit: u = |v| 2^sh.
-     * Only INT32_MIN needs a right shift (its neighbours lose one bit,
-     * 2^-30 of the length). */
     int sh;
     unsigned s = ql__clz32(m);
     if (s == 0) {
@@ -122,25 +119,32 @@ bool ql__normalize30(ql_vec3 v, ql__v30 *out, ql_fix *len)
         uy <<= sh;
         uz <<= sh;
     }
-    /* |u|^2 / 2^32 from the high words of the squares: in [2^28, 3 * 2^30),
-     * short by less than 3 (relative 2^-26.4). */
-    uint32_t S = ql__umulhi(ux, ux) + ql__umulhi(uy, uy) + ql__umulhi(uz, uz);
+    uint32_t S = ql__sq3(ux) + ql__sq3(uy) + ql__sq3(uz); /* [2^28 - 2, 3 * 2^30) */
     unsigned k = S < 0x40000000u;
-    uint32_t x = S << (2 * k); /* [2^30, 2^32) */
-    uint32_t y = ql__rsqrt_norm(x);
-    /* u_i / |u| in Q2.30 = u_i * 2^k * y / 2^32 (u_i < 2^31, so u_i << 1 fits). */
-    uint32_t cx = ql__umulhi(ux << k, y), cy = ql__umulhi(uy << k, y), cz = ql__umulhi(uz << k, y);
-    out->x = v.x < 0 ? -(int32_t)cx : (int32_t)cx;
-    out->y = v.y < 0 ? -(int32_t)cy : (int32_t)cy;
-    out->z = v.z < 0 ? -(int32_t)cz : (int32_t)cz;
+    uint32_t x = S << (2 * k);
+    if (x < 0x40000000u)
+        x = 0x40000000u; /* S short of 2^28 by the truncation */
+    uint32_t y = ql__rsq_fast(x);
+    /* u_i / |u| in Q2.30 = u_i 2^k y / 2^32 from three partials, + 1: the
+     * short products lose 0..3 units, centred on 1.5. */
+    uint32_t yh = y >> 16, yl = y & 0xFFFFu;
+#define QL__COMP(c, u)                                                        \
+    {                                                                         \
+        uint32_t w = (u) << k, wh = w >> 16, wl = w & 0xFFFFu;                \
+        uint32_t r = wh * yh + ((wl * yh) >> 16) + ((wh * yl) >> 16) + 1u;    \
+        out->c = v.c < 0 ? -(int32_t)r : (int32_t)r;                          \
+    }
+    QL__COMP(x, ux)
+    QL__COMP(y, uy)
+    QL__COMP(z, uz)
+#undef QL__COMP
     if (len) {
-        /* |v| = sqrt(X) 2^(32 - k - sh), sqrt(X) 2^30 = x y / 2^32 in [2^29, 2^30). */
-        uint32_t L = ql__umulhi(x, y);
+        uint32_t L = ql__hi3(x, y);
         int e = (int)k + sh - 2;
         if (e <= -2)
             *len = QL_FIX_MAX;
         else if (e == -1)
-            *len = (ql_fix)(L << 1);
+            *len = L >= 0x40000000u ? QL_FIX_MAX : (ql_fix)(L << 1);
         else if (e == 0)
             *len = (ql_fix)L;
         else
@@ -148,6 +152,7 @@ bool ql__normalize30(ql_vec3 v, ql__v30 *out, ql_fix *len)
     }
     return true;
 }
+
 
 ql_vec3 ql_vec3_normalize(ql_vec3 v)
 {
