@@ -94,15 +94,27 @@ static int32_t dot30f(ql__v30 a, ql__v30 b)
     return (int32_t)(acc << 2);
 }
 
-/* Fast channel arithmetic, for non-negative factors below 2^18 (4.0):
- * every term is non-negative, so clamping at 2^29 (2.0 in Q4.28) changes
- * nothing of the result (clamped to 1.0 at the end). */
+/*
+ * Fast channel arithmetic, for colours, k's and Ia in [0, 2) and Ip in
+ * [0, 4): every term is non-negative, so clamping a partial sum at 2^29
+ * (2.0 in Q4.28) changes nothing of the result (clamped to 1.0 at the end).
+ * Ranges (Q4.28): ambient < 2^31 (clamped), a and b < 2^29 + 2^20, a Od + b Os
+ * < 2^31 + 2^22 (clamped to 2^29), its product with Ip < 2^31 + 2^18, the
+ * running sum (kept <= 2^29) plus that < 2^32: no step wraps.
+ */
 #define CLAMP29(v) ((v) > (1u << 29) ? (1u << 29) : (v))
-/* floor(x c / 2^16) for x <= 2^29, c < 2^18 (c's 2 low bits dropped in
- * the low half: 2^-16 relative). */
+/* floor(x c / 2^16) for x < 2^30, c < 2^18 (c's 2 low bits dropped in the
+ * low half: 2^-16 relative). */
 QL_INLINE uint32_t mulc(uint32_t x, uint32_t c)
 {
     return (x >> 16) * c + (((x & 0xFFFFu) * (c >> 2)) >> 14);
+}
+
+/* a - b per component, saturating (ql_vec3_sub inline). */
+QL_INLINE ql_vec3 vsub(ql_vec3 a, ql_vec3 b)
+{
+    ql_vec3 r = { ql__subs(a.x, b.x), ql__subs(a.y, b.y), ql__subs(a.z, b.z) };
+    return r;
 }
 
 /* Q16.16 -> Q2.30 clamped to the representable [-2, 2). */
@@ -121,23 +133,20 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
     if (!scene || !m)
         return out;
 
-    /* Fast channel arithmetic when every colour factor is in [0, 4). */
+    /* Fast channel arithmetic when every colour factor is in [0, 2). */
     uint32_t any = (uint32_t)scene->ambient.r | (uint32_t)scene->ambient.g |
                    (uint32_t)scene->ambient.b | (uint32_t)m->ka | (uint32_t)m->kd |
                    (uint32_t)m->ks | (uint32_t)m->diffuse.r | (uint32_t)m->diffuse.g |
                    (uint32_t)m->diffuse.b | (uint32_t)m->specular.r |
                    (uint32_t)m->specular.g | (uint32_t)m->specular.b;
-    bool fast = (any >> 18) == 0;
+    bool fast = (any >> 17) == 0;
 
     int32_t acc_r, acc_g, acc_b;
     if (fast) {
         uint32_t ka = (uint32_t)m->ka;
-        acc_r = (int32_t)CLAMP29(mulc(CLAMP29(mulc((uint32_t)scene->ambient.r << 12, ka)),
-                                      (uint32_t)m->diffuse.r));
-        acc_g = (int32_t)CLAMP29(mulc(CLAMP29(mulc((uint32_t)scene->ambient.g << 12, ka)),
-                                      (uint32_t)m->diffuse.g));
-        acc_b = (int32_t)CLAMP29(mulc(CLAMP29(mulc((uint32_t)scene->ambient.b << 12, ka)),
-                                      (uint32_t)m->diffuse.b));
+        acc_r = (int32_t)CLAMP29(mulc(mulc((uint32_t)scene->ambient.r << 12, ka), (uint32_t)m->diffuse.r));
+        acc_g = (int32_t)CLAMP29(mulc(mulc((uint32_t)scene->ambient.g << 12, ka), (uint32_t)m->diffuse.g));
+        acc_b = (int32_t)CLAMP29(mulc(mulc((uint32_t)scene->ambient.b << 12, ka), (uint32_t)m->diffuse.b));
     } else {
         /* Ambient: Ia ka Od. */
         acc_r = mul16(mul4(scene->ambient.r, m->ka), m->diffuse.r);
@@ -147,7 +156,7 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
 
     ql__v30 N, V;
     if (ql__normalize30(normal, &N, 0) && scene->lights) {
-        ql_vec3 to_viewer = scene->local_viewer ? ql_vec3_sub(scene->viewer, point) : scene->viewer;
+        ql_vec3 to_viewer = scene->local_viewer ? vsub(scene->viewer, point) : scene->viewer;
         bool have_v = ql__normalize30(to_viewer, &V, 0) && m->ks != 0;
         bool phong = scene->specular_model != QL_SPECULAR_BLINN;
         int32_t nv = have_v && phong ? dot30f(N, V) : 0;
@@ -163,7 +172,7 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
             } else if (lt->type == QL_LIGHT_POINT || lt->type == QL_LIGHT_SPOT) {
                 ql_fix d = 0;
                 bool need_d = (lt->c2 > 0) || (lt->c3 > 0);
-                if (!ql__normalize30(ql_vec3_sub(lt->position, point), &L, need_d ? &d : 0))
+                if (!ql__normalize30(vsub(lt->position, point), &L, need_d ? &d : 0))
                     continue; /* light at the point: dropped */
                 if (lt->c1 > QL_FIX_ONE || need_d)
                     f28 = attenuation28(lt, d);
@@ -208,12 +217,12 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
                            (uint32_t)lt->intensity.b) >> 18) == 0)) {
                 /* a = f kd (N.L), b = f ks S in Q4.28, non-negative, <= 2^29. */
                 uint32_t f = (uint32_t)f28;
-                uint32_t a = CLAMP29(ql__hi3(CLAMP29(mulc(f, (uint32_t)m->kd)), (uint32_t)nl) << 2);
-                uint32_t b = CLAMP29(mulc(CLAMP29(mulc(f, (uint32_t)m->ks)), (uint32_t)S));
+                uint32_t a = ql__hi3(mulc(f, (uint32_t)m->kd), (uint32_t)nl) << 2;
+                uint32_t b = mulc(mulc(f, (uint32_t)m->ks), (uint32_t)S);
 #define CH(acc, od, os, ip)                                                                  \
     {                                                                                        \
-        uint32_t t = CLAMP29(mulc(a, (uint32_t)(od))) + CLAMP29(mulc(b, (uint32_t)(os)));     \
-        uint32_t v = (uint32_t)(acc) + CLAMP29(mulc(CLAMP29(t), (uint32_t)(ip)));            \
+        uint32_t t = mulc(a, (uint32_t)(od)) + mulc(b, (uint32_t)(os));                      \
+        uint32_t v = (uint32_t)(acc) + mulc(CLAMP29(t), (uint32_t)(ip));                     \
         acc = (int32_t)CLAMP29(v);                                                           \
     }
                 CH(acc_r, m->diffuse.r, m->specular.r, lt->intensity.r)
