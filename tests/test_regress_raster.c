@@ -11,6 +11,12 @@
  *    tests/fuzz/crashes/fuzz_raster-fill-rect-x-overflow.
  *    The UB itself is caught by the sanitizer groups of `make test` and
  *    `make test-sanitize-gcc`; every build checks that nothing is written.
+ * 2. ql_raster_rows of a triangle below the screen: "[*row0, *row1) ...
+ *    clipped to [0, height)", but row0 = row1 = the first row of the
+ *    triangle (e.g. [1171, 1171) for a 25-row screen) was returned: empty,
+ *    but not clipped (a caller storing rows in int16_t, or indexing per-row
+ *    tables by row0, goes out of range).  Input:
+ *    tests/fuzz/crashes/fuzz_raster-rows-below-screen.
  */
 #include <stdio.h>
 #include <string.h>
@@ -39,6 +45,23 @@ int main(void)
             memset(ref, 0x5C, sizeof ref);
             QT_CHECK(memcmp(buf, ref, sizeof buf) == 0, "format %u: pixels written right of the screen", f);
         }
+    qt_end();
+
+    qt_case("regress: ql_raster_rows stays within [0, height] for triangles above, below and across the screen");
+    {
+        static const int32_t ys[][3] = {
+            { 20000, 20016, 20100 }, { 25 * 16, 25 * 16 + 1, 30 * 16 }, { -500, -100, -17 },
+            { INT32_MAX, INT32_MAX - 5, INT32_MAX }, { INT32_MIN, INT32_MIN, INT32_MIN + 9 }, { INT32_MIN, 0, INT32_MAX },
+        };
+        for (unsigned i = 0; i < sizeof ys / sizeof ys[0]; i++) {
+            ql_raster_vertex v[3];
+            memset(v, 0, sizeof v);
+            for (int k = 0; k < 3; k++) { v[k].y = ys[i][k]; v[k].x = 16 * k; }
+            int32_t r0 = -7, r1 = -7;
+            ql_raster_rows(&v[0], &v[1], &v[2], 25, &r0, &r1);
+            QT_CHECK(r0 >= 0 && r0 <= 25 && r1 >= r0 && r1 <= 25, "y %d..%d: rows [%d, %d) outside [0, 25]", ys[i][0], ys[i][2], r0, r1);
+        }
+    }
     qt_end();
     return qt_summary();
 }
