@@ -35,8 +35,10 @@
 #define QL__SPAN QL_INLINE void
 #if defined(__GNUC__)
 #define QL__NOINLINE __attribute__((noinline))
+#define QL__ALWAYS_INLINE static inline __attribute__((always_inline))
 #else
 #define QL__NOINLINE
+#define QL__ALWAYS_INLINE static inline
 #endif
 
 /* floor(a / 2^s), 0 <= s <= 31, without shifting a negative value. */
@@ -168,11 +170,20 @@ typedef struct {
     int32_t  e;
     bool     oneg;                 /* o < 0 */
     bool     small;                /* all of dx1..dy2 below 2^11: the fast setup */
+    uint32_t lim;                  /* small: |d| < lim keeps |d dx|, |d dy| < 2^30 */
+    unsigned rsh;                  /* small: 27 + g->e when in [1, 31], else 0 */
+    uint32_t il;                   /* inv = (2^16 + il) 2^15, il in [1, 2^16) */
     int32_t  c0, r0, ox, oy;       /* anchor pixel; its centre minus v0 (subpixels) */
 } ql__geom;
 
+/*
+ * A plane is kept as its value at pixel (0, 0) modulo 2^32 (the anchor
+ * value minus c0 gx + r0 gy): a(col, row) = a + col gx + row gy, the same
+ * value modulo 2^32 as from the anchor, so row and span starts can be
+ * stepped incrementally without changing a bit.
+ */
 typedef struct {
-    uint32_t a;                    /* value at the anchor pixel's centre */
+    uint32_t a;                    /* value at pixel (0, 0), modulo 2^32 */
     uint32_t gx, gy;               /* per pixel, modulo 2^32 */
     uint32_t gx5;                  /* round(gx / 32) modulo 2^32 (packed RGB565) */
 } ql__plane;
@@ -249,7 +260,8 @@ static void ql__plane_init(ql__plane *p, const ql__geom *g, int32_t a0, int32_t 
     p->gx = (uint32_t)gx;
     p->gy = (uint32_t)gy;
     p->gx5 = (uint32_t)(((uint64_t)gx + 16u) >> 5);  /* floor((gx + 16) / 32) mod 2^32 */
-    p->a = (uint32_t)a0 + ql__goff(gx, g->ox) + ql__goff(gy, g->oy);
+    p->a = (uint32_t)a0 + ql__goff(gx, g->ox) + ql__goff(gy, g->oy) -
+           (uint32_t)g->c0 * p->gx - (uint32_t)g->r0 * p->gy;
 }
 
 /*
@@ -263,17 +275,26 @@ QL_INLINE bool ql__grad_fast(const ql__geom *g, int32_t d1, int32_t d2, int32_t 
                              int32_t *out)
 {
     /* num = d1 ea - d2 eb, |d| < 2^27, |e| < 2^11 */
-    int32_t h1 = ql__sar(d1, 12), l1 = d1 - 4096 * h1, h2 = ql__sar(d2, 12), l2 = d2 - 4096 * h2;
-    int32_t nh = h1 * ea - h2 * eb, nl = l1 * ea - l2 * eb;
-    int64_t num = (int64_t)nh * 4096 + nl;
-    uint64_t mag = num < 0 ? 0u - (uint64_t)num : (uint64_t)num;
     int32_t sh = -g->e - 27;
     uint32_t n, q;
-    if (mag >> 32) {
-        n = (uint32_t)(mag >> 6);
-        sh += 6;
+    bool nneg;
+    if ((ql__uabs(d1) | ql__uabs(d2)) < g->lim) {
+        /* Both products below 2^30: num in 32 bits, the same n as below. */
+        int32_t num = d1 * ea - d2 * eb;
+        nneg = num < 0;
+        n = ql__uabs(num);
     } else {
-        n = (uint32_t)mag;
+        int32_t h1 = ql__sar(d1, 12), l1 = d1 - 4096 * h1, h2 = ql__sar(d2, 12), l2 = d2 - 4096 * h2;
+        int32_t nh = h1 * ea - h2 * eb, nl = l1 * ea - l2 * eb;
+        int64_t num = (int64_t)nh * 4096 + nl;
+        uint64_t mag = num < 0 ? 0u - (uint64_t)num : (uint64_t)num;
+        nneg = num < 0;
+        if (mag >> 32) {
+            n = (uint32_t)(mag >> 6);
+            sh += 6;
+        } else {
+            n = (uint32_t)mag;
+        }
     }
     q = ql__umulhi(n, g->inv);
     if (sh >= 0) {
@@ -287,7 +308,7 @@ QL_INLINE bool ql__grad_fast(const ql__geom *g, int32_t d1, int32_t d2, int32_t 
     }
     if (q >= (1u << 27))
         return false;
-    *out = ((num < 0) != g->oneg) ? -(int32_t)q : (int32_t)q;
+    *out = (nneg != g->oneg) ? -(int32_t)q : (int32_t)q;
     return true;
 }
 
@@ -300,15 +321,62 @@ static void ql__plane_set(ql__plane *p, const ql__geom *g, int32_t a0, int32_t a
         p->gx = (uint32_t)gx;
         p->gy = (uint32_t)gy;
         p->gx5 = (uint32_t)ql__sar(gx + 16, 5);
-        p->a = (uint32_t)a0 + (uint32_t)ql__fl16(gx * g->ox + 8) + (uint32_t)ql__fl16(gy * g->oy + 8);
+        p->a = (uint32_t)a0 + (uint32_t)ql__fl16(gx * g->ox + 8) + (uint32_t)ql__fl16(gy * g->oy + 8) -
+               (uint32_t)g->c0 * p->gx - (uint32_t)g->r0 * p->gy;
         return;
     }
     ql__plane_init(p, g, a0, a1, a2);
 }
 
+/*
+ * ql__umulhi(n, inv) for n < 2^31 and inv = (2^16 + il) 2^15 (ql__tri_exact's
+ * reciprocal): floor(n (2^16 + il) / 2^17) with n = nh 2^16 + nl is
+ * floor((n + nh il + floor(nl il / 2^16)) / 2), exact, and the sum stays
+ * below 2^32.  Two 16 x 16 products instead of four.
+ */
+QL_INLINE uint32_t ql__umulhi_inv(uint32_t n, uint32_t il)
+{
+    return (n + (n >> 16) * il + (((n & 0xFFFFu) * il) >> 16)) >> 1;
+}
+
+/*
+ * ql__plane_set for the common small case inline: both numerators in 32
+ * bits (|d| < g->lim) and a right shift (g->rsh != 0); the same arithmetic
+ * as ql__grad_fast on that path, so the same bits.  Anything else goes to
+ * ql__plane_set.
+ */
+QL_INLINE void ql__plane_small(ql__plane *p, const ql__geom *g, int32_t a0, int32_t a1, int32_t a2)
+{
+    int32_t d1 = a1 - a0, d2 = a2 - a0, nx, ny, gx, gy;
+    uint32_t qx, qy;
+    unsigned rs = g->rsh;
+    if ((ql__uabs(d1) | ql__uabs(d2)) >= g->lim || rs == 0) {
+        ql__plane_set(p, g, a0, a1, a2);
+        return;
+    }
+    nx = d1 * g->dy2 - d2 * g->dy1;
+    ny = d2 * g->dx1 - d1 * g->dx2;
+    qx = ql__umulhi_inv(ql__uabs(nx), g->il);
+    qy = ql__umulhi_inv(ql__uabs(ny), g->il);
+    qx = ((qx >> (rs - 1u)) + 1u) >> 1;
+    qy = ((qy >> (rs - 1u)) + 1u) >> 1;
+    if ((qx | qy) >= (1u << 27)) {
+        ql__plane_set(p, g, a0, a1, a2);
+        return;
+    }
+    gx = ((nx < 0) != g->oneg) ? -(int32_t)qx : (int32_t)qx;
+    gy = ((ny < 0) != g->oneg) ? -(int32_t)qy : (int32_t)qy;
+    p->gx = (uint32_t)gx;
+    p->gy = (uint32_t)gy;
+    p->gx5 = (uint32_t)ql__sar(gx + 16, 5);
+    p->a = (uint32_t)a0 + (uint32_t)ql__fl16(gx * g->ox + 8) + (uint32_t)ql__fl16(gy * g->oy + 8) -
+           (uint32_t)g->c0 * p->gx - (uint32_t)g->r0 * p->gy;
+}
+
 QL_INLINE uint32_t ql__plane_at(const ql__plane *p, const ql__geom *g, int32_t col, int32_t row)
 {
-    return p->a + (uint32_t)(col - g->c0) * p->gx + (uint32_t)(row - g->r0) * p->gy;
+    (void)g;
+    return p->a + (uint32_t)col * p->gx + (uint32_t)row * p->gy;
 }
 
 /* -------------------------------------------------------------- triangles */
@@ -327,6 +395,7 @@ typedef struct {
     bool fast;                /* Phong: st->prep is usable */
     bool swap;                /* RGB565_BE on a little-endian CPU */
     uint32_t grb, ggw;        /* Gouraud RGB565: packed per-pixel steps */
+    uint32_t yz, yc[3];       /* the current row's depth (and RGB565 channels) at column 0 */
     ql_shade_tri stri;        /* Phong: its per-triangle scaling */
 } ql__tri;
 
@@ -337,12 +406,6 @@ QL_INLINE ql_rgb ql__shade_pixel(const ql__tri *t, ql_vec3 pos, ql_vec3 n)
     if (t->fast)
         return ql_shade_fast(t->st->prep, &t->stri, pos, n);
     return ql_shade(t->st->scene, t->st->material, pos, n);
-}
-
-/* The 16-bit value to store for an RGB565(_BE) pixel value. */
-QL_INLINE uint16_t ql__px16(bool swap, uint32_t px)
-{
-    return (uint16_t)(swap ? ((px & 0xFFu) << 8) | (px >> 8) : px);
 }
 
 QL_INLINE uint32_t ql__dith(int32_t x, int32_t y)
@@ -369,8 +432,9 @@ QL__SPAN ql__span_flat(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
                        uint8_t *rowp, uint16_t *zp)
 {
     const ql__bandv *v = t->v;
-    uint32_t z = ql__plane_at(&t->z, &t->g, xl, y), gz = t->z.gx;
+    uint32_t z = t->yz + (uint32_t)xl * t->z.gx, gz = t->z.gx;
     int32_t x;
+    (void)y;
     if (v->bpp == 2 && !v->dither) {
         uint32_t c = t->flat[0];
         uint8_t *pe = rowp + 2 * xr;
@@ -476,11 +540,12 @@ QL__SPAN ql__span_g565(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
                        uint8_t *rowp, uint16_t *zp)
 {
     bool swap = t->swap;
-    uint32_t r = ql__plane_at(&t->ch[0], &t->g, xl, y) + 32768u;
-    uint32_t g = ql__plane_at(&t->ch[1], &t->g, xl, y) + 32768u;
-    uint32_t b = ql__plane_at(&t->ch[2], &t->g, xl, y) + 32768u;
-    uint32_t z = ql__plane_at(&t->z, &t->g, xl, y);
+    uint32_t r = t->yc[0] + (uint32_t)xl * t->ch[0].gx + 32768u;
+    uint32_t g = t->yc[1] + (uint32_t)xl * t->ch[1].gx + 32768u;
+    uint32_t b = t->yc[2] + (uint32_t)xl * t->ch[2].gx + 32768u;
+    uint32_t z = t->yz + (uint32_t)xl * t->z.gx;
     uint32_t gz = t->z.gx, grb = t->grb, ggw = t->ggw;
+    (void)y;
     for (;;) {
         int32_t cnt = xr - xl < QL__CHUNK ? xr - xl : QL__CHUNK;
         uint32_t rb = ((r >> 5) << 16) + (b >> 5), gw = g << 10;
@@ -538,10 +603,10 @@ QL__SPAN ql__span_g565(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
         if (xl >= xr)
             return;
         /* Re-anchor the next chunk from the exact planes. */
-        r = ql__plane_at(&t->ch[0], &t->g, xl, y) + 32768u;
-        g = ql__plane_at(&t->ch[1], &t->g, xl, y) + 32768u;
-        b = ql__plane_at(&t->ch[2], &t->g, xl, y) + 32768u;
-        z = ql__plane_at(&t->z, &t->g, xl, y);
+        r = t->yc[0] + (uint32_t)xl * t->ch[0].gx + 32768u;
+        g = t->yc[1] + (uint32_t)xl * t->ch[1].gx + 32768u;
+        b = t->yc[2] + (uint32_t)xl * t->ch[2].gx + 32768u;
+        z = t->yz + (uint32_t)xl * t->z.gx;
     }
 }
 
@@ -687,22 +752,27 @@ typedef struct {
 
 enum { QL__K_FLAT, QL__K_G565, QL__K_G888, QL__K_GANY, QL__K_PHONG };
 
-QL_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
+QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
 {
     const ql__bandv *v = t->v;
+    ql__edge *lft = w->longleft ? &w->el : &w->es, *rgt = w->longleft ? &w->es : &w->el;
+    int32_t row = w->ra, vw = v->w;
+    size_t stride = v->stride;
+    uint8_t *rowp = v->pix + (size_t)(row - v->y0) * stride;
+    uint16_t *zp = v->depth ? v->depth + (size_t)(row - v->y0) * (size_t)vw : 0;
     uint32_t n = 0;
-    int32_t row;
-    for (row = w->ra; row < w->rb; row++) {
-        int32_t xl, xr;
-        if (row == w->rm && row != w->ra)
-            ql__edge_init(&w->es, w->xm, w->ym, w->xb, w->yb, row);
-        xl = w->longleft ? w->el.f : w->es.f;
-        xr = w->longleft ? w->es.f : w->el.f;
+    /* Row values at column 0 (stepped by gy: the same bits as ql__plane_at). */
+    t->yz = t->z.a + (uint32_t)row * t->z.gy;
+    if (kind == QL__K_G565) {
+        t->yc[0] = t->ch[0].a + (uint32_t)row * t->ch[0].gy;
+        t->yc[1] = t->ch[1].a + (uint32_t)row * t->ch[1].gy;
+        t->yc[2] = t->ch[2].a + (uint32_t)row * t->ch[2].gy;
+    }
+    for (;;) {
+        int32_t xl = lft->f, xr = rgt->f;
         if (xl < 0) xl = 0;
-        if (xr > v->w) xr = v->w;
+        if (xr > vw) xr = vw;
         if (xl < xr) {
-            uint8_t *rowp = v->pix + (size_t)(row - v->y0) * v->stride;
-            uint16_t *zp = v->depth ? v->depth + (size_t)(row - v->y0) * (size_t)v->w : 0;
             n += (uint32_t)(xr - xl);
             switch (kind) {
             case QL__K_G565: ql__span_g565(t, row, xl, xr, rowp, zp); break;
@@ -719,10 +789,21 @@ QL_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
                 break;
             }
         }
-        if (row + 1 < w->rb) {
-            ql__edge_step(&w->el);
-            if (row + 1 != w->rm)
-                ql__edge_step(&w->es);
+        if (++row >= w->rb)
+            break;
+        ql__edge_step(&w->el);
+        if (row == w->rm)
+            ql__edge_init(&w->es, w->xm, w->ym, w->xb, w->yb, row);
+        else
+            ql__edge_step(&w->es);
+        rowp += stride;
+        if (zp)
+            zp += vw;
+        t->yz += t->z.gy;
+        if (kind == QL__K_G565) {
+            t->yc[0] += t->ch[0].gy;
+            t->yc[1] += t->ch[1].gy;
+            t->yc[2] += t->ch[2].gy;
         }
     }
     return n;
@@ -829,14 +910,22 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
         t.g.oneg = o < 0;
         t.g.small = ((ql__uabs(t.g.dx1) | ql__uabs(t.g.dy1) | ql__uabs(t.g.dx2) |
                       ql__uabs(t.g.dy2)) >> 11) == 0;
-        t.g.inv = (0xFFFFFFFFu / (m >> 16)) << 15;
+        t.g.il = 0xFFFFFFFFu / (m >> 16);       /* in (2^16, 2^17) */
+        t.g.inv = t.g.il << 15;
+        t.g.il -= 65536u;
+        {
+            uint32_t em = ql__uabs(t.g.dx1) | ql__uabs(t.g.dy1) | ql__uabs(t.g.dx2) | ql__uabs(t.g.dy2);
+            /* em < 2^L: |d| < 2^(30 - L) keeps each product below 2^30 */
+            t.g.lim = em < 128u ? 1u << 23 : em < 512u ? 1u << 21 : 1u << 19;
+        }
+        t.g.rsh = t.g.small && t.g.e > -27 && t.g.e < 5 ? (unsigned)(27 + t.g.e) : 0u;
         t.g.c0 = ql__fl16(x0);
         t.g.r0 = ql__fl16(y0);
         t.g.ox = 16 * t.g.c0 + 8 - x0;
         t.g.oy = 16 * t.g.r0 + 8 - y0;
     }
     if (t.ztest)
-        ql__plane_set(&t.z, &t.g, 256 * s[0]->z + 128, 256 * s[1]->z + 128, 256 * s[2]->z + 128);
+        ql__plane_small(&t.z, &t.g, 256 * s[0]->z + 128, 256 * s[1]->z + 128, 256 * s[2]->z + 128);
     else
         t.z.a = 0, t.z.gx = t.z.gy = t.z.gx5 = 0;
 
@@ -865,7 +954,7 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
             }
         }
         for (k = 0; k < (gray ? 1u : 3u); k++)
-            ql__plane_set(&t.ch[k], &t.g, c[0][k], c[1][k], c[2][k]);
+            ql__plane_small(&t.ch[k], &t.g, c[0][k], c[1][k], c[2][k]);
         t.grb = (t.ch[0].gx5 << 16) + t.ch[2].gx5;
         t.ggw = t.ch[1].gx << 10;
         break;
