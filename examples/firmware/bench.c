@@ -483,16 +483,20 @@ static uint64_t draw_rect(const ql_raster_state *st, int32_t w, uint32_t *pixels
 
 static void bench_spans(void)
 {
-    static const char *const key[3] = { "span.flat", "span.gouraud", "span.phong" };
+    static const char *const key[4] = { "span.flat", "span.gouraud", "span.phong", "span.phong_prep" };
+    static ql_shade_prep prep;
     ql_raster_state st;
     unsigned s;
     static const ql_raster_state zero_st;
     make_scene(1, 0);
-    for (s = 0; s < 3; s++) {
+    if (!ql_shade_prepare(&prep, &q_scene, &q_mat))
+        fw_printf("ql_shade_prepare: the scene is not served by the prepared path\n");
+    for (s = 0; s < 4; s++) {
         uint32_t p_small, p_big;
         uint64_t c_small, c_big;
         st = zero_st;
-        st.shading = (ql_shading)s;
+        st.shading = s < 3 ? (ql_shading)s : QL_SHADE_PHONG;
+        st.prep = s == 3 ? &prep : 0;
         st.depth_test = true;
         st.flat_color.r = QL_FIX_RATIO(1, 2);
         st.flat_color.g = QL_FIX_RATIO(1, 3);

@@ -3,7 +3,8 @@
  * by band for a 240x240 ST7789 panel, as a display driver would.
  *
  * For the teapot and the sphere scene (ports/host/scenes.c) in flat,
- * Gouraud and Phong shading, one frame each: RGB565 big-endian bands with
+ * Gouraud and Phong shading (Phong also through the prepared fast path,
+ * "phong_prep"), one frame each: RGB565 big-endian bands with
  * a 16-bit depth buffer, drawn by ql_draw_band from the frame helper's
  * render callback and pushed through the panel driver (ql_panel_flush)
  * to a bus whose write_data computes a CRC-32 of the pixel bytes (on a
@@ -199,8 +200,12 @@ static void flush(void *user, int32_t x0, int32_t y0, int32_t x1, int32_t y1, co
 
 /* ------------------------------------------------------------- frames */
 
-static int frame(const char *name, qls_scene_id id, const ql_mesh *mesh, ql_shading shading)
+/* shading 0..2: flat, Gouraud, Phong (ql_shade per pixel); 3: Phong with
+ * the prepared fast path (ql_shade_prepare / ql_shade_fast). */
+static int frame(const char *name, qls_scene_id id, const ql_mesh *mesh, unsigned mode)
 {
+    ql_shading shading = mode < 3 ? (ql_shading)mode : QL_SHADE_PHONG;
+    static ql_shade_prep prep;
     const qls_scene_def *def = qls_scene(id);
     ql_mat4 model, view, proj;
     ql_scene scene;
@@ -209,7 +214,8 @@ static int frame(const char *name, qls_scene_id id, const ql_mesh *mesh, ql_shad
     ql_frame fr;
     uint64_t t0, t1, total, fl;
     int rc, pass;
-    static const char *const shade_name[] = { "flat", "gouraud", "phong" };
+    static const char *const names[] = { "flat", "gouraud", "phong", "phong_prep" };
+    const char *sname = names[mode];
 
     qls_model_matrix(def, 0, 1, &model);
     qls_view_matrix(def, &view);
@@ -232,6 +238,13 @@ static int frame(const char *name, qls_scene_id id, const ql_mesh *mesh, ql_shad
     dp.scene = &scene;
     dp.material = &def->material;
     dp.shading = shading;
+    if (mode == 3) {
+        if (!ql_shade_prepare(&prep, &scene, &def->material)) {
+            OUT("frame %s.%s: scene not served by ql_shade_prepare\n", name, sname);
+            return 1;
+        }
+        dp.prep = &prep;
+    }
 
     cfg.format = QL_FMT_RGB565_BE;
     cfg.width = W;
@@ -264,23 +277,23 @@ static int frame(const char *name, qls_scene_id id, const ql_mesh *mesh, ql_shad
         ql_draw_set_cache(&app.draw, cache_slots, cache_tags, FW_CACHE_SLOTS);
 #endif
         if (rc != QL_DRAW_OK) {
-            OUT("frame %s.%s: ql_draw_begin failed (%d)\n", name, shade_name[shading], rc);
+            OUT("frame %s.%s: ql_draw_begin failed (%d)\n", name, sname, rc);
             return 1;
         }
         if (ql_frame_init(&fr, &cfg) != 0 || ql_frame_render(&fr) != 0) {
-            OUT("frame %s.%s: frame setup failed\n", name, shade_name[shading]);
+            OUT("frame %s.%s: frame setup failed\n", name, sname);
             return 1;
         }
         t1 = now();
         if (pass == 0) {
             total = insns(t1 - t0);
             fl = insns(app.flush_ticks);
-            OUT("frame %s.%s crc 0x%08lx insns %lu flush %lu", name, shade_name[shading],
+            OUT("frame %s.%s crc 0x%08lx insns %lu flush %lu", name, sname,
                 (unsigned long)app.crc, (unsigned long)(total - fl), (unsigned long)fl);
 #ifdef QL_FW
             OUT(" (bands of %d rows, %s)\n@ frame.%s.%s %lu0\n@ crc.%s.%s 0x%08lx\n", FW_BAND_ROWS,
                 FW_VERTEX_BUFFER ? "per-frame vertex buffer" : "per-band vertex work", name,
-                shade_name[shading], (unsigned long)(total - fl), name, shade_name[shading],
+                sname, (unsigned long)(total - fl), name, sname,
                 (unsigned long)app.crc);
 #else
             OUT("\n");
@@ -288,14 +301,14 @@ static int frame(const char *name, qls_scene_id id, const ql_mesh *mesh, ql_shad
         }
         if (app.pixel_bytes != (uint32_t)W * H * 2u || app.panel.err != 0) {
             OUT("frame %s.%s: %lu pixel bytes sent (want %u), panel error %d\n", name,
-                shade_name[shading], (unsigned long)app.pixel_bytes, W * H * 2u,
+                sname, (unsigned long)app.pixel_bytes, W * H * 2u,
                 (int)app.panel.err);
             return 1;
         }
 #ifdef QL_FW
         if (pass == 1)
             OUT("@ stack.%s.%s %lu0\nstack %s.%s: deepest ql_draw_band %lu bytes\n", name,
-                shade_name[shading], (unsigned long)app.stack_max, name, shade_name[shading],
+                sname, (unsigned long)app.stack_max, name, sname,
                 (unsigned long)app.stack_max);
 #else
         break;
@@ -333,10 +346,10 @@ int main(void)
     }
     OUT("qlight firmware example: 240x240 RGB565 BE, bands of %d rows, %s\n", FW_BAND_ROWS,
         FW_VERTEX_BUFFER ? "per-frame vertex buffer" : "per-band vertex work");
-    for (s = 0; s < 3; s++)
-        fails += frame("teapot", QLS_SCENE_TEAPOT, &ql_teapot, (ql_shading)s);
-    for (s = 0; s < 3; s++)
-        fails += frame("sphere", QLS_SCENE_SPHERE, &fw_sphere, (ql_shading)s);
-    OUT("qtest: %d passed, %d failed\n", 6 - fails, fails);
+    for (s = 0; s < 4; s++)
+        fails += frame("teapot", QLS_SCENE_TEAPOT, &ql_teapot, s);
+    for (s = 0; s < 4; s++)
+        fails += frame("sphere", QLS_SCENE_SPHERE, &fw_sphere, s);
+    OUT("qtest: %d passed, %d failed\n", 8 - fails, fails);
     return fails ? 1 : 0;
 }

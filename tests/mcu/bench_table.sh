@@ -45,8 +45,8 @@ for m in microbit mps2-an385 mps2-an386 virt; do
       }
       if ("span.flat" in a) {
         printf "   %-26s %10s %10s\n", "per pixel (span)", "-O2", "-Os"
-        split("flat gouraud phong", sp, " ")
-        for (i = 1; i <= 3; i++) printf "   %-26s %10s %10s\n", sp[i], t(a["span." sp[i]]), t(b["span." sp[i]])
+        split("flat gouraud phong phong_prep", sp, " ")
+        for (i = 1; i <= 4; i++) if (("span." sp[i]) in a) printf "   %-26s %10s %10s\n", sp[i], t(a["span." sp[i]]), t(b["span." sp[i]])
       }
       if ("vertex.gouraud" in a) {
         printf "   %-26s %10s %10s\n", "per vertex (transform+light)", "-O2", "-Os"
@@ -54,8 +54,8 @@ for m in microbit mps2-an385 mps2-an386 virt; do
         printf "   %-26s %10s %10s\n", "transform + light (Gouraud)", t(a["vertex.gouraud"]), t(b["vertex.gouraud"])
       }
       hdr = 0
-      split("sphere teapot", sc, " "); split("flat gouraud phong", sh, " ")
-      for (i = 1; i <= 2; i++) for (j = 1; j <= 3; j++) {
+      split("sphere teapot", sc, " "); split("flat gouraud phong phong_prep", sh, " ")
+      for (i = 1; i <= 2; i++) for (j = 1; j <= 4; j++) {
         k = "frame." sc[i] "." sh[j]
         if (!(k in a)) continue
         if (!hdr) { printf "   %-26s %10s %10s %10s %10s %14s\n", "240x240 frame", "-O2", "-Os", "fps@133MHz", "fps@64MHz", "CRC-32"; hdr = 1 }
