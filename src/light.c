@@ -80,17 +80,34 @@ QL_NOINLINE static int32_t attenuation28(const ql_light *lt, ql_fix d)
  * 8-bit channel can show even at shininess 255 (255 * 2^-26 < 2^-17).
  */
 
-/* a*b / 2^32 of two Q2.30 values as a modular word (Q4.28 units). */
-QL_INLINE uint32_t pm(int32_t a, int32_t b)
+/* A unit vector as the magnitudes of its Q2.30 components and, in s, any
+ * values with their signs (those of the vector it came from): a dot
+ * product then needs no absolute values. */
+typedef struct { uint32_t m[3]; int32_t s[3]; } uvec;
+
+QL_NOINLINE static bool unitv(ql_vec3 v, uvec *u, ql_fix *len)
 {
-    uint32_t p = ql__hi3(ql__uabs(a), ql__uabs(b));
-    return (a < 0) != (b < 0) ? 0u - p : p;
+    u->s[0] = v.x;
+    u->s[1] = v.y;
+    u->s[2] = v.z;
+    return ql__normalize_mag(v, u->m, len);
 }
 
-/* a.b of Q2.30 unit vectors in Q2.30 (modular beyond [-2, 2): defined). */
-static int32_t dot30f(ql__v30 a, ql__v30 b)
+/* Signed Q2.30 component i of u. */
+QL_INLINE int32_t ucomp(const uvec *u, int i)
 {
-    uint32_t acc = pm(a.x, b.x) + pm(a.y, b.y) + pm(a.z, b.z);
+    return u->s[i] < 0 ? -(int32_t)u->m[i] : (int32_t)u->m[i];
+}
+
+/* a.b of unit vectors in Q2.30, within about 2^-27 (the sum modular, the
+ * result in range for unit vectors; defined for any). */
+QL_NOINLINE static int32_t udot(const uvec *a, const uvec *b)
+{
+    uint32_t acc = 0;
+    for (int i = 0; i < 3; i++) {
+        uint32_t p = ql__hi3(a->m[i], b->m[i]);
+        acc = (a->s[i] ^ b->s[i]) < 0 ? acc - p : acc + p;
+    }
     return (int32_t)(acc << 2);
 }
 
@@ -154,34 +171,34 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
         acc_b = mul16(mul4(scene->ambient.b, m->ka), m->diffuse.b);
     }
 
-    ql__v30 N, V;
-    if (ql__normalize30(normal, &N, 0) && scene->lights) {
+    uvec N, V;
+    if (unitv(normal, &N, 0) && scene->lights) {
         ql_vec3 to_viewer = scene->local_viewer ? vsub(scene->viewer, point) : scene->viewer;
-        bool have_v = ql__normalize30(to_viewer, &V, 0) && m->ks != 0;
+        bool have_v = unitv(to_viewer, &V, 0) && m->ks != 0;
         bool phong = scene->specular_model != QL_SPECULAR_BLINN;
-        int32_t nv = have_v && phong ? dot30f(N, V) : 0;
+        int32_t nv = have_v && phong ? udot(&N, &V) : 0;
 
         for (unsigned i = 0; i < scene->light_count; i++) {
             const ql_light *lt = &scene->lights[i];
-            ql__v30 L;
+            uvec L;
             int32_t f28 = ONE28;
 
             if (lt->type == QL_LIGHT_DIRECTIONAL) {
-                if (!ql__normalize30(lt->position, &L, 0))
+                if (!unitv(lt->position, &L, 0))
                     continue;
             } else if (lt->type == QL_LIGHT_POINT || lt->type == QL_LIGHT_SPOT) {
                 ql_fix d = 0;
                 bool need_d = (lt->c2 > 0) || (lt->c3 > 0);
-                if (!ql__normalize30(vsub(lt->position, point), &L, need_d ? &d : 0))
+                if (!unitv(vsub(lt->position, point), &L, need_d ? &d : 0))
                     continue; /* light at the point: dropped */
                 if (lt->c1 > QL_FIX_ONE || need_d)
                     f28 = attenuation28(lt, d);
                 if (lt->type == QL_LIGHT_SPOT) {
-                    ql__v30 D;
-                    if (!ql__normalize30(lt->spot_direction, &D, 0))
+                    uvec D;
+                    if (!unitv(lt->spot_direction, &D, 0))
                         continue;
                     /* -L.D: the direction from the light to the point against the axis. */
-                    int32_t cs = ql__subs(0, dot30f(L, D));
+                    int32_t cs = ql__subs(0, udot(&L, &D));
                     if (cs < fix_to_30(lt->spot_cos_cutoff))
                         continue;
                     f28 = mul16(f28, ql__pow30(cs, lt->spot_exponent));
@@ -190,7 +207,7 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
                 continue; /* unknown type: no light */
             }
 
-            int32_t nl = dot30f(N, L);
+            int32_t nl = udot(&N, &L);
             if (nl <= 0)
                 continue;
 
@@ -200,14 +217,16 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
                 int32_t c;
                 bool have_s = true;
                 if (!phong) {
-                    ql_vec3 h = { L.x / 2 + V.x / 2, L.y / 2 + V.y / 2, L.z / 2 + V.z / 2 };
-                    ql__v30 H;
-                    have_s = ql__normalize30(h, &H, 0); /* L + V = 0: no half vector, S = 0 */
-                    c = have_s ? dot30f(N, H) : 0;
+                    ql_vec3 h = { ucomp(&L, 0) / 2 + ucomp(&V, 0) / 2,
+                                  ucomp(&L, 1) / 2 + ucomp(&V, 1) / 2,
+                                  ucomp(&L, 2) / 2 + ucomp(&V, 2) / 2 };
+                    uvec H;
+                    have_s = unitv(h, &H, 0); /* L + V = 0: no half vector, S = 0 */
+                    c = have_s ? udot(&N, &H) : 0;
                 } else {
                     /* R.V = 2 (N.L)(N.V) - L.V (nl > 0), modular: the result is in range. */
                     uint32_t t = ql__hi3((uint32_t)nl, ql__uabs(nv)) << 3;
-                    c = (int32_t)((nv < 0 ? 0u - t : t) - (uint32_t)dot30f(L, V));
+                    c = (int32_t)((nv < 0 ? 0u - t : t) - (uint32_t)udot(&L, &V));
                 }
                 if (have_s)
                     S = ql__pow30(c, m->shininess);

@@ -241,13 +241,79 @@ QL_INLINE uint32_t ql__rsq_fast(uint32_t x)
     unsigned i = (unsigned)(x >> 24) - 64u;
     uint32_t f = (x >> 8) & 0xFFFFu;
     uint32_t t0 = ql__rsqrt_table[i], t1 = ql__rsqrt_table[i + 1];
-    uint32_t y = 0x40000000u + ((t0 - (((t0 - t1) * f) >> 16)) << 14);
-    uint32_t u = ql__hi3(x, ql__hi3(y, y) + 1u) + 1u; /* X y^2 in Q4.28 */
+    uint32_t t = t0 - (((t0 - t1) * f) >> 16); /* seed (1 + t / 2^16) */
+    uint32_t y = 0x40000000u + (t << 14);
+    /* y^2 / 2^32 = 2^28 + 2^13 t + t^2 / 16 exactly (bar the floor). */
+    uint32_t yy = 0x10000000u + (t << 13) + ((t * t) >> 4);
+    uint32_t u = ql__hi3(x, yy) + 1u; /* X y^2 in Q4.28 */
     uint32_t d = u <= 0x10000000u ? 0x10000000u - u : u - 0x10000000u;
     if (d > 0xFFFFu)
         d = 0xFFFFu;
     uint32_t c = ((y >> 15) * d) >> 14;
     return u <= 0x10000000u ? y + c : y - c;
+}
+
+/*
+ * The magnitudes of v / |v| in Q2.30 (the signs are those of v's
+ * components), each within 2^-26 of the exact value, from short products
+ * in 32-bit words; |v| in Q16.16 into len if not NULL (relative error below
+ * 2^-25 before its rounding, saturating).  false and zeros for v == 0.
+ */
+QL_INLINE bool ql__normalize_mag(ql_vec3 v, uint32_t mag[3], ql_fix *len)
+{
+    uint32_t ux = ql__uabs(v.x), uy = ql__uabs(v.y), uz = ql__uabs(v.z);
+    uint32_t m = ux | uy | uz;
+    if (m == 0) {
+        mag[0] = mag[1] = mag[2] = 0;
+        if (len)
+            *len = 0;
+        return false;
+    }
+    int sh;
+    unsigned s = ql__clz32(m);
+    if (s == 0) {
+        ux >>= 1;
+        uy >>= 1;
+        uz >>= 1;
+        sh = -1;
+    } else {
+        sh = (int)s - 1;
+        ux <<= sh;
+        uy <<= sh;
+        uz <<= sh;
+    }
+    uint32_t S = ql__sq3(ux) + ql__sq3(uy) + ql__sq3(uz); /* [2^28 - 2, 3 * 2^30) */
+    unsigned k = S < 0x40000000u;
+    uint32_t x = S << (2 * k);
+    if (x < 0x40000000u)
+        x = 0x40000000u; /* S short of 2^28 by the truncation */
+    uint32_t y = ql__rsq_fast(x);
+    /* u_i / |u| in Q2.30 = u_i 2^k y / 2^32 from three partials, + 1: the
+     * short products lose 0..3 units, centred on 1.5. */
+    uint32_t yh = y >> 16, yl = y & 0xFFFFu;
+#define QL__COMP(c, u)                                                        \
+    {                                                                         \
+        uint32_t w = (u) << k, wh = w >> 16, wl = w & 0xFFFFu;                \
+        uint32_t r = wh * yh + ((wl * yh) >> 16) + ((wh * yl) >> 16) + 1u;    \
+        mag[c] = r;                                                           \
+    }
+    QL__COMP(0, ux)
+    QL__COMP(1, uy)
+    QL__COMP(2, uz)
+#undef QL__COMP
+    if (len) {
+        uint32_t L = ql__hi3(x, y);
+        int e = (int)k + sh - 2;
+        if (e <= -2)
+            *len = QL_FIX_MAX;
+        else if (e == -1)
+            *len = L >= 0x40000000u ? QL_FIX_MAX : (ql_fix)(L << 1);
+        else if (e == 0)
+            *len = (ql_fix)L;
+        else
+            *len = (ql_fix)((L + (1u << (e - 1))) >> e);
+    }
+    return true;
 }
 
 #endif /* QL_INTERNAL_H */

@@ -98,61 +98,13 @@ ql_vec3 ql_vec3_cross(ql_vec3 a, ql_vec3 b)
 
 bool ql__normalize30(ql_vec3 v, ql__v30 *out, ql_fix *len)
 {
-    uint32_t ux = ql__uabs(v.x), uy = ql__uabs(v.y), uz = ql__uabs(v.z);
-    uint32_t m = ux | uy | uz;
-    if (m == 0) {
-        out->x = out->y = out->z = 0;
-        if (len)
-            *len = 0;
-        return false;
-    }
-    int sh;
-    unsigned s = ql__clz32(m);
-    if (s == 0) {
-        ux >>= 1;
-        uy >>= 1;
-        uz >>= 1;
-        sh = -1;
-    } else {
-        sh = (int)s - 1;
-        ux <<= sh;
-        uy <<= sh;
-        uz <<= sh;
-    }
-    uint32_t S = ql__sq3(ux) + ql__sq3(uy) + ql__sq3(uz); /* [2^28 - 2, 3 * 2^30) */
-    unsigned k = S < 0x40000000u;
-    uint32_t x = S << (2 * k);
-    if (x < 0x40000000u)
-        x = 0x40000000u; /* S short of 2^28 by the truncation */
-    uint32_t y = ql__rsq_fast(x);
-    /* u_i / |u| in Q2.30 = u_i 2^k y / 2^32 from three partials, + 1: the
-     * short products lose 0..3 units, centred on 1.5. */
-    uint32_t yh = y >> 16, yl = y & 0xFFFFu;
-#define QL__COMP(c, u)                                                        \
-    {                                                                         \
-        uint32_t w = (u) << k, wh = w >> 16, wl = w & 0xFFFFu;                \
-        uint32_t r = wh * yh + ((wl * yh) >> 16) + ((wh * yl) >> 16) + 1u;    \
-        out->c = v.c < 0 ? -(int32_t)r : (int32_t)r;                          \
-    }
-    QL__COMP(x, ux)
-    QL__COMP(y, uy)
-    QL__COMP(z, uz)
-#undef QL__COMP
-    if (len) {
-        uint32_t L = ql__hi3(x, y);
-        int e = (int)k + sh - 2;
-        if (e <= -2)
-            *len = QL_FIX_MAX;
-        else if (e == -1)
-            *len = L >= 0x40000000u ? QL_FIX_MAX : (ql_fix)(L << 1);
-        else if (e == 0)
-            *len = (ql_fix)L;
-        else
-            *len = (ql_fix)((L + (1u << (e - 1))) >> e);
-    }
-    return true;
+    uint32_t m[3];
+    bool ok = ql__normalize_mag(v, m, len);
+    out->x = v.x < 0 ? -(int32_t)m[0] : (int32_t)m[0];
+    out->y = v.y < 0 ? -(int32_t)m[1] : (int32_t)m[1];
+    out->z = v.z < 0 ? -(int32_t)m[2] : (int32_t)m[2];
+    return ok;
 }
-
 
 ql_vec3 ql_vec3_normalize(ql_vec3 v)
 {
