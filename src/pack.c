@@ -57,7 +57,6 @@ unsigned ql_format_bytes(ql_format fmt)
 bool ql__band_view(const ql_band *b, ql__bandv *v)
 {
     unsigned bpp;
-    int64_t end;
     v->r0 = v->r1 = 0;
     if (!b || !b->pixels || b->width < 1 || b->width > QL_SCREEN_MAX ||
         b->height < 1 || b->height > QL_SCREEN_MAX || b->rows < 0)
@@ -80,9 +79,10 @@ bool ql__band_view(const ql_band *b, ql__bandv *v)
     v->bpp = bpp;
     v->dither = b->dither && b->format != QL_FMT_RGB888;
     v->gamma = b->gamma;
-    end = (int64_t)b->y0 + b->rows;
+    /* r1 = min(y0 + rows, height) without forming y0 + rows (it may
+     * overflow): rows >= 0 and height >= 1, so height - rows cannot. */
     v->r0 = b->y0 < 0 ? 0 : b->y0;
-    v->r1 = end > b->height ? b->height : (int32_t)end;
+    v->r1 = b->y0 >= b->height - b->rows ? b->height : b->y0 + b->rows;
     if (v->r1 < v->r0)
         v->r1 = v->r0;
     return true;

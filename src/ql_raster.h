@@ -26,6 +26,17 @@ typedef struct {
  * no on-screen rows (r0 == r1). */
 bool ql__band_view(const ql_band *b, ql__bandv *v);
 
+/*
+ * ql_raster_triangle on a band already validated by ql__band_view: the
+ * same pixels and return value as ql_raster_triangle(band, st, ...) for
+ * the band v was made from (0 when v has no on-screen rows).  For draw
+ * calls that rasterize many triangles into one band: validate the band
+ * once, then call this per triangle.  st and the vertices must not be NULL.
+ */
+uint32_t ql__raster_tri_view(const ql__bandv *v, const ql_raster_state *st,
+                             const ql_raster_vertex *v0, const ql_raster_vertex *v1,
+                             const ql_raster_vertex *v2);
+
 /* 4x4 Bayer matrix, index (y & 3) * 4 + (x & 3). */
 extern const uint8_t ql__bayer[16];
 

@@ -334,9 +334,15 @@ static void ql__plane_set(ql__plane *p, const ql__geom *g, int32_t a0, int32_t a
  * floor((n + nh il + floor(nl il / 2^16)) / 2), exact, and the sum stays
  * below 2^32.  Two 16 x 16 products instead of four.
  */
-QL_INLINE uint32_t ql__umulhi_inv(uint32_t n, uint32_t il)
+QL_INLINE uint32_t ql__umulhi_inv(uint32_t n, uint32_t inv, uint32_t il)
 {
+#if QL_CONFIG_WIDE_MUL
+    (void)il;
+    return ql__umulhi(n, inv);
+#else
+    (void)inv;
     return (n + (n >> 16) * il + (((n & 0xFFFFu) * il) >> 16)) >> 1;
+#endif
 }
 
 /*
@@ -356,8 +362,8 @@ QL_INLINE void ql__plane_small(ql__plane *p, const ql__geom *g, int32_t a0, int3
     }
     nx = d1 * g->dy2 - d2 * g->dy1;
     ny = d2 * g->dx1 - d1 * g->dx2;
-    qx = ql__umulhi_inv(ql__uabs(nx), g->il);
-    qy = ql__umulhi_inv(ql__uabs(ny), g->il);
+    qx = ql__umulhi_inv(ql__uabs(nx), g->inv, g->il);
+    qy = ql__umulhi_inv(ql__uabs(ny), g->inv, g->il);
     qx = ((qx >> (rs - 1u)) + 1u) >> 1;
     qy = ((qy >> (rs - 1u)) + 1u) >> 1;
     if ((qx | qy) >= (1u << 27)) {
@@ -382,20 +388,21 @@ QL_INLINE uint32_t ql__plane_at(const ql__plane *p, const ql__geom *g, int32_t c
 /* -------------------------------------------------------------- triangles */
 
 typedef struct {
+    /* What the row walks touch first: small offsets (one Thumb-1 load). */
     const ql__bandv *v;
     const ql_raster_state *st;
-    ql__geom g;
-    bool ztest, safe, little;
     ql__plane z;
     ql__plane ch[3];          /* Gouraud: levels << 16 (or I << 8 with gamma) */
+    uint32_t yz, yc[3];       /* the current row's depth (and RGB565 channels) at column 0 */
+    uint32_t grb, ggw;        /* Gouraud RGB565: packed per-pixel steps */
+    uint32_t flat[4];         /* Flat: packed value per x & 3 (one row) */
+    bool ztest, safe, little;
+    bool fast;                /* Phong: st->prep is usable */
+    bool swap;                /* RGB565_BE on a little-endian CPU */
+    ql__geom g;
     uint32_t lev[3];
     ql__plane ph[6];          /* Phong: normal, position, << fb */
     unsigned fbn, fbp;
-    uint32_t flat[4];         /* Flat: packed value per x & 3 (one row) */
-    bool fast;                /* Phong: st->prep is usable */
-    bool swap;                /* RGB565_BE on a little-endian CPU */
-    uint32_t grb, ggw;        /* Gouraud RGB565: packed per-pixel steps */
-    uint32_t yz, yc[3];       /* the current row's depth (and RGB565 channels) at column 0 */
     ql_shade_tri stri;        /* Phong: its per-triangle scaling */
 } ql__tri;
 
@@ -1128,28 +1135,24 @@ static uint32_t ql__tri_clip(const ql__bandv *v, const ql_raster_state *st,
 
 /* ------------------------------------------------------------------ API */
 
-uint32_t ql_raster_triangle(const ql_band *band, const ql_raster_state *st,
-                            const ql_raster_vertex *v0, const ql_raster_vertex *v1,
-                            const ql_raster_vertex *v2)
+uint32_t ql__raster_tri_view(const ql__bandv *pv, const ql_raster_state *st,
+                             const ql_raster_vertex *v0, const ql_raster_vertex *v1,
+                             const ql_raster_vertex *v2)
 {
-    ql__bandv v;
     const ql_raster_vertex *p[3];
-    uint32_t big = 0;
+    uint32_t big;
     int want;
-    unsigned k;
-    if (!st || !v0 || !v1 || !v2 || !ql__band_view(band, &v) || v.r0 >= v.r1)
+    if (pv->r0 >= pv->r1 || (unsigned)st->shading > (unsigned)QL_SHADE_PHONG)
         return 0;
-    if ((unsigned)st->shading > (unsigned)QL_SHADE_PHONG)
-        return 0;
+    big = ql__uabs(v0->x) | ql__uabs(v0->y) | ql__uabs(v1->x) | ql__uabs(v1->y) |
+          ql__uabs(v2->x) | ql__uabs(v2->y);
+    /* Front = negative orientation (counter-clockwise on a y-down screen). */
+    want = st->cull_back ? -1 : 0;
+    if (big < (uint32_t)QL__EXACT)
+        return ql__tri_exact(pv, st, v0, v1, v2, want);
     p[0] = v0;
     p[1] = v1;
     p[2] = v2;
-    for (k = 0; k < 3; k++)
-        big |= (ql__uabs(p[k]->x) | ql__uabs(p[k]->y)) >= (uint32_t)QL__EXACT;
-    /* Front = negative orientation (counter-clockwise on a y-down screen). */
-    want = st->cull_back ? -1 : 0;
-    if (!big)
-        return ql__tri_exact(&v, st, v0, v1, v2, want);
     {
         /* Exact orientation sign with |differences| < 2^32. */
         int64_t dx1 = (int64_t)v1->x - v0->x, dy1 = (int64_t)v1->y - v0->y;
@@ -1168,7 +1171,17 @@ uint32_t ql_raster_triangle(const ql_band *band, const ql_raster_state *st,
          * flipped is dropped rather than drawn. */
         want = sign;
     }
-    return ql__tri_clip(&v, st, p, want);
+    return ql__tri_clip(pv, st, p, want);
+}
+
+uint32_t ql_raster_triangle(const ql_band *band, const ql_raster_state *st,
+                            const ql_raster_vertex *v0, const ql_raster_vertex *v1,
+                            const ql_raster_vertex *v2)
+{
+    ql__bandv v;
+    if (!st || !v0 || !v1 || !v2 || !ql__band_view(band, &v))
+        return 0;
+    return ql__raster_tri_view(&v, st, v0, v1, v2);
 }
 
 void ql_raster_rows(const ql_raster_vertex *v0, const ql_raster_vertex *v1,
