@@ -341,11 +341,12 @@ static void bench_shade(void)
 /* ------------------------------------------------- building blocks */
 
 /* Internal entry points of the library (src/ql_internal.h), measured to
- * show where ql_shade's instructions go. */
+ * show where ql_shade's instructions go.  Weak: if the library renames
+ * them, their rows are left out instead of the bench failing to link. */
 typedef struct { int32_t x, y, z; } bench_v30;
-bool ql__normalize30(ql_vec3 v, bench_v30 *out, ql_fix *len);
-int32_t ql__dot30(bench_v30 a, bench_v30 b);
-int32_t ql__pow30(int32_t x30, unsigned n);
+__attribute__((weak)) bool ql__normalize30(ql_vec3 v, bench_v30 *out, ql_fix *len);
+__attribute__((weak)) int32_t ql__dot30(bench_v30 a, bench_v30 b);
+__attribute__((weak)) int32_t ql__pow30(int32_t x30, unsigned n);
 
 static ql_vec3 to_light[NPTS];
 static bench_v30 unit30[NPTS];
@@ -398,10 +399,8 @@ __attribute__((noipa)) static int32_t pow30_n32(int32_t x, unsigned n)
 static void bench_blocks(void)
 {
     unsigned i;
-    for (i = 0; i < NPTS; i++) {
+    for (i = 0; i < NPTS; i++)
         to_light[i] = ql_vec3_sub(q_lights[0].position, pts[i]);
-        ql__normalize30(to_light[i], &unit30[i], 0);
-    }
     put10("fn.mul", per_call10(loop_ii(ql_fix_mul), loop_ii(e_ii), NPTS));
     put10("fn.div", per_call10(loop_ii(ql_fix_div), loop_ii(e_ii), NPTS));
     put10("fn.sqrt", per_call10(loop_i(ql_fix_sqrt), loop_i(e_i), NPTS));
@@ -409,6 +408,10 @@ static void bench_blocks(void)
     put10("fn.dot", per_call10(loop_vv(ql_vec3_dot), loop_vv(e_vv), NPTS));
     put10("fn.normalize", per_call10(loop_v(ql_vec3_normalize), loop_v(e_v), NPTS));
     put10("fn.spec_pow", per_call10(loop_iu(ql_spec_pow), loop_iu(e_iu), NPTS));
+    if (!ql__normalize30 || !ql__dot30 || !ql__pow30)
+        return;
+    for (i = 0; i < NPTS; i++)
+        ql__normalize30(to_light[i], &unit30[i], 0);
     put10("fn.normalize30", per_call10(loop_n30(ql__normalize30), loop_n30(e_n30), NPTS));
     put10("fn.dot30", per_call10(loop_d30(ql__dot30), loop_d30(e_d30), NPTS));
     {   /* x30 = the Q2.30 cosines of the sphere points, n = 32 */
