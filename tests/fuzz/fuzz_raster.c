@@ -212,7 +212,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     /* The full frame of the same screen (only for valid screens). */
     tband f;
     memset(&f, 0, sizeof f);
-    int have_full = t.valid;
+    /* (a valid screen from any int32 size can be 32767 x 32767: no full frame of that) */
+    int have_full = t.valid && (int64_t)W * H <= 256 * 256;
     if (have_full) {
         f.bpp = bpp;
         f.stride = (size_t)W * bpp;
