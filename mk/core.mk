@@ -18,3 +18,6 @@ $(RENDER_BIN): examples/minimal/render.c $(LIB)
 	$(CC) $(QL_HOST_FLAGS) $(CFLAGS) $(SAN) $< -o $@ $(LIB) $(LDFLAGS)
 TEST_BINS += $(RENDER_BIN)
 TEST_CHECKS += "tests/scripts/check-render-example.sh $(RENDER_BIN)"
+
+# The README's firmware example compiles for Cortex-M0+ warning-free.
+TEST_CHECKS += "arm-none-eabi-gcc -mcpu=cortex-m0plus -mthumb -std=c99 -ffreestanding $(QL_WARN) -Werror -Iinclude -c examples/firmware/readme_band.c -o $(BUILD)/readme_band.o"
