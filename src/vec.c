@@ -155,6 +155,9 @@ ql_fix ql_vec3_length(ql_vec3 v)
  * One component of R = 2 (N.L) N - L, exact then rounded once: D is the
  * exact N.L in Q32 (sign + 64-bit magnitude, below 3 * 2^62), so the term
  * 2 D n / 2^32 needs a 96-bit product, formed from two 32x32 products.
+ * With P = |D n| = q 2^31 + r, R = +-(q + r / 2^31) - l exactly; the
+ * integer part and the fraction r are rounded together (ties away from
+ * zero, of R itself).
  */
 static int32_t reflect1(bool dneg, uint64_t dmag, int32_t n, int32_t l)
 {
@@ -164,27 +167,15 @@ static int32_t reflect1(bool dneg, uint64_t dmag, int32_t n, int32_t l)
     uint64_t hi = ql__umul64((uint32_t)(dmag >> 32), nm); /* P = hi 2^32 + lo, hi < 2^62 */
     if (hi >= 0x80000000u)
         return neg ? INT32_MIN : INT32_MAX; /* |2 D n| / 2^32 >= 2^32 > any l */
-    /* R = s P / 2^31 - l, rounded once: P / 2^31 = A + f with
-     * A = 2 hi + lo / 2^31 (below 2^35) and f = (lo mod 2^31) / 2^31. */
-    int64_t A = (int64_t)(2u * hi + (lo >> 31));
-    uint32_t f = (uint32_t)lo & 0x7FFFFFFFu;
-    int64_t I; /* R = I + f' with f' = rem / 2^31 in [0, 1) */
-    uint32_t rem;
-    if (!neg) {
-        I = A - l;
-        rem = f;
-    } else if (f == 0) {
-        I = -A - l;
-        rem = 0;
-    } else {
-        I = -A - l - 1;
-        rem = 0x80000000u - f;
-    }
-    /* Nearest, ties away from zero: up from a non-negative I when
-     * f' >= 1/2; towards zero from a negative one only when f' > 1/2. */
-    if (rem != 0 && (I >= 0 ? rem >= 0x40000000u : rem > 0x40000000u))
-        I += 1;
-    return ql__sat64(I);
+    /* q = floor(P / 2^31) below 2^34, r = P mod 2^31. */
+    uint64_t q = 2u * hi + (lo >> 31);
+    uint32_t r = (uint32_t)lo & 0x7FFFFFFFu;
+    int64_t sv = neg ? -(int64_t)q - l : (int64_t)q - l;
+    if (!neg)
+        sv += sv >= 0 ? (r >= 0x40000000u) : (r > 0x40000000u);
+    else
+        sv -= sv <= 0 ? (r >= 0x40000000u) : (r > 0x40000000u);
+    return ql__sat64(sv);
 }
 
 ql_vec3 ql_vec3_reflect(ql_vec3 l, ql_vec3 n)
