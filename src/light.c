@@ -103,11 +103,11 @@ QL_INLINE int32_t ucomp(const uvec *u, int i)
  * result in range for unit vectors; defined for any). */
 QL_NOINLINE static int32_t udot(const uvec *a, const uvec *b)
 {
-    uint32_t acc = 0;
-    for (int i = 0; i < 3; i++) {
-        uint32_t p = ql__hi3(a->m[i], b->m[i]);
-        acc = (a->s[i] ^ b->s[i]) < 0 ? acc - p : acc + p;
-    }
+    uint32_t p0 = ql__hi3(a->m[0], b->m[0]), p1 = ql__hi3(a->m[1], b->m[1]);
+    uint32_t p2 = ql__hi3(a->m[2], b->m[2]);
+    uint32_t acc = (a->s[0] ^ b->s[0]) < 0 ? 0u - p0 : p0;
+    acc = (a->s[1] ^ b->s[1]) < 0 ? acc - p1 : acc + p1;
+    acc = (a->s[2] ^ b->s[2]) < 0 ? acc - p2 : acc + p2;
     return (int32_t)(acc << 2);
 }
 
