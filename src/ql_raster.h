@@ -37,6 +37,38 @@ uint32_t ql__raster_tri_view(const ql__bandv *v, const ql_raster_state *st,
                              const ql_raster_vertex *v0, const ql_raster_vertex *v1,
                              const ql_raster_vertex *v2);
 
+/*
+ * floor((2^32 - 1) / d) for d in [2^15, 2^16), exact, with 32-bit products
+ * only (no division: a call of about 120 instructions on Cortex-M0).
+ * u ~ 2^31 / d from the linear estimate 2^15 (48 - 32 D) / 17, D = d / 2^16,
+ * two Newton steps u += u (2^31 - d u) / 2^31 (each d u < 2^32, error
+ * terms truncated), then q = 2 u corrected against its remainder (at most
+ * three steps; tests/test_raster checks every d).
+ */
+QL_INLINE uint32_t ql__recip16(uint32_t d)
+{
+    uint32_t u = 92521u - ((d * 61681u) >> 16), p, q, r;
+    int i;
+    for (i = 0; i < 2; i++) {
+        p = d * u;
+        if (p <= 0x80000000u)
+            u += (u * ((0x80000000u - p) >> 12)) >> 19;
+        else
+            u -= (u * ((p - 0x80000000u) >> 12)) >> 19;
+    }
+    q = 2u * u;
+    r = 0xFFFFFFFFu - q * d;          /* true remainder modulo 2^32 */
+    while (r >> 31) {                 /* q too big */
+        q--;
+        r += d;
+    }
+    while (r >= d) {
+        q++;
+        r -= d;
+    }
+    return q;
+}
+
 /* 4x4 Bayer matrix, index (y & 3) * 4 + (x & 3). */
 extern const uint8_t ql__bayer[16];
 

@@ -769,7 +769,8 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
     uint16_t *zp = v->depth ? v->depth + (size_t)(row - v->y0) * (size_t)vw : 0;
     uint32_t n = 0;
     /* Row values at column 0 (stepped by gy: the same bits as ql__plane_at). */
-    t->yz = t->z.a + (uint32_t)row * t->z.gy;
+    if (kind == QL__K_FLAT || kind == QL__K_G565)
+        t->yz = t->z.a + (uint32_t)row * t->z.gy;
     if (kind == QL__K_G565) {
         t->yc[0] = t->ch[0].a + (uint32_t)row * t->ch[0].gy;
         t->yc[1] = t->ch[1].a + (uint32_t)row * t->ch[1].gy;
@@ -806,7 +807,8 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
         rowp += stride;
         if (zp)
             zp += vw;
-        t->yz += t->z.gy;
+        if (kind == QL__K_FLAT || kind == QL__K_G565)
+            t->yz += t->z.gy;
         if (kind == QL__K_G565) {
             t->yc[0] += t->ch[0].gy;
             t->yc[1] += t->ch[1].gy;
@@ -913,11 +915,19 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
     /* Reciprocal of |o| and the anchor. */
     {
         uint64_t mag = o < 0 ? 0u - (uint64_t)o : (uint64_t)o;
-        uint32_t m = ql__norm64(mag, &t.g.e);
+        uint32_t m;
+        if ((mag >> 32) == 0) {
+            /* as ql__norm64 for |o| < 2^32 */
+            unsigned sz = ql__clz32((uint32_t)mag);
+            t.g.e = -(int32_t)sz;
+            m = (uint32_t)mag << sz;
+        } else {
+            m = ql__norm64(mag, &t.g.e);
+        }
         t.g.oneg = o < 0;
         t.g.small = ((ql__uabs(t.g.dx1) | ql__uabs(t.g.dy1) | ql__uabs(t.g.dx2) |
                       ql__uabs(t.g.dy2)) >> 11) == 0;
-        t.g.il = 0xFFFFFFFFu / (m >> 16);       /* in (2^16, 2^17) */
+        t.g.il = ql__recip16(m >> 16);          /* floor((2^32 - 1) / (m >> 16)), in (2^16, 2^17) */
         t.g.inv = t.g.il << 15;
         t.g.il -= 65536u;
         {
@@ -943,6 +953,19 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
         t.lev[0] = t.lev[1] = t.lev[2] = 255u;
         if (v->bpp == 2)
             t.lev[0] = t.lev[2] = 31u, t.lev[1] = 63u;
+        if (!gray && !v->gamma) {
+            /* The common case straight into the planes (same values as below). */
+            const uint32_t lr = t.lev[0], lg = t.lev[1];
+            ql__plane_small(&t.ch[0], &t.g, (int32_t)(lr * ql__chan(s[0]->color.r)),
+                            (int32_t)(lr * ql__chan(s[1]->color.r)), (int32_t)(lr * ql__chan(s[2]->color.r)));
+            ql__plane_small(&t.ch[1], &t.g, (int32_t)(lg * ql__chan(s[0]->color.g)),
+                            (int32_t)(lg * ql__chan(s[1]->color.g)), (int32_t)(lg * ql__chan(s[2]->color.g)));
+            ql__plane_small(&t.ch[2], &t.g, (int32_t)(lr * ql__chan(s[0]->color.b)),
+                            (int32_t)(lr * ql__chan(s[1]->color.b)), (int32_t)(lr * ql__chan(s[2]->color.b)));
+            t.grb = (t.ch[0].gx5 << 16) + t.ch[2].gx5;
+            t.ggw = t.ch[1].gx << 10;
+            break;
+        }
         for (k = 0; k < 3; k++) {
             uint32_t r = ql__chan(s[k]->color.r), g = ql__chan(s[k]->color.g),
                      b = ql__chan(s[k]->color.b);

@@ -17,6 +17,7 @@
 #include <qlight/frame.h>
 #include <qlight/light.h>
 #include "qtest.h"
+#include "../src/ql_raster.h"   /* internal: ql__recip16, ql__raster_tri_view */
 
 #define SW 64
 #define SH 48
@@ -1226,6 +1227,64 @@ static void test_frame(void)
     qt_end();
 }
 
+/* ---------------------------------------------------------- internals */
+
+static void test_internal(void)
+{
+    uint32_t d, bad = 0, first = 0;
+    qt_rng r = { 0x5EED0077u };
+    uint64_t i, n = qt_scaled(20000), diff = 0, drawn = 0;
+    static uint16_t pa[SW * SH], pb[SW * SH], za[SW * SH], zb[SW * SH];
+    qt_case("internal: ql__recip16(d) = floor((2^32 - 1) / d) for every d in [2^15, 2^16)");
+    for (d = 32768u; d < 65536u; d++)
+        if (ql__recip16(d) != 0xFFFFFFFFu / d && bad++ == 0)
+            first = d;
+    QT_CHECK(bad == 0, "%u wrong, first d = %u", bad, first);
+    qt_end();
+
+    qt_case("internal: ql__raster_tri_view on a validated band = ql_raster_triangle (pixels, depth, count)");
+    for (i = 0; i < n; i++) {
+        ql_band ba, bb;
+        ql__bandv bv;
+        ql_raster_state st;
+        vtx v[3];
+        int k;
+        uint32_t ca, cb;
+        int32_t y0 = qt_range(&r, -8, SH), rows = qt_range(&r, 0, SH);
+        if (i % 32 == 0) {
+            memset(pa, 0, sizeof pa);
+            memset(za, 0xFF, sizeof za);
+            memcpy(pb, pa, sizeof pa);
+            memcpy(zb, za, sizeof za);
+        }
+        ql_band_init(&ba, QL_FMT_RGB565_BE, SW, SH, y0, rows, pa, za);
+        ql_band_init(&bb, QL_FMT_RGB565_BE, SW, SH, y0, rows, pb, zb);
+        memset(&st, 0, sizeof st);
+        st.shading = (ql_shading)qt_range(&r, 0, 1);
+        st.depth_test = true;
+        st.cull_back = (qt_u32(&r) & 1) != 0;
+        st.flat_color.r = QL_FIX_ONE / 3;
+        for (k = 0; k < 3; k++) {
+            int32_t sz = (qt_u32(&r) & 1) ? 16 * 6 : 16 * SW;
+            v[k] = VR(&r, -sz, 16 * SW + sz, -sz, 16 * SH + sz);
+            v[k].z = (uint16_t)qt_range(&r, 0, 65535);
+            v[k].color.r = qt_range(&r, 0, QL_FIX_ONE);
+            v[k].color.g = qt_range(&r, 0, QL_FIX_ONE);
+            v[k].color.b = qt_range(&r, 0, QL_FIX_ONE);
+        }
+        ca = ql_raster_triangle(&ba, &st, &v[0], &v[1], &v[2]);
+        cb = ql__band_view(&bb, &bv) ? ql__raster_tri_view(&bv, &st, &v[0], &v[1], &v[2]) : 0;
+        drawn += ca;
+        if (ca != cb || memcmp(pa, pb, sizeof pa) || memcmp(za, zb, sizeof za))
+            diff++;
+    }
+    printf("  %llu triangles, %llu pixels covered, %llu differing\n", (unsigned long long)n,
+           (unsigned long long)drawn, (unsigned long long)diff);
+    QT_CHECK(diff == 0 && drawn > 0, "%llu triangles differ (%llu pixels drawn)",
+             (unsigned long long)diff, (unsigned long long)drawn);
+    qt_end();
+}
+
 int main(void)
 {
     setup_scene();
@@ -1240,5 +1299,6 @@ int main(void)
     test_bands();
     test_guard();
     test_frame();
+    test_internal();
     return qt_summary();
 }
