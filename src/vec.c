@@ -36,6 +36,68 @@ QL_INLINE int32_t acc_round30(acc64 acc)
     return ql__sat_mag64((mag + 0x20000000u) >> 30, neg);
 }
 
+#if !QL_CONFIG_WIDE_MUL
+/*
+ * The same sums in 32-bit words (armv6-m): each product as hi:lo from four
+ * 16x16 partials, added with explicit carries to the positive or the
+ * negative pair; the difference rounded once at bit S.  Same bits.
+ */
+typedef struct { uint32_t plo, phi, nlo, nhi; } acc32;
+
+#if defined(__GNUC__)
+#define QL__ALWAYS_INLINE static inline __attribute__((always_inline))
+#else
+#define QL__ALWAYS_INLINE static inline
+#endif
+
+QL__ALWAYS_INLINE void acc32_mul(acc32 *acc, int32_t a, int32_t b)
+{
+    uint32_t ua = ql__uabs(a), ub = ql__uabs(b);
+    uint32_t al = ua & 0xFFFFu, ah = ua >> 16, bl = ub & 0xFFFFu, bh = ub >> 16;
+    uint32_t lh = al * bh, mid = lh + ah * bl;
+    uint32_t hi = ah * bh + (mid >> 16) + (mid < lh ? 0x10000u : 0u);
+    uint32_t ll = al * bl, lo = ll + (mid << 16);
+    hi += lo < ll;
+    if ((a < 0) != (b < 0)) {
+        acc->nlo += lo;
+        acc->nhi += hi + (acc->nlo < lo);
+    } else {
+        acc->plo += lo;
+        acc->phi += hi + (acc->plo < lo);
+    }
+}
+
+/* round(acc / 2^S), ties away from zero, saturating; 1 <= S <= 31. */
+QL__ALWAYS_INLINE int32_t acc32_round(acc32 acc, unsigned S)
+{
+    bool neg = acc.nhi > acc.phi || (acc.nhi == acc.phi && acc.nlo > acc.plo);
+    uint32_t hi, lo;
+    if (neg) {
+        lo = acc.nlo - acc.plo;
+        hi = acc.nhi - acc.phi - (acc.nlo < acc.plo);
+    } else {
+        lo = acc.plo - acc.nlo;
+        hi = acc.phi - acc.nhi - (acc.plo < acc.nlo);
+    }
+    uint32_t lr = lo + (1u << (S - 1));
+    hi += lr < lo;
+    if (hi >= (1u << (S - 1)))
+        return neg ? INT32_MIN : INT32_MAX;
+    uint32_t mag = (hi << (32 - S)) | (lr >> S);
+    return neg ? -(int32_t)mag : (int32_t)mag;
+}
+
+QL_INLINE int32_t dot3_round(int32_t ax, int32_t ay, int32_t az, int32_t bx, int32_t by,
+                             int32_t bz, unsigned S)
+{
+    acc32 acc = { 0, 0, 0, 0 };
+    acc32_mul(&acc, ax, bx);
+    acc32_mul(&acc, ay, by);
+    acc32_mul(&acc, az, bz);
+    return acc32_round(acc, S);
+}
+#endif
+
 ql_vec3 ql_vec3_add(ql_vec3 a, ql_vec3 b)
 {
     ql_vec3 r = { ql__adds(a.x, b.x), ql__adds(a.y, b.y), ql__adds(a.z, b.z) };
@@ -56,20 +118,28 @@ ql_vec3 ql_vec3_scale(ql_vec3 v, ql_fix s)
 
 ql_fix ql_vec3_dot(ql_vec3 a, ql_vec3 b)
 {
+#if !QL_CONFIG_WIDE_MUL
+    return dot3_round(a.x, a.y, a.z, b.x, b.y, b.z, 16);
+#else
     acc64 acc = { 0, 0 };
     acc_mul(&acc, a.x, b.x);
     acc_mul(&acc, a.y, b.y);
     acc_mul(&acc, a.z, b.z);
     return acc_round16(acc);
+#endif
 }
 
 int32_t ql__dot30(ql__v30 a, ql__v30 b)
 {
+#if !QL_CONFIG_WIDE_MUL
+    return dot3_round(a.x, a.y, a.z, b.x, b.y, b.z, 30);
+#else
     acc64 acc = { 0, 0 };
     acc_mul(&acc, a.x, b.x);
     acc_mul(&acc, a.y, b.y);
     acc_mul(&acc, a.z, b.z);
     return acc_round30(acc);
+#endif
 }
 
 ql_vec3 ql_vec3_cross(ql_vec3 a, ql_vec3 b)
