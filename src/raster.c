@@ -706,6 +706,9 @@ QL__SPAN ql__span_phong(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
     uint32_t bn = 0x80000000u + ((1u << t->fbn) >> 1), cn = 0x80000000u >> t->fbn;
     uint32_t bp = 0x80000000u + ((1u << t->fbp) >> 1), cp = 0x80000000u >> t->fbp;
     unsigned fbn = t->fbn, fbp = t->fbp;
+    /* the steps as locals: stack slots are one load on Thumb-1 */
+    const uint32_t gn0 = t->ph[0].gx, gn1 = t->ph[1].gx, gn2 = t->ph[2].gx;
+    const uint32_t gp0 = t->ph[3].gx, gp1 = t->ph[4].gx, gp2 = t->ph[5].gx;
     /* Direct packing unless dither or gamma ask for ql__pack. */
     int direct = v->dither || v->gamma ? -1 : (int)v->fmt;
     bool swap = v->fmt == QL_FMT_RGB565_BE && t->little;
@@ -718,12 +721,12 @@ QL__SPAN ql__span_phong(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
             uint32_t r, g, b;
             if (t->ztest)
                 zp[x] = (uint16_t)(z >> 8);
-            nn.x = (ql_fix)(((n0 + k * t->ph[0].gx + bn) >> fbn) - cn);
-            nn.y = (ql_fix)(((n1 + k * t->ph[1].gx + bn) >> fbn) - cn);
-            nn.z = (ql_fix)(((n2 + k * t->ph[2].gx + bn) >> fbn) - cn);
-            pp.x = (ql_fix)(((p0 + k * t->ph[3].gx + bp) >> fbp) - cp);
-            pp.y = (ql_fix)(((p1 + k * t->ph[4].gx + bp) >> fbp) - cp);
-            pp.z = (ql_fix)(((p2 + k * t->ph[5].gx + bp) >> fbp) - cp);
+            nn.x = (ql_fix)(((n0 + k * gn0 + bn) >> fbn) - cn);
+            nn.y = (ql_fix)(((n1 + k * gn1 + bn) >> fbn) - cn);
+            nn.z = (ql_fix)(((n2 + k * gn2 + bn) >> fbn) - cn);
+            pp.x = (ql_fix)(((p0 + k * gp0 + bp) >> fbp) - cp);
+            pp.y = (ql_fix)(((p1 + k * gp1 + bp) >> fbp) - cp);
+            pp.z = (ql_fix)(((p2 + k * gp2 + bp) >> fbp) - cp);
             c = ql__shade_pixel(t, pp, nn);
             /* shading results are in [0, 1]: no clamp needed */
             r = (uint32_t)c.r, g = (uint32_t)c.g, b = (uint32_t)c.b;
