@@ -161,8 +161,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     size_t eff = stride ? stride : (size_t)Wa * bpp_alloc;
     int32_t rows_a = rows < 0 ? 0 : rows > 64 ? 64 : rows;
-    if (rows > 64 && !bad_size && W <= SMAX)
-        rows = 64; /* buffer must hold rows * stride */
+    if (rows > 64)
+        rows = 64; /* the buffer must hold rows * stride (negative rows stay: invalid bands) */
     int misalign = (h1 & 0x08u) != 0;
 
     tband t;
@@ -190,8 +190,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     t.valid = t.b.pixels && W >= 1 && W <= QL_SCREEN_MAX && H >= 1 && H <= QL_SCREEN_MAX && rows >= 0 &&
               bpp != 0 && (stride == 0 || stride >= (size_t)W * bpp) &&
               !(bpp == 2 && ((((uintptr_t)t.b.pixels) | stride) & 1u));
-    if (t.valid && (size_t)rows > (size_t)rows_a)
-        t.valid = 0, t.b.rows = rows_a; /* never hand the library more rows than allocated */
     if (t.valid) {
         t.bpp = bpp;
         t.stride = eff;
@@ -200,8 +198,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         t.r1 = end > H ? H : (int32_t)end;
         if (t.r1 < t.r0) t.r1 = t.r0;
     }
-    if (!t.valid && t.b.rows > rows_a)
-        t.b.rows = rows_a;
     /* ql_band_init agrees on validity (for the stride 0 / aligned case it covers). */
     if (stride == 0 && t.b.pixels) {
         ql_band tmp;
