@@ -62,14 +62,15 @@ QL_NOINLINE static int32_t attenuation28(const ql_light *lt, ql_fix d)
     D = D + t3 < D ? UINT64_MAX : D + t3;
     if (D <= ((uint64_t)1 << 32))
         return ONE28;
-    if (D < ((uint64_t)1 << 39)) {
-        /* Denominator below 128: divide in Q24 for a 2^-24 relative error. */
-        uint32_t den24 = (uint32_t)((D + 0x80u) >> 8);
-        return (int32_t)ql__divfrac(1u << 24, den24, 28);
-    }
-    uint64_t den16 = (D + 0x8000u) >> 16;
-    uint32_t dn = den16 > 0xFFFFFFFFu ? 0xFFFFFFFFu : (uint32_t)den16;
-    return (int32_t)ql__divfrac(1u << 16, dn, 28);
+    /* 2^60 / D by a reciprocal square root, squared: D = x 2^(32 - e) with
+     * x in [2^30, 2^32) (e even, <= 30), y = 2^30 / sqrt(x / 2^32) within
+     * 2^-26, so 2^60 / D = (y^2 / 2^32) 2^(e - 32), relative error about
+     * 2^-25 (no division loop). */
+    uint32_t dh = (uint32_t)(D >> 32), dl = (uint32_t)D; /* dh >= 1 */
+    unsigned e = ql__clz32(dh) & ~1u;
+    uint32_t x = e == 0 ? dh : (dh << e) | (dl >> (32u - e));
+    uint32_t y = ql__rsq_fast(x);
+    return (int32_t)(ql__umulhi(y, y) >> (32u - e));
 }
 
 /*

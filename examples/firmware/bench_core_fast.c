@@ -7,7 +7,8 @@
  * inputs as examples/firmware/bench.c: the grid over the visible disc of
  * the unit sphere, camera (0, 0, 3), point light (2, 2, 3) with c1 = 1,
  * material (0.8, 0.3, 0.2) / 1, ka 1, kd 0.9, ks 0.6, n = 32; the
- * two-light cases add a directional light from (-1, 0.5, 1), 0.5) minus
+ * two-light cases add a directional light from (-1, 0.5, 1), 0.5; _att:
+ * c2 = 0.1, c3 = 0.01 besides c1 = 1) minus
  * the same loop calling an empty function of the same signature, per call,
  * in tenths of an instruction.  ql_shade_fast is measured with one
  * prepared triangle covering every sample point (the per-pixel cost as a
@@ -219,6 +220,11 @@ int main(void)
         make_scene(cases[c].nl, cases[c].blinn, 1);
         show(cases[c].key, per_call10(loop_shade(ql_shade), loop_shade(empty_shade), NPTS));
     }
+    /* the point light with distance attenuation: c1 = 1, c2 = 0.1, c3 = 0.01 */
+    make_scene(1, 0, 1);
+    lights[0].c2 = Q(0.1);
+    lights[0].c3 = Q(0.01);
+    show("shade.1p_phong_att", per_call10(loop_shade(ql_shade), loop_shade(empty_shade), NPTS));
     for (c = 0; c < 4; c++) {
         static const char *keys[4] = { "fast.1p_phong_local", "fast.1p_blinn_local",
                                        "fast.2l_phong_local", "fast.1p_phong_infinite" };
