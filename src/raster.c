@@ -1229,6 +1229,8 @@ void ql_raster_rows(const ql_raster_vertex *v0, const ql_raster_vertex *v1,
                   ((int64_t)1 << 31));
     b = (int32_t)((int64_t)(((uint64_t)((int64_t)hi + 7) + ((uint64_t)1 << 35)) >> 4) -
                   ((int64_t)1 << 31));
+    /* Both ends clipped to [0, height]; an empty range stays empty. */
+    if (a > height) a = height;
     if (a < 0) a = 0;
     if (b > height) b = height;
     if (b < a) b = a;
