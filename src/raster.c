@@ -356,7 +356,9 @@ QL_INLINE void ql__plane_small(ql__plane *p, const ql__geom *g, int32_t a0, int3
     int32_t d1 = a1 - a0, d2 = a2 - a0, nx, ny, gx, gy;
     uint32_t qx, qy;
     unsigned rs = g->rsh;
-    if ((ql__uabs(d1) | ql__uabs(d2)) >= g->lim || rs == 0) {
+    /* |d| < lim (a power of two) as one unsigned compare each */
+    if ((uint32_t)d1 + (g->lim - 1u) >= 2u * g->lim - 1u ||
+        (uint32_t)d2 + (g->lim - 1u) >= 2u * g->lim - 1u || rs == 0) {
         ql__plane_set(p, g, a0, a1, a2);
         return;
     }
