@@ -68,7 +68,9 @@ QL_NOINLINE static int32_t attenuation28(const ql_light *lt, ql_fix d)
      * 2^-25 (no division loop). */
     uint32_t dh = (uint32_t)(D >> 32), dl = (uint32_t)D; /* dh >= 1 */
     unsigned e = ql__clz32(dh) & ~1u;
-    uint32_t x = e == 0 ? dh : (dh << e) | (dl >> (32u - e));
+    if (e == 0)
+        return 0; /* D >= 2^62: f below 2^-30 */
+    uint32_t x = (dh << e) | (dl >> (32u - e));
     uint32_t y = ql__rsq_fast(x);
     return (int32_t)(ql__umulhi(y, y) >> (32u - e));
 }
