@@ -9,6 +9,7 @@
  */
 #include <qlight/draw.h>
 #include "ql_geom.h"
+#include "ql_raster.h"
 
 #define QL__GUARD_FIX ((ql_fix)QL_DRAW_GUARD * QL_FIX_ONE)
 
@@ -257,7 +258,7 @@ static void ql__clip_vertex(const ql_draw_ctx *c, const ql_clip_vertex *cv,
 /* A triangle with a vertex outside a clip plane: recompute its vertices
  * from the mesh, clip, and draw the polygon as a fan. */
 /* Kept out of line: its polygon buffers stay off the common path's stack. */
-static QL_NOINLINE uint32_t ql__draw_clipped(const ql_draw_ctx *c, const ql_band *band, ql_raster_state *st,
+static QL_NOINLINE uint32_t ql__draw_clipped(const ql_draw_ctx *c, const ql__bandv *bv, ql_raster_state *st,
                                  const uint32_t vi[3])
 {
     ql_draw_vertex d[3];
@@ -283,7 +284,7 @@ static QL_NOINLINE uint32_t ql__draw_clipped(const ql_draw_ctx *c, const ql_band
     ql__clip_vertex(c, &poly[1], d, &r1);
     for (k = 2; k < n; k++) {
         ql__clip_vertex(c, &poly[k], d, &r2);
-        px += ql_raster_triangle(band, st, &r0, &r1, &r2);
+        px += ql__raster_tri_view(bv, st, &r0, &r1, &r2);
         r1 = r2;
     }
     return px;
@@ -489,7 +490,7 @@ static unsigned ql__band_side(const ql_draw_ctx *c, ql_vec3 p, int32_t y0, int32
     return 0;
 }
 
-static uint32_t ql__draw_tri(const ql_draw_ctx *c, const ql_band *band, ql_raster_state *st,
+static uint32_t ql__draw_tri(const ql_draw_ctx *c, const ql__bandv *bv, ql_raster_state *st,
                              const ql_draw_vertex *a, const ql_draw_vertex *b, const ql_draw_vertex *d)
 {
     ql_raster_vertex r0, r1, r2;
@@ -498,7 +499,7 @@ static uint32_t ql__draw_tri(const ql_draw_ctx *c, const ql_band *band, ql_raste
     ql__to_raster(c, a, &r0);
     ql__to_raster(c, b, &r1);
     ql__to_raster(c, d, &r2);
-    return ql_raster_triangle(band, st, &r0, &r1, &r2);
+    return ql__raster_tri_view(bv, st, &r0, &r1, &r2);
 }
 
 /* Vertex vi through the per-band cache (attributes too when attr). */
@@ -524,6 +525,7 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
 {
     const ql_mesh *mesh;
     ql_raster_state st;
+    ql__bandv bv;
     uint32_t t, px = 0, nv;
     int32_t y0, y1;
     if (!ql__band_ok(ctx, band) || !ctx->visible || band->rows < 1)
@@ -537,6 +539,9 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
     if (y1 <= 0 || y0 >= ctx->vp.height)
         return 0;
     st = ql__state(ctx);
+    /* The band is validated once here, not per triangle. */
+    if (!ql__band_view(band, &bv))
+        return 0;
     if (ctx->verts) {
         const ql_draw_vertex *v = ctx->verts;
         const ql_draw_tri *tl = ctx->tris;
@@ -551,9 +556,9 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
             if (vi[0] >= nv || vi[1] >= nv || vi[2] >= nv)
                 continue;
             if (v[vi[0]].clip | v[vi[1]].clip | v[vi[2]].clip)
-                px += ql__draw_clipped(ctx, band, &st, vi);
+                px += ql__draw_clipped(ctx, &bv, &st, vi);
             else if (v[vi[0]].used & v[vi[1]].used & v[vi[2]].used)
-                px += ql__draw_tri(ctx, band, &st, &v[vi[0]], &v[vi[1]], &v[vi[2]]);
+                px += ql__draw_tri(ctx, &bv, &st, &v[vi[0]], &v[vi[1]], &v[vi[2]]);
         }
         return px;
     }
@@ -593,27 +598,27 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
             for (k = 0; k < 3; k++)
                 d[k] = *ql__cached(ctx, vi[k], false);
             if (d[0].clip | d[1].clip | d[2].clip) {
-                px += ql__draw_clipped(ctx, band, &st, vi);
+                px += ql__draw_clipped(ctx, &bv, &st, vi);
                 continue;
             }
             if (!ql__keep(ctx, &d[0], &d[1], &d[2]))
                 continue;
             for (k = 0; k < 3; k++)
                 d[k] = *ql__cached(ctx, vi[k], true);
-            px += ql__draw_tri(ctx, band, &st, &d[0], &d[1], &d[2]);
+            px += ql__draw_tri(ctx, &bv, &st, &d[0], &d[1], &d[2]);
             continue;
         }
         for (k = 0; k < 3; k++)
             ql__vpos(ctx, vi[k], 0, &d[k]);
         if (d[0].clip | d[1].clip | d[2].clip) {
-            px += ql__draw_clipped(ctx, band, &st, vi);
+            px += ql__draw_clipped(ctx, &bv, &st, vi);
             continue;
         }
         if (!ql__keep(ctx, &d[0], &d[1], &d[2]))
             continue;
         for (k = 0; k < 3; k++)
             ql__vattr(ctx, vi[k], &d[k]);
-        px += ql__draw_tri(ctx, band, &st, &d[0], &d[1], &d[2]);
+        px += ql__draw_tri(ctx, &bv, &st, &d[0], &d[1], &d[2]);
     }
     return px;
 }
