@@ -437,7 +437,9 @@ static void test_rejection(const ql_mesh *m)
     qt_rng r = { SEED + 7 };
     int n, rejected = 0, drawn = 0;
     qt_case("rejection: the bounding sphere never rejects a mesh that draws");
-    for (n = 0; n < (int)qt_scaled(300); n++) {
+    /* At least 60 cameras whatever QL_TEST_SCALE, so both outcomes occur. */
+    int ncam = (int)qt_scaled(300) < 60 ? 60 : (int)qt_scaled(300);
+    for (n = 0; n < ncam; n++) {
         setup s;
         ql_draw_params p;
         ql_draw_ctx c1, c2;
@@ -467,7 +469,7 @@ static void test_rejection(const ql_mesh *m)
         if (!QT_CHECK(w1 == w2, "case %d: %u pixels with rejection, %u without (visible %d)", n, w1, w2, c1.visible))
             break;
     }
-    QT_CHECK(rejected > 10 && drawn > 10, "both outcomes exercised: %d rejected, %d drawn", rejected, drawn);
+    QT_CHECK(rejected > ncam / 30 && drawn > ncam / 30, "both outcomes exercised: %d rejected, %d drawn", rejected, drawn);
     printf("  %d random cameras: %d meshes rejected whole, %d drew pixels\n", n, rejected, drawn);
     qt_end();
 }

@@ -196,7 +196,8 @@ static void test_rows(void)
                           m[0], m[1], m[2], m[3], p[0], p[1], p[2])) break;
         }
     }
-    QT_CHECK(fast > 100000 && tiny > 100000, "paths exercised: %ld fast, %ld split", fast, tiny);
+    /* Each fast path must carry a good share of the cases, at any QL_TEST_SCALE. */
+    QT_CHECK(fast > n / 10 && tiny > n / 10, "paths exercised: %ld fast, %ld split", fast, tiny);
     printf("  %ld rows: %ld through the 2^30 path, %ld through the split path, all exact\n", n, fast, tiny);
     qt_end();
 }

@@ -485,8 +485,9 @@ static void test_guard(void)
     }
     printf("  %llu triangles, %llu pixels covered, %ld guard failures\n",
            (unsigned long long)i, (unsigned long long)drawn, broken);
-    QT_CHECK(drawn > 100000, "too few pixels drawn (%llu) for the test to mean much",
-             (unsigned long long)drawn);
+    /* About 8 pixels a triangle reach the band: ask for a share of that. */
+    QT_CHECK(drawn > 2 * i, "too few pixels drawn (%llu for %llu triangles) for the test to mean much",
+             (unsigned long long)drawn, (unsigned long long)i);
     qt_end();
 
     qt_case("invalid input: NULL and invalid bands or states draw nothing");
