@@ -13,7 +13,7 @@
 
 /* The products of this file.  Where they are formed from 16x16 partials,
  * out of line: inlined, their 64-bit temporaries made ql_shade's Cortex-M0
- * frame 800 bytes deep (280 now). */
+ * frame 800 bytes deep (224 at -O2 now, 256 at -Os). */
 #if QL_CONFIG_WIDE_MUL
 #define QL__MULFN QL_INLINE
 #else
