@@ -23,6 +23,7 @@ TEST_BINS += $(BUILD)/tests/test_regress_panel
 TEST_BINS += $(BUILD)/tests/test_regress_reflect
 TEST_BINS += $(BUILD)/tests/test_regress_raster
 TEST_BINS += $(BUILD)/tests/test_regress_frame
+TEST_BINS += $(BUILD)/tests/test_regress_shade
 
 FUZZ_SECONDS ?= 10
 FUZZ_JOBS ?= 2
