@@ -338,6 +338,71 @@ static void bench_shade(void)
     }
 }
 
+/* ------------------------------------------- attenuation, prepared path */
+
+/* The point light with distance attenuation (c1 = 1, c2 = 0.1, c3 = 0.01),
+ * and ql_shade_fast per call with one prepared triangle covering every
+ * sample point: the per-pixel lighting a prepared Phong span pays (its
+ * interpolation is in the span figures below). */
+static const ql_shade_prep *prep_p; /* on bench_shade_more's stack: the 16 KB microbit has no room for it in .bss */
+static ql_shade_tri prep_tri;
+typedef ql_rgb (*fast_fn)(const ql_shade_prep *, const ql_shade_tri *, ql_vec3, ql_vec3);
+__attribute__((noipa)) static ql_rgb empty_fast(const ql_shade_prep *p, const ql_shade_tri *t,
+                                                ql_vec3 pt, ql_vec3 n)
+{
+    ql_rgb c;
+    (void)p; (void)t; (void)pt; (void)n;
+    c.r = c.g = c.b = 0;
+    return c;
+}
+__attribute__((noinline)) static uint64_t loop_fast(fast_fn f)
+{
+    uint64_t t0 = fw_count(), t1;
+    int32_t acc = 0;
+    unsigned i;
+    for (i = 0; i < NPTS; i++) {
+        ql_rgb c = f(prep_p, &prep_tri, pts[i], pts[i]);
+        acc += c.r ^ c.g ^ c.b;
+    }
+    t1 = fw_count();
+    sink_i = acc;
+    return fw_count_insns(t1 - t0);
+}
+
+static void bench_shade_more(void)
+{
+    static const struct { const char *key, *label; unsigned nl; int blinn; } cases[] = {
+        { "fast.1p_phong", "1 point light, Phong", 1, 0 },
+        { "fast.1p_blinn", "1 point light, Blinn", 1, 1 },
+        { "fast.2l_phong", "2 lights, Phong", 2, 0 },
+    };
+    const ql_vec3 corner[3] = { { -QL_FIX_ONE, -QL_FIX_ONE, -QL_FIX_ONE },
+                                { QL_FIX_ONE, QL_FIX_ONE, QL_FIX_ONE }, { 0, 0, 0 } };
+    ql_shade_prep prep;
+    unsigned c;
+    uint32_t v;
+    prep_p = &prep;
+    make_scene(1, 0);
+    q_lights[0].c2 = Q(0.1);
+    q_lights[0].c3 = Q(0.01);
+    v = per_call10(loop_q(ql_shade), loop_q(empty_q), NPTS);
+    put10("shade.1p_phong_att.fixed", v);
+    fw_printf("ql_shade, 1 point light with c2 = 0.1, c3 = 0.01:\n");
+    show10("qlight (fixed)", v);
+    fw_printf("ql_shade_fast (prepared) per call:\n");
+    for (c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+        make_scene(cases[c].nl, cases[c].blinn);
+        if (!ql_shade_prepare(&prep, &q_scene, &q_mat)) {
+            fw_printf("bench: ql_shade_prepare refused the sphere scene\n");
+            fw_exit(1);
+        }
+        ql_shade_prepare_triangle(&prep, &prep_tri, corner, corner);
+        v = per_call10(loop_fast(ql_shade_fast), loop_fast(empty_fast), NPTS);
+        put10(cases[c].key, v);
+        show10(cases[c].label, v);
+    }
+}
+
 /* ------------------------------------------------- building blocks */
 
 /* Internal entry points of the library (src/ql_internal.h), measured to
@@ -667,6 +732,7 @@ int main(void)
     fw_printf("@ machine %s\n@ opt %s\n", FW_MACHINE, FW_LIB_OPT);
     make_points();
     bench_shade();
+    bench_shade_more();
     make_scene(1, 0);
     bench_blocks();
     bench_spans();

@@ -36,6 +36,16 @@ for m in microbit mps2-an385 mps2-an386 virt; do
         printf "   %-26s %10s %10s %10s %10s %12s %12s\n", kv[2], t(a[k ".fixed"]), t(b[k ".fixed"]),
           t(a[k ".float"]), t(a[k ".double"]), r(a[k ".float"], a[k ".fixed"]), r(a[k ".double"], a[k ".fixed"])
       }
+      if ("shade.1p_phong_att.fixed" in a)
+        printf "   %-26s %10s %10s\n", "1 point light, attenuated", t(a["shade.1p_phong_att.fixed"]), t(b["shade.1p_phong_att.fixed"])
+      nq = split("fast.1p_phong:1 point light, Phong|fast.1p_blinn:1 point light, Blinn|fast.2l_phong:2 lights, Phong", qrows, "|")
+      hdr = 0
+      for (i = 1; i <= nq; i++) {
+        split(qrows[i], kv, ":")
+        if (!(kv[1] in a)) continue
+        if (!hdr) { printf "   %-26s %10s %10s\n", "ql_shade_fast per call", "-O2", "-Os"; hdr = 1 }
+        printf "   %-26s %10s %10s\n", kv[2], t(a[kv[1]]), t(b[kv[1]])
+      }
       hdr = 0
       for (k in a) if (k ~ /^fn\./) { names[k] = 1 }
       nf = split("fn.mul fn.div fn.sqrt fn.rsqrt fn.dot fn.normalize fn.spec_pow fn.normalize30 fn.dot30 fn.pow30", fns, " ")
