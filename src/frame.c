@@ -46,9 +46,8 @@ static uint32_t ql__hash(const uint8_t *p, size_t n)
     uint32_t h = 0x811C9DC5u ^ (uint32_t)n;
     size_t i = 0;
     if (((uintptr_t)p & 3u) == 0) {
-        const uint32_t *w = (const uint32_t *)(const void *)p;
         for (; i + 4 <= n; i += 4) {
-            h = (h ^ w[i >> 2]) * 0x01000193u;
+            h = (h ^ ql__load32a(p + i)) * 0x01000193u;
             h ^= h >> 15;
         }
     }

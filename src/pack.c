@@ -174,16 +174,18 @@ static void ql__fill16(uint16_t *p, size_t n, uint16_t v)
         n--;
     }
     {
-        uint32_t *w = (uint32_t *)(void *)p, vv = (uint32_t)v * 0x10001u;
+        /* 32-bit stores through ql__store32a: the band is uint16_t. */
+        uint8_t *w = (uint8_t *)(void *)p;
+        uint32_t vv = (uint32_t)v * 0x10001u;
         size_t i, m = n >> 1;
         for (i = 0; i + 4 <= m; i += 4) {
-            w[i] = vv;
-            w[i + 1] = vv;
-            w[i + 2] = vv;
-            w[i + 3] = vv;
+            ql__store32a(w + 4 * i, vv);
+            ql__store32a(w + 4 * i + 4, vv);
+            ql__store32a(w + 4 * i + 8, vv);
+            ql__store32a(w + 4 * i + 12, vv);
         }
         for (; i < m; i++)
-            w[i] = vv;
+            ql__store32a(w + 4 * i, vv);
         p += 2 * m;
     }
     if (n & 1u)

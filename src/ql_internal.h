@@ -35,6 +35,40 @@ QL_INLINE uint32_t ql__uabs(int32_t a)
     return a < 0 ? 0u - (uint32_t)a : (uint32_t)a;
 }
 
+/*
+ * 32-bit load and store of the bytes at a 4-aligned p, whatever the type of
+ * the object there (a uint16_t band, a byte buffer): through memcpy, so C's
+ * aliasing rules hold, and one ldr/str once the compiler knows the
+ * alignment.
+ */
+#if defined(__GNUC__)
+QL_INLINE uint32_t ql__load32a(const void *p)
+{
+    uint32_t v;
+    __builtin_memcpy(&v, __builtin_assume_aligned(p, 4), 4);
+    return v;
+}
+QL_INLINE void ql__store32a(void *p, uint32_t v)
+{
+    __builtin_memcpy(__builtin_assume_aligned(p, 4), &v, 4);
+}
+#else
+QL_INLINE uint32_t ql__load32a(const void *p)
+{
+    uint32_t v;
+    const unsigned char *s = (const unsigned char *)p;
+    unsigned char *d = (unsigned char *)&v;
+    d[0] = s[0]; d[1] = s[1]; d[2] = s[2]; d[3] = s[3];
+    return v;
+}
+QL_INLINE void ql__store32a(void *p, uint32_t v)
+{
+    const unsigned char *s = (const unsigned char *)&v;
+    unsigned char *d = (unsigned char *)p;
+    d[0] = s[0]; d[1] = s[1]; d[2] = s[2]; d[3] = s[3];
+}
+#endif
+
 /* Signed magnitude -> int32, saturating: neg ? -mag : mag. */
 QL_INLINE int32_t ql__sat_mag32(uint32_t mag, bool neg)
 {
