@@ -156,7 +156,8 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
  * Draw the mesh set up by ql_draw_begin into one band (of the same screen
  * size; another size draws nothing).  Bands may come in any order and any
  * height: together they give the full frame's pixels bit for bit.
- * @return pixels written
+ * @return the pixels its triangles cover in the band (before the depth
+ *         test), as ql_raster_triangle counts them
  */
 uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band);
 
