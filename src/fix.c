@@ -10,7 +10,7 @@
 
 unsigned ql_config(void)
 {
-    return QL_CONFIG_WIDE_MUL ? QL_CONFIG_BIT_WIDE_MUL : 0u;
+    return (QL_CONFIG_WIDE_MUL ? QL_CONFIG_BIT_WIDE_MUL : 0u) | ql__raster_config();
 }
 
 ql_fix ql_fix_mul(ql_fix a, ql_fix b)

@@ -245,6 +245,9 @@ int32_t ql__dot30(ql__v30 a, ql__v30 b);
 /* x^n with x in Q2.30 clamped to [0, 1], n clamped to QL_SHININESS_MAX: Q16.16. */
 int32_t ql__pow30(int32_t x30, unsigned n);
 
+/* QL_CONFIG_BIT_RASTER_ASM when src/raster.c compiled its assembly span. */
+unsigned ql__raster_config(void);
+
 /* Constant tables (src/tables.c), exported for the table self-test. */
 #define QL__RSQRT_TABLE_SIZE 193
 #define QL__LOG2_TABLE_SIZE 257

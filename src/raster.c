@@ -503,11 +503,11 @@ QL__SPAN ql__span_flat(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
  * registers): 20 instructions for a drawn RGB565_BE pixel, 19 native, 9 for
  * a pixel behind.  Same arithmetic as the C loop, so the same pixels.
  * GCC at -O1 and above except -Os (which cannot spare the eight low
- * registers); define QL_RASTER_NO_ASM to use the C loop everywhere.
+ * registers); QL_CONFIG_RASTER_ASM 0 (config.h) uses the C loop everywhere.
  */
-#if defined(__GNUC__) && !defined(__clang__) && defined(__ARM_ARCH_6M__) && \
-    defined(__thumb__) && defined(__OPTIMIZE__) && !defined(__OPTIMIZE_SIZE__) && \
-    !defined(QL_RASTER_NO_ASM)
+#if QL_CONFIG_RASTER_ASM && defined(__GNUC__) && !defined(__clang__) && \
+    defined(__ARM_ARCH_6M__) && defined(__thumb__) && defined(__OPTIMIZE__) && \
+    !defined(__OPTIMIZE_SIZE__)
 #define QL__ASM_M0 1
 #define QL__G565_ASM(SWAP)                                                     \
     __asm__ volatile(                                                          \
@@ -1162,6 +1162,13 @@ static uint32_t ql__tri_clip(const ql__bandv *v, const ql_raster_state *st,
 }
 
 /* ------------------------------------------------------------------ API */
+
+/* For ql_config(): whether the assembly span was compiled in. */
+unsigned ql__raster_config(void)
+{
+    return QL__ASM_M0 ? QL_CONFIG_BIT_RASTER_ASM : 0u;
+}
+
 
 uint32_t ql__raster_tri_view(const ql__bandv *pv, const ql_raster_state *st,
                              const ql_raster_vertex *v0, const ql_raster_vertex *v1,

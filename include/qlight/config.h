@@ -34,7 +34,22 @@
 #error "QL_CONFIG_WIDE_MUL must be 0 or 1"
 #endif
 
+/*
+ * QL_CONFIG_RASTER_ASM: 1 = on armv6-m with GCC at -O1..-O3 (not -Os), the
+ * depth-tested RGB565 Gouraud span runs as Thumb-1 assembly (20 instructions
+ * a pixel instead of about 31; the same pixels); 0 = the C loop everywhere.
+ * Set 0 when building with -fno-omit-frame-pointer (the loop needs r7).
+ */
+#ifndef QL_CONFIG_RASTER_ASM
+#define QL_CONFIG_RASTER_ASM 1
+#endif
+
+#if QL_CONFIG_RASTER_ASM != 0 && QL_CONFIG_RASTER_ASM != 1
+#error "QL_CONFIG_RASTER_ASM must be 0 or 1"
+#endif
+
 /* Bits returned by ql_config(). */
 #define QL_CONFIG_BIT_WIDE_MUL 0x1u
+#define QL_CONFIG_BIT_RASTER_ASM 0x2u /* the assembly span is compiled in */
 
 #endif /* QLIGHT_CONFIG_H */

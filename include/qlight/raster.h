@@ -51,10 +51,11 @@
  *   never iterated.  Nothing can fail; there is no error return.
  * Arithmetic.  Integer only: no float, no 64-bit multiply, divide or
  *   variable shift (32-bit divisions are used at most per edge, never per
- *   pixel; the per-triangle reciprocal is formed by multiplications).  On armv6-m (GCC, -O1..-O3, not -Os) the depth-tested
- *   Gouraud RGB565 loop is Thumb-1 assembly, 20 instructions per drawn
- *   RGB565_BE pixel (same results as the C loop); define QL_RASTER_NO_ASM
- *   to use C everywhere (needed with -fno-omit-frame-pointer there).
+ *   pixel; the per-triangle reciprocal is formed by multiplications).
+ *   On armv6-m (GCC, -O1..-O3, not -Os) the depth-tested Gouraud RGB565
+ *   loop is Thumb-1 assembly, 20 instructions per drawn RGB565_BE pixel
+ *   (same results as the C loop); QL_CONFIG_RASTER_ASM 0 (config.h) uses
+ *   C everywhere (needed with -fno-omit-frame-pointer there).
  *
  * PACKING (every port and check agrees on these; I is a channel clamped to
  * [0, 65536]):
