@@ -22,3 +22,4 @@ TEST_CHECKS += "tests/scripts/check-render-example.sh $(RENDER_BIN)"
 # The README's firmware example compiles for Cortex-M0+ warning-free.
 TEST_CHECKS += "arm-none-eabi-gcc -mcpu=cortex-m0plus -mthumb -std=c99 -ffreestanding $(QL_WARN) -Werror -Iinclude -c examples/firmware/readme_band.c -o $(BUILD)/readme_band.o"
 TEST_CHECKS += "tests/scripts/check-config.sh"
+TEST_CHECKS += "tests/scripts/check-no-state.sh $(LIB)"
