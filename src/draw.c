@@ -242,7 +242,7 @@ static void ql__clip_vertex(const ql_draw_ctx *c, const ql_clip_vertex *cv,
                             const ql_draw_vertex d[3], ql_raster_vertex *r)
 {
     ql_screen_pos s = ql_viewport_map(&c->vp, cv->pos);
-    ql_draw_vertex t;
+    ql_draw_vertex t = { 0 };
     t.x = s.x;
     t.y = s.y;
     t.z = (uint16_t)s.depth;
