@@ -217,15 +217,6 @@ static void check_reflect(ql_vec3 l0, ql_vec3 n0)
              "reflect: (%d, %d, %d), exact (%.3Lf, %.3Lf, %.3Lf)", r.x, r.y, r.z, ex, ey, ez);
 }
 
-static ql_vec3 fz_vec(fz_in *in)
-{
-    ql_vec3 v;
-    v.x = fz_i32(in);
-    v.y = fz_i32(in);
-    v.z = fz_i32(in);
-    return v;
-}
-
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     fz_in in = { data, size };
@@ -247,9 +238,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             check_pow(x, n, x2, n2);
             break;
         }
-        case 5: { ql_vec3 a = fz_vec(&in), b = fz_vec(&in); check_vec(a, b); break; }
-        case 6: case 7: { ql_vec3 v = fz_vec(&in); check_norm(v); break; }
-        default: { ql_vec3 l = fz_vec(&in), n = fz_vec(&in); check_reflect(l, n); break; }
+        case 5: { ql_vec3 a = fz_vec3(&in, 1, 0), b = fz_vec3(&in, 1, 0); check_vec(a, b); break; }
+        case 6: case 7: { ql_vec3 v = fz_vec3(&in, 1, 0); check_norm(v); break; }
+        default: { ql_vec3 l = fz_vec3(&in, 1, 0), n = fz_vec3(&in, 1, 0); check_reflect(l, n); break; }
         }
     } while (fz_more(&in) && ++records < 64);
     return 0;

@@ -81,21 +81,6 @@ static void render(const ql_draw_ctx *ctx, frame_buf *f, ql_format fmt, int32_t 
     }
 }
 
-static ql_vec3 fz_vec(fz_in *in, int wide)
-{
-    ql_vec3 v;
-    if (wide) {
-        v.x = fz_i32(in);
-        v.y = fz_i32(in);
-        v.z = fz_i32(in);
-    } else { /* within +-2 */
-        v.x = (int16_t)fz_u16(in) * 4;
-        v.y = (int16_t)fz_u16(in) * 4;
-        v.z = (int16_t)fz_u16(in) * 4;
-    }
-    return v;
-}
-
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     fz_in in = { data, size };
@@ -107,9 +92,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     ql_vec3 *nrm = (h0 & 2u) ? NULL : fz_guard_alloc(V * sizeof(ql_vec3), 0);
     ql_index *idx = fz_guard_alloc(3 * T * sizeof(ql_index), 0);
     for (uint32_t i = 0; i < V; i++) {
-        pos[i] = fz_vec(&in, wide);
+        pos[i] = fz_vec3(&in, wide, 4);
         if (nrm)
-            nrm[i] = fz_vec(&in, (h0 & 4u) != 0);
+            nrm[i] = fz_vec3(&in, (h0 & 4u) != 0, 4);
     }
     uint32_t first_bad = UINT32_MAX;
     for (uint32_t i = 0; i < 3 * T; i++) {
@@ -143,7 +128,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         ql_mat4_rotate_x(&rx, (ql_angle)fz_u16(&in));
         ql_mat4_rotate_y(&ry, (ql_angle)fz_u16(&in));
         ql_mat4_mul(&model, &rx, &ry);
-        ql_vec3 tr = fz_vec(&in, 0);
+        ql_vec3 tr = fz_vec3(&in, 0, 4);
         ql_mat4_translate(&t, tr);
         ql_mat4 m2;
         ql_mat4_mul(&m2, &t, &model);
@@ -191,7 +176,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     p.shading = (ql_shading)(fz_u8(&in) % 3u);
     p.flags = (h1 >> 1) & 3u;
     if (h1 & 8u) {
-        p.bound_center = fz_vec(&in, 1);
+        p.bound_center = fz_vec3(&in, 1, 4);
         p.bound_radius = fz_i32(&in);
     }
     int32_t W = 1 + fz_u8(&in) % SMAX, H = 1 + fz_u8(&in) % SMAX;

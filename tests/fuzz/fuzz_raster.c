@@ -135,11 +135,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if ((h0 & 0xC0u) == 0xC0u)
         fmt = (ql_format)fz_u32raw(&in);
     int32_t W = 1 + fz_u8(&in) % SMAX, H = 1 + fz_u8(&in) % SMAX;
-    int bad_size = 0;
     if ((h0 & 0xC4u) == 0xC4u) { /* any size: mostly invalid bands */
         W = fz_i32(&in);
         H = fz_i32(&in);
-        bad_size = 1;
     }
     int32_t y0 = (int32_t)(int8_t)fz_u8(&in) % (SMAX + 10);
     int32_t rows = fz_u8(&in) % 25;

@@ -28,15 +28,6 @@ static ql_rgb fz_rgb(fz_in *in)
     return c;
 }
 
-static ql_vec3 fz_vec(fz_in *in)
-{
-    ql_vec3 v;
-    v.x = fz_i32(in);
-    v.y = fz_i32(in);
-    v.z = fz_i32(in);
-    return v;
-}
-
 static int same(ql_rgb a, ql_rgb b) { return a.r == b.r && a.g == b.g && a.b == b.b; }
 
 static void check_range(ql_rgb c, const char *what)
@@ -59,7 +50,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     uint8_t flags = fz_u8(&in);
     unsigned count = (flags & 7u) % (MAXL + 1);
     sc.ambient = fz_rgb(&in);
-    sc.viewer = fz_vec(&in);
+    sc.viewer = fz_vec3(&in, 1, 0);
     sc.local_viewer = (flags & 8u) ? (int)fz_i32(&in) : 0;
     sc.specular_model = (flags & 16u) ? QL_SPECULAR_BLINN : QL_SPECULAR_PHONG;
     if (flags & 32u)
@@ -70,21 +61,21 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     m.kd = fz_i32(&in);
     m.ks = fz_i32(&in);
     m.shininess = (flags & 64u) ? fz_u32raw(&in) : fz_u8(&in);
-    ql_vec3 point = fz_vec(&in), normal = fz_vec(&in);
+    ql_vec3 point = fz_vec3(&in, 1, 0), normal = fz_vec3(&in, 1, 0);
     for (unsigned i = 0; i < count; i++) {
         ql_light *l = &lights[i];
         uint8_t t = fz_u8(&in);
         l->type = (ql_light_type)(t % 4u); /* 3: an unknown type */
         if (t & 0x80u)
             l->type = (ql_light_type)fz_u32raw(&in);
-        l->position = fz_vec(&in);
+        l->position = fz_vec3(&in, 1, 0);
         l->intensity = fz_rgb(&in);
         if (t & 4u) {
             l->c1 = fz_i32(&in);
             l->c2 = fz_i32(&in);
             l->c3 = fz_i32(&in);
         }
-        l->spot_direction = fz_vec(&in);
+        l->spot_direction = fz_vec3(&in, 1, 0);
         l->spot_cos_cutoff = fz_i32(&in);
         l->spot_exponent = (t & 8u) ? fz_u32raw(&in) : fz_u8(&in);
         /* Light positions at the point, to reach the d == 0 path. */

@@ -11,21 +11,6 @@
 #include <qlight/qlight.h>
 #include "fz.h"
 
-static ql_vec3 fz_vec(fz_in *in, int wide)
-{
-    ql_vec3 v;
-    if (wide) {
-        v.x = fz_i32(in);
-        v.y = fz_i32(in);
-        v.z = fz_i32(in);
-    } else { /* within +-128 */
-        v.x = (int16_t)fz_u16(in) * 256;
-        v.y = (int16_t)fz_u16(in) * 256;
-        v.z = (int16_t)fz_u16(in) * 256;
-    }
-    return v;
-}
-
 static ql_fix fz_unit(fz_in *in, int wide) { return wide ? fz_i32(in) : fz_u16(in) + (fz_u8(in) == 255); }
 
 static int in01(ql_rgb c)
@@ -58,7 +43,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     sc.lights = lt;
     sc.local_viewer = (h & 0x10u) != 0;
     sc.specular_model = (h & 0x20u) ? QL_SPECULAR_BLINN : QL_SPECULAR_PHONG;
-    sc.viewer = fz_vec(&in, wide);
+    sc.viewer = fz_vec3(&in, wide, 256);
     sc.ambient.r = fz_unit(&in, wide);
     sc.ambient.g = fz_unit(&in, wide);
     sc.ambient.b = fz_unit(&in, wide);
@@ -77,7 +62,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         lt[i].type = (ql_light_type)(t & 1u);
         if (t & 0x80u)
             lt[i].type = (ql_light_type)fz_u32raw(&in);
-        lt[i].position = fz_vec(&in, wide || (t & 2u));
+        lt[i].position = fz_vec3(&in, wide || (t & 2u), 256);
         lt[i].intensity.r = wide ? fz_i32(&in) : fz_unit(&in, 0) * ((t & 4u) ? 4 : 1);
         lt[i].intensity.g = fz_unit(&in, wide);
         lt[i].intensity.b = fz_unit(&in, wide);
@@ -100,8 +85,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     ql_vec3 pos[3], nrm[3];
     int twide = (h & 0x80u) != 0;
     for (int k = 0; k < 3; k++) {
-        pos[k] = fz_vec(&in, twide);
-        nrm[k] = fz_vec(&in, twide);
+        pos[k] = fz_vec3(&in, twide, 256);
+        nrm[k] = fz_vec3(&in, twide, 256);
     }
     ql_shade_tri t;
     memset(&t, 0, sizeof t);

@@ -16,6 +16,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <qlight/vec.h>
 
 typedef struct {
     const uint8_t *p;
@@ -85,6 +86,23 @@ static inline int32_t fz_q_range(fz_in *in, int32_t lo, int32_t hi)
     uint32_t u = fz_u16(in);
     uint64_t span = (uint64_t)((int64_t)hi - lo);
     return (int32_t)(lo + (int64_t)((span * u) / 65535u));
+}
+
+/* A vector from the input: three int32 (wide), or three int16 times scale
+ * (a bounded domain).  Components are read x, y, z, in that order. */
+static inline ql_vec3 fz_vec3(fz_in *in, int wide, int32_t scale)
+{
+    ql_vec3 v;
+    if (wide) {
+        v.x = fz_i32(in);
+        v.y = fz_i32(in);
+        v.z = fz_i32(in);
+    } else {
+        v.x = (int16_t)fz_u16(in) * scale;
+        v.y = (int16_t)fz_u16(in) * scale;
+        v.z = (int16_t)fz_u16(in) * scale;
+    }
+    return v;
 }
 
 #define FZ_CHECK(cond, ...)                                                   \
