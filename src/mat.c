@@ -4,10 +4,12 @@
  *
  * Every sum of products goes through ql__acc (src/ql_geom.h): exact, then
  * rounded once.  Nothing here needs a 64-bit multiply, divide or variable
- * 64-bit shift helper; divisions are 32-bit restoring loops or ql_fix_div.
+ * 64-bit shift helper; divisions are 32-bit restoring loops or ql_fix_div,
+ * and the viewport's reciprocal of w is Newton from 32x32 products.
  */
 #include <qlight/mat.h>
 #include "ql_geom.h"
+#include "ql_raster.h"    /* ql__recip16 */
 
 void ql_mat4_identity(ql_mat4 *out)
 {
@@ -357,12 +359,66 @@ unsigned ql_clip_triangle(const ql_vec4 v[3], unsigned planes, ql_fix g,
 
 /* ------------------------------------------------------------- viewport */
 
+/*
+ * floor((2^31 - 1) 2^32 / wn) for wn in [2^31, 2^32): the same bits as the
+ * 32-step restoring division ql__divfrac(0x7FFFFFFF, wn, 32), from 32x32
+ * products only.  Seed 2^15 floor((2^32 - 1) / (wn >> 16)) (ql__recip16:
+ * relative error below 2^-14), one Newton step r += r (N - wn r) / 2^63
+ * with the error term truncated to 32 bits (leaves r within a few units),
+ * then the exact 64-bit remainder N - wn r moves r to the floor (each step
+ * a 64-bit add and compare, inline on armv6-m).
+ */
+static uint32_t ql__recip_w(uint32_t wn)
+{
+    const uint64_t N = ((uint64_t)0x7FFFFFFFu) << 32;
+    uint32_t r = ql__recip16(wn >> 16) << 15;   /* (2^31 - 2^15, 2^32) */
+    uint64_t p = ql__umul64(wn, r);
+    if (p <= N) {
+        uint64_t d = N - p;                     /* < 2^50 */
+        r += ql__umulhi(r, (uint32_t)(d >> 18)) >> 13;
+    } else {
+        uint64_t d = p - N;
+        r -= ql__umulhi(r, (uint32_t)(d >> 18)) >> 13;
+    }
+    p = ql__umul64(wn, r);
+    while (p > N) {                             /* r too big */
+        r--;
+        p -= wn;
+    }
+    while (N - p >= wn) {                       /* r too small */
+        r++;
+        p += wn;
+    }
+    return r;
+}
+
 /* round(v * 2^16 / w)-style NDC: round(|c| * r / 2^s), saturating, signed. */
 static ql_fix ql__ndc(ql_fix c, uint32_t r, unsigned s)
 {
     uint64_t p = ql__umul64(ql__uabs_c(c), r);
     uint64_t q = ql__shr64(p, s) + (ql__shr64(p, s - 1u) & 1u);
     return ql__sat_mag64(q, c < 0);
+}
+
+/*
+ * The same value as ql__ndc(c, r, 47 - e) for |c| < 2^(38 - e), e >= 7
+ * (every point inside the guard band |x|, |y| <= 64 w with w < 2^25):
+ * with cn = |c| 2^(e - 6) < 2^32, |c| r / 2^(47 - e) = cn r / 2^41, and
+ * round(cn r / 2^41) = ((floor(cn r / 2^32) >> 8) + 1) >> 1 exactly (the
+ * rounding bit 2^40 lies in the high word; the shift first keeps the
+ * increment from overflowing).  One 32x32 high product, no
+ * 64-bit shift; |result| < 2^23, no saturation.
+ */
+static ql_fix ql__ndc_small(ql_fix c, uint32_t r, unsigned e)
+{
+    uint32_t q = ((ql__umulhi(ql__uabs(c) << (e - 6u), r) >> 8) + 1u) >> 1;
+    return c < 0 ? -(ql_fix)q : (ql_fix)q;
+}
+
+/* Whether |c| < 2^(38 - e) (so ql__ndc_small applies), e in [7, 31]. */
+static bool ql__ndc_fits(ql_fix c, unsigned e)
+{
+    return (ql__uabs(c) >> (38u - e)) == 0;
 }
 
 /* round((a + b) * k / 2^13), a and b Q16, k a pixel count, saturating. */
@@ -396,21 +452,29 @@ ql_screen_pos ql_viewport_map(const ql_viewport *vp, ql_vec4 clip)
     unsigned e = ql__clz32(w);
     uint32_t wn = w << e;                       /* [2^31, 2^32) */
     /* r = floor((2^31 - 1) 2^32 / wn) ~ 2^63 / wn = 2^(63 - e) / w. */
-    uint32_t r = ql__divfrac(0x7FFFFFFFu, wn, 32);
-    unsigned sh = 47u - e;                      /* c/w in Q16 = c r / 2^(47 - e) */
-    ql_fix nx = ql__ndc(clip.x, r, sh);
-    ql_fix ny = ql__ndc(clip.y, r, sh);
-    ql_fix nz = ql__ndc(clip.z, r, sh);
+    uint32_t r = ql__recip_w(wn);
+    ql_fix nx, ny, nz;
+    if (e >= 7u && ql__ndc_fits(clip.x, e) && ql__ndc_fits(clip.y, e) && ql__ndc_fits(clip.z, e)) {
+        nx = ql__ndc_small(clip.x, r, e);
+        ny = ql__ndc_small(clip.y, r, e);
+        nz = ql__ndc_small(clip.z, r, e);
+    } else {
+        unsigned sh = 47u - e;                  /* c/w in Q16 = c r / 2^(47 - e) */
+        nx = ql__ndc(clip.x, r, sh);
+        ny = ql__ndc(clip.y, r, sh);
+        nz = ql__ndc(clip.z, r, sh);
+    }
     /* (ndc + 1) W/2 pixels, in 1/16 px: (ndc + 1) * W * 8 (Q16) -> >> 13. */
     s.x = ql__to_screen(nx, QL_FIX_ONE, W);
     s.y = ql__to_screen(-ql__sat_mag32(ql__uabs_c(ny), ny < 0), QL_FIX_ONE, H);
     if (nz < -QL_FIX_ONE) nz = -QL_FIX_ONE;
     if (nz > QL_FIX_ONE) nz = QL_FIX_ONE;
     {
-        /* (nz + 1) / 2 * 65535 = v * 65535 / 2^17, v in [0, 2^17]. */
+        /* (nz + 1) / 2 * 65535 = round(v * 65535 / 2^17), v in [0, 2^17]:
+         * floor((v 2^16 - v + 2^16) / 2^17) = floor(v / 2) - [b 2^16 + 2^16 < v]
+         * with b = v & 1 (the second term lies in [-2^16, 2^17)), in 32 bits. */
         uint32_t v = (uint32_t)(nz + QL_FIX_ONE);
-        uint64_t p = ql__umul64(v, 65535u);
-        s.depth = (uint32_t)((p + 65536u) >> 17);
+        s.depth = (v >> 1) - ((((v & 1u) << 16) + 65536u < v) ? 1u : 0u);
     }
     return s;
 }

@@ -579,6 +579,106 @@ static void test_viewport_exact(void)
     qt_end();
 }
 
+/* The 32-step restoring division ql_viewport_map used before its Newton
+ * reciprocal: floor((2^31 - 1) 2^32 / wn), wn in [2^31, 2^32). */
+static uint32_t old_recip_loop(uint32_t wn)
+{
+    uint32_t n = 0x7FFFFFFFu, q = 0;
+    int bits = 32;
+    while (bits--) {
+        uint32_t top = n >> 31;
+        n <<= 1;
+        q <<= 1;
+        if (top || n >= wn) {
+            n -= wn;
+            q |= 1u;
+        }
+    }
+    return q;
+}
+
+static uint32_t ref_depth(int32_t c, uint32_t w)
+{
+    int32_t nz = ref_ndc(c, w);
+    uint64_t v;
+    if (nz < -65536) nz = -65536;
+    if (nz > 65536) nz = 65536;
+    v = (uint64_t)(nz + 65536);
+    return (uint32_t)((v * 65535u + 65536u) >> 17);
+}
+
+/* Every exponent of w with its edges (2^k - 1, 2^k, 2^k + 1) and random
+ * mantissas, coordinates at the fast path's limits (0, +-w, +-64 w,
+ * +-(2^(38 - clz w) - 1), +-2^(38 - clz w)) and beyond: x, y and depth
+ * against the __int128 algorithm, whose reciprocal is checked against the
+ * old restoring loop first. */
+static void test_viewport_recip(void)
+{
+    qt_rng r = { SEED + 7 };
+    unsigned k, j, cases = 0, fails = 0;
+    qt_case("viewport: Newton reciprocal of w bit-exact with the old 32-step loop, all exponents and edges");
+    for (k = 0; k < 31; k++) {
+        for (j = 0; j < 3u + (unsigned)qt_scaled(400); j++) {
+            uint32_t w, lim;
+            int32_t cv[16];
+            unsigned i, e, nc = 0;
+            if (j == 0) w = 1u << k;
+            else if (j == 1) w = (1u << k) + 1u;
+            else if (j == 2) w = (1u << k) - 1u;
+            else w = (1u << k) | (qt_u32(&r) & ((1u << k) - 1u));
+            if (w == 0 || w > 0x7FFFFFFFu)
+                continue;
+            e = (unsigned)__builtin_clz(w);
+            {
+                uint32_t wn = w << e;
+                uint32_t want = (uint32_t)((((u128)0x7FFFFFFFu) << 32) / wn);
+                if (!QT_CHECK(old_recip_loop(wn) == want, "reference loop %u", wn))
+                    fails++;
+            }
+            lim = e >= 7 ? (e >= 8 ? 1u << (38 - e) : 0x7FFFFFFFu) : 0x7FFFFFFFu;
+            cv[nc++] = 0;
+            cv[nc++] = (int32_t)w;
+            cv[nc++] = (int32_t)(w > 0x7FFFFFFFu / 64 ? 0x7FFFFFFF : w * 64);
+            cv[nc++] = (int32_t)(lim - 1u);
+            cv[nc++] = (int32_t)(lim > 0x7FFFFFFFu ? 0x7FFFFFFFu : lim);
+            cv[nc++] = INT32_MAX;
+            cv[nc++] = (int32_t)(qt_u32(&r) % (w > 0x7FFFFFFFu / 64 ? 0x7FFFFFFFu : w * 64u + 1u));
+            cv[nc++] = (int32_t)(qt_u32(&r) >> 1);
+            for (i = 0; i < 8; i++)
+                cv[nc++] = cv[i] == INT32_MIN ? INT32_MAX : -cv[i];
+            cv[nc - 1] = INT32_MIN;
+            for (i = 0; i < nc; i++) {
+                ql_viewport vp = { qt_range(&r, 1, 32767), qt_range(&r, 1, 32767) };
+                ql_vec4 c;
+                ql_screen_pos s;
+                int32_t nx, ny, wx, wy;
+                uint32_t wd;
+                c.w = (int32_t)w;
+                c.x = cv[i];
+                c.y = cv[(i + 3) % nc];
+                c.z = (i & 1) ? cv[i] : cv[(i + 5) % nc];
+                nx = ref_ndc(c.x, w);
+                ny = ref_ndc(c.y, w);
+                wx = ref_screen(nx, vp.width);
+                wy = ref_screen(ny == INT32_MIN ? INT32_MAX : -ny, vp.height);
+                wd = ref_depth(c.z, w);
+                s = ql_viewport_map(&vp, c);
+                cases++;
+                if (!QT_CHECK(s.x == wx && s.y == wy && s.depth == wd,
+                              "w %u (%d, %d, %d): (%d, %d, %u) want (%d, %d, %u)", w, c.x, c.y, c.z,
+                              s.x, s.y, s.depth, wx, wy, wd) && ++fails > 5)
+                    break;
+            }
+            if (fails > 5)
+                break;
+        }
+        if (fails > 5)
+            break;
+    }
+    printf("  %u points over w = 1 .. 2^31 - 1 (every exponent), %u differences\n", cases, fails);
+    qt_end();
+}
+
 static void test_viewport(void)
 {
     qt_rng r = { SEED + 5 };
@@ -624,5 +724,6 @@ int main(void)
     test_clip();
     test_viewport();
     test_viewport_exact();
+    test_viewport_recip();
     return qt_summary();
 }
