@@ -18,7 +18,21 @@
 static unsigned ql__outcode(ql_vec4 v)
 {
     unsigned code = 0;
-    int64_t gw = (int64_t)v.w * QL_DRAW_GUARD;
+    int64_t gw;
+    /* Common case in 32 bits: |x|, |y|, |z| <= 2^30 and |w| < 2^24, so
+     * |64 w| < 2^30 and no sum below leaves int32.  Same planes, same bits. */
+    if (ql__small30(v.x) && ql__small30(v.y) && ql__small30(v.z) &&
+        (uint32_t)v.w + 0x01000000u < 0x02000000u) {
+        int32_t g = v.w * QL_DRAW_GUARD;
+        if (v.z + v.w < 0) code |= QL_CLIP_NEAR;
+        if (v.w - v.z < 0) code |= QL_CLIP_FAR;
+        if (g + v.x < 0) code |= QL_CLIP_LEFT;
+        if (g - v.x < 0) code |= QL_CLIP_RIGHT;
+        if (g + v.y < 0) code |= QL_CLIP_BOTTOM;
+        if (g - v.y < 0) code |= QL_CLIP_TOP;
+        return code;
+    }
+    gw = (int64_t)v.w * QL_DRAW_GUARD;
     if ((int64_t)v.z + v.w < 0) code |= QL_CLIP_NEAR;
     if ((int64_t)v.w - v.z < 0) code |= QL_CLIP_FAR;
     if (gw + v.x < 0) code |= QL_CLIP_LEFT;
@@ -78,9 +92,22 @@ static void ql__vpos(const ql_draw_ctx *c, uint32_t vi, ql_vec4 *clip, ql_draw_v
 static ql_vec3 ql__vnormal(const ql_draw_ctx *c, uint32_t vi)
 {
     ql_vec3 zero = { 0, 0, 0 };
+    ql_vec3 n;
+    ql__split ns[3];
     if (!c->p.mesh->normals)
         return zero;
-    return ql_mat3_transform(&c->normal, c->p.mesh->normals[vi]);
+    n = c->p.mesh->normals[vi];
+    /* The normal matrix is scaled to elements of at most 2^16 (always
+     * tiny) and mesh normals are about unit length: 32-bit rows, the same
+     * bits as ql_mat3_transform. */
+    if (c->normal_tiny && ql__p_tiny(n, ns)) {
+        ql_vec3 o;
+        o.x = ql__row_small(c->normal_split, ns, false);
+        o.y = ql__row_small(c->normal_split + 4, ns, false);
+        o.z = ql__row_small(c->normal_split + 8, ns, false);
+        return o;
+    }
+    return ql_mat3_transform(&c->normal, n);
 }
 
 static void ql__vattr(const ql_draw_ctx *c, uint32_t vi, ql_draw_vertex *out)
@@ -100,7 +127,10 @@ static void ql__vattr(const ql_draw_ctx *c, uint32_t vi, ql_draw_vertex *out)
     }
     switch (c->p.shading) {
     case QL_SHADE_GOURAUD: {
-        ql_rgb rgb = ql_shade(c->p.scene, c->p.material, world, ql__vnormal(c, vi));
+        /* params.prep (usable) lights the vertices with ql_shade_fast, the
+         * scaling taken from the vertex alone; else the exact ql_shade. */
+        ql_rgb rgb = c->gouraud_fast ? ql_shade_fast(c->p.prep, 0, world, ql__vnormal(c, vi))
+                                     : ql_shade(c->p.scene, c->p.material, world, ql__vnormal(c, vi));
         out->a.x = rgb.r;
         out->a.y = rgb.g;
         out->a.z = rgb.b;
@@ -116,6 +146,9 @@ static void ql__vattr(const ql_draw_ctx *c, uint32_t vi, ql_draw_vertex *out)
     }
 }
 
+/* The fields of a raster vertex the shading mode reads; r's other fields
+ * must already be zero (the callers zero their vertices once, not per
+ * triangle: a raster vertex is 48 bytes). */
 static void ql__to_raster(const ql_draw_ctx *c, const ql_draw_vertex *d, ql_raster_vertex *r)
 {
     r->x = d->x;
@@ -125,15 +158,9 @@ static void ql__to_raster(const ql_draw_ctx *c, const ql_draw_vertex *d, ql_rast
         r->color.r = d->a.x;
         r->color.g = d->a.y;
         r->color.b = d->a.z;
-    } else {
-        r->color.r = r->color.g = r->color.b = 0;
-    }
-    if (c->p.shading == QL_SHADE_PHONG) {
+    } else if (c->p.shading == QL_SHADE_PHONG) {
         r->pos = d->a;
         r->normal = d->n;
-    } else {
-        r->pos.x = r->pos.y = r->pos.z = 0;
-        r->normal = r->pos;
     }
 }
 
@@ -264,7 +291,7 @@ static QL_NOINLINE uint32_t ql__draw_clipped(const ql_draw_ctx *c, const ql__ban
     ql_draw_vertex d[3];
     ql_vec4 q[3];
     ql_clip_vertex poly[QL_CLIP_MAX_VERTS];
-    ql_raster_vertex r0, r1, r2;
+    ql_raster_vertex r0 = { 0 }, r1 = { 0 }, r2 = { 0 };
     unsigned n, k;
     uint32_t px = 0;
     for (k = 0; k < 3; k++) {
@@ -340,6 +367,7 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
                   ql_draw_vertex *verts, uint32_t vert_cap, ql_draw_tri *tris, uint32_t tri_cap)
 {
     ql_mat4 vp;
+    ql_raster_vertex rv[3];
     const ql_mesh *mesh;
     ql_vec3 bc;
     ql_fix br;
@@ -375,6 +403,13 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
     if (p->view) ql_mat4_mul(&vp, &vp, p->view);
     ql_mat4_mul(&ctx->mvp, &vp, &ctx->model);
     (void)ql_mat4_normal_matrix(&ctx->normal, &ctx->model);
+    ctx->gouraud_fast = p->shading == QL_SHADE_GOURAUD && p->prep && p->prep->usable;
+    ctx->normal_tiny = true;
+    for (i = 0; i < 12; i++) {
+        int32_t e = (i & 3) == 3 ? 0 : ctx->normal.m[i >> 2][i & 3];
+        ctx->normal_split[i] = ql__split16(e);
+        if (!ql__small22(e)) ctx->normal_tiny = false;
+    }
     ctx->mvp_small = ql__all_small(&ctx->mvp.m[0][0], 16);
     ctx->model_small = ql__all_small(&ctx->model.m[0][0], 12);
     ctx->mvp_tiny = ctx->model_tiny = true;
@@ -403,8 +438,13 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
     if (!verts || !tris || vert_cap < mesh->vertex_count || tri_cap < mesh->triangle_count)
         return QL_DRAW_ERR_SMALL;       /* per-band work */
 
-    /* The per-frame vertex pass: positions, then triangles, then the
-     * attributes of the vertices that visible triangles use. */
+    /* The per-frame vertex pass: positions, then triangles (winding and
+     * screen rows, which read y only), then the attributes of the vertices
+     * that visible triangles use. */
+    {
+        ql_raster_vertex zero = { 0 };
+        rv[0] = rv[1] = rv[2] = zero;
+    }
     for (i = 0; i < mesh->vertex_count; i++) {
         ql__vpos(ctx, i, 0, &verts[i]);
         verts[i].used = 0;
@@ -420,13 +460,12 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
                 continue;
             ctx->tris_clipped++;        /* clipped later, on every band (full rows) */
         } else {
-            ql_raster_vertex r[3];
             if (!ql__keep(ctx, &verts[a], &verts[b], &verts[d]))
                 continue;
-            ql__to_raster(ctx, &verts[a], &r[0]);
-            ql__to_raster(ctx, &verts[b], &r[1]);
-            ql__to_raster(ctx, &verts[d], &r[2]);
-            ql_raster_rows(&r[0], &r[1], &r[2], height, &r0, &r1);
+            rv[0].y = verts[a].y;
+            rv[1].y = verts[b].y;
+            rv[2].y = verts[d].y;
+            ql_raster_rows(&rv[0], &rv[1], &rv[2], height, &r0, &r1);
             if (r0 >= r1)
                 continue;
             verts[a].used = verts[b].used = verts[d].used = 1;
@@ -490,16 +529,17 @@ static unsigned ql__band_side(const ql_draw_ctx *c, ql_vec3 p, int32_t y0, int32
     return 0;
 }
 
+/* rv: the band's three raster vertices, zeroed once per band. */
 static uint32_t ql__draw_tri(const ql_draw_ctx *c, const ql__bandv *bv, ql_raster_state *st,
-                             const ql_draw_vertex *a, const ql_draw_vertex *b, const ql_draw_vertex *d)
+                             ql_raster_vertex rv[3], const ql_draw_vertex *a,
+                             const ql_draw_vertex *b, const ql_draw_vertex *d)
 {
-    ql_raster_vertex r0, r1, r2;
     if (c->p.shading == QL_SHADE_FLAT)
         st->flat_color = ql__flat_color(c, a->a, b->a, d->a);
-    ql__to_raster(c, a, &r0);
-    ql__to_raster(c, b, &r1);
-    ql__to_raster(c, d, &r2);
-    return ql__raster_tri_view(bv, st, &r0, &r1, &r2);
+    ql__to_raster(c, a, &rv[0]);
+    ql__to_raster(c, b, &rv[1]);
+    ql__to_raster(c, d, &rv[2]);
+    return ql__raster_tri_view(bv, st, &rv[0], &rv[1], &rv[2]);
 }
 
 /* Vertex vi through the per-band cache (attributes too when attr). */
@@ -526,6 +566,7 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
     const ql_mesh *mesh;
     ql_raster_state st;
     ql__bandv bv;
+    ql_raster_vertex rv[3];
     uint32_t t, px = 0, nv;
     int32_t y0, y1;
     if (!ql__band_ok(ctx, band) || !ctx->visible || band->rows < 1)
@@ -542,6 +583,10 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
     /* The band is validated once here, not per triangle. */
     if (!ql__band_view(band, &bv))
         return 0;
+    {
+        ql_raster_vertex zero = { 0 };
+        rv[0] = rv[1] = rv[2] = zero;
+    }
     if (ctx->verts) {
         const ql_draw_vertex *v = ctx->verts;
         const ql_draw_tri *tl = ctx->tris;
@@ -558,7 +603,7 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
             if (v[vi[0]].clip | v[vi[1]].clip | v[vi[2]].clip)
                 px += ql__draw_clipped(ctx, &bv, &st, vi);
             else if (v[vi[0]].used & v[vi[1]].used & v[vi[2]].used)
-                px += ql__draw_tri(ctx, &bv, &st, &v[vi[0]], &v[vi[1]], &v[vi[2]]);
+                px += ql__draw_tri(ctx, &bv, &st, rv, &v[vi[0]], &v[vi[1]], &v[vi[2]]);
         }
         return px;
     }
@@ -605,7 +650,7 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
                 continue;
             for (k = 0; k < 3; k++)
                 d[k] = *ql__cached(ctx, vi[k], true);
-            px += ql__draw_tri(ctx, &bv, &st, &d[0], &d[1], &d[2]);
+            px += ql__draw_tri(ctx, &bv, &st, rv, &d[0], &d[1], &d[2]);
             continue;
         }
         for (k = 0; k < 3; k++)
@@ -618,7 +663,7 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
             continue;
         for (k = 0; k < 3; k++)
             ql__vattr(ctx, vi[k], &d[k]);
-        px += ql__draw_tri(ctx, &bv, &st, &d[0], &d[1], &d[2]);
+        px += ql__draw_tri(ctx, &bv, &st, rv, &d[0], &d[1], &d[2]);
     }
     return px;
 }

@@ -6,6 +6,11 @@
  *   mode (and Phong through ql_shade_fast), on the sphere (64 x 32) and the
  *   teapot; and the per-band vertex work (with and without memo and cache) gives
  *   the same bytes as the per-frame vertex buffer.
+ * - Gouraud through params.prep (ql_shade_fast per vertex) against the
+ *   exact ql_shade Gouraud frame, RGB888: the same pixels covered, every
+ *   channel within 3 levels (light.h's bound for ql_shade_fast, which
+ *   affine interpolation of the vertex colours cannot widen) and >= 99%
+ *   within 1; an unusable prep gives the exact frame bit for bit.
  * - Safety: meshes with out-of-range indices draw exactly what the mesh
  *   without those triangles draws, and read only their arrays (exact-size
  *   heap copies: the ASan run catches any stray read; guard words around
@@ -167,11 +172,11 @@ static void test_bands(const char *name, const ql_mesh *m, ql_vec3 eye)
     char title[160];
     int f, sh, d, hi, combos = 0;
     make_setup(&s, eye, 5000, W, H);
-    snprintf(title, sizeof title, "%s: bands (1, 7, 16, 53 rows) == full frame, per-band work == vertex buffer, all formats x dither x shading (+ Phong prepared)", name);
+    snprintf(title, sizeof title, "%s: bands (1, 7, 16, 53 rows) == full frame, per-band work == vertex buffer, all formats x dither x shading (+ Phong and Gouraud prepared)", name);
     qt_case(title);
     ql_shade_prep prep;
     QT_CHECK(ql_shade_prepare(&prep, &s.scene, &s.mat), "the test scene suits ql_shade_fast");
-    for (sh = 0; sh < 4; sh++)     /* 3: Phong through ql_shade_fast (params.prep) */
+    for (sh = 0; sh < 5; sh++)     /* 3, 4: Phong, Gouraud through ql_shade_fast (params.prep) */
         for (f = 0; f < 4; f++)
             for (d = 0; d < 2; d++) {
                 ql_draw_params p;
@@ -180,8 +185,8 @@ static void test_bands(const char *name, const ql_mesh *m, ql_vec3 eye)
                 uint8_t *full;
                 unsigned bpp = ql_format_bytes(fmts[f]);
                 if (d && (fmts[f] == QL_FMT_RGB888)) continue;
-                make_params(&p, &s, m, sh == 3 ? QL_SHADE_PHONG : (ql_shading)sh);
-                if (sh == 3) p.prep = &prep;
+                make_params(&p, &s, m, sh == 3 ? QL_SHADE_PHONG : sh == 4 ? QL_SHADE_GOURAUD : (ql_shading)sh);
+                if (sh >= 3) p.prep = &prep;
                 full = render(&p, fmts[f], d, H, 0, W, H, &wfull, &gok);
                 QT_CHECK(gok, "guard words around the vertex/triangle buffers");
                 for (i = 0; i < W * H * (int)bpp; i++) covered += full[i] != 0;
@@ -202,6 +207,68 @@ static void test_bands(const char *name, const ql_mesh *m, ql_vec3 eye)
                 free(full);
             }
     printf("  %s: %d band/path combinations equal to the full frame\n", name, combos);
+    qt_end();
+}
+
+/* Gouraud lit by ql_shade_fast (params.prep) against the exact Gouraud frame. */
+static void test_gouraud_prep(const char *name, const ql_mesh *m, ql_vec3 eye)
+{
+    setup s;
+    ql_shade_prep prep, bad;
+    ql_draw_params p;
+    uint32_t w0, w1;
+    int gok, spin;
+    long px = 0, within1 = 0, equal = 0, beyond3 = 0, cover_diff = 0;
+    int maxd = 0;
+    char title[160];
+    snprintf(title, sizeof title, "%s: Gouraud with params.prep (ql_shade_fast per vertex) within 3 levels of "
+             "ql_shade, >= 99%% within 1; unusable prep = exact", name);
+    qt_case(title);
+    for (spin = 0; spin < 4; spin++) {
+        uint8_t *ex, *fa;
+        int i;
+        make_setup(&s, eye, (ql_angle)(5000 + 4000 * spin), W, H);
+        QT_CHECK(ql_shade_prepare(&prep, &s.scene, &s.mat), "the test scene suits ql_shade_fast");
+        make_params(&p, &s, m, QL_SHADE_GOURAUD);
+        ex = render(&p, QL_FMT_RGB888, 0, 16, 0, W, H, &w0, &gok);
+        p.prep = &prep;
+        fa = render(&p, QL_FMT_RGB888, 0, 16, 0, W, H, &w1, &gok);
+        QT_CHECK(w0 == w1 && gok, "same pixels written (%u vs %u)", w0, w1);
+        for (i = 0; i < W * H; i++) {
+            int c, d = 0, ce = 0, cf = 0;
+            for (c = 0; c < 3; c++) {
+                int e = abs((int)ex[3 * i + c] - (int)fa[3 * i + c]);
+                d = e > d ? e : d;
+                ce |= ex[3 * i + c];
+                cf |= fa[3 * i + c];
+            }
+            if ((ce != 0) != (cf != 0))
+                cover_diff++;
+            if (!ce && !cf)
+                continue;
+            px++;
+            within1 += d <= 1;
+            equal += d == 0;
+            beyond3 += d > 3;
+            maxd = d > maxd ? d : maxd;
+        }
+        free(fa);
+        /* an unusable prep: the exact path, bit for bit */
+        bad = prep;
+        bad.usable = false;
+        p.prep = &bad;
+        fa = render(&p, QL_FMT_RGB888, 0, 16, 0, W, H, &w1, &gok);
+        QT_CHECK(memcmp(fa, ex, (size_t)W * H * 3) == 0, "unusable prep: the exact frame");
+        free(fa);
+        free(ex);
+    }
+    printf("  %s: %ld lit pixels, %.3f%% within 1 level (bound >= 99%%), %.3f%% equal, max %d (bound 3), "
+           "beyond 3: %ld\n", name, px, px ? 100.0 * (double)within1 / (double)px : 0.0,
+           px ? 100.0 * (double)equal / (double)px : 0.0, maxd, beyond3);
+    QT_CHECK(px > 2000, "only %ld lit pixels compared", px);
+    QT_CHECK(cover_diff < px / 1000 + 4, "%ld pixels lit in one frame only", cover_diff);
+    QT_CHECK(beyond3 == 0, "%ld pixels beyond 3 levels (max %d)", beyond3, maxd);
+    QT_CHECK((double)within1 >= 0.99 * (double)px, "within 1 level: %ld of %ld", within1, px);
     qt_end();
 }
 
@@ -570,6 +637,8 @@ int main(void)
     test_api();
     test_bands("sphere 64x32", &sphere, V3(0, 0, 3));
     test_bands("teapot", &ql_teapot, V3(0.5, 2.5, 7));
+    test_gouraud_prep("sphere 64x32", &sphere, V3(0, 0, 3));
+    test_gouraud_prep("teapot", &ql_teapot, V3(0.5, 2.5, 7));
     test_bad_indices(&ql_teapot);
     test_watertight();
     test_clip_ground();

@@ -13,9 +13,10 @@
  *   3x3 (ql_mat4_normal_matrix), so non-uniform scale is lit correctly.
  * Shading.  FLAT: one ql_shade per triangle at the centroid of its world
  *   positions with its geometric normal (p1 - p0) x (p2 - p0) (exact, then
- *   scaled to 32 bits).  GOURAUD: ql_shade per vertex, colours interpolated.
- *   PHONG: world positions and unit world normals interpolated, ql_shade per
- *   pixel in the rasterizer (or ql_shade_fast with params.prep).
+ *   scaled to 32 bits).  GOURAUD: ql_shade per vertex (or ql_shade_fast
+ *   with params.prep), colours interpolated.  PHONG: world positions and
+ *   unit world normals interpolated, ql_shade per pixel in the rasterizer
+ *   (or ql_shade_fast with params.prep).
  *   Interpolation is affine in screen space.
  * Culling and depth.  Back faces (clockwise on screen; meshes are
  *   counter-clockwise from outside) are culled unless QL_DRAW_NO_CULL; the
@@ -82,8 +83,12 @@ typedef struct {
      * by ql_draw_begin (one pass over the positions); negative: no test. */
     ql_vec3            bound_center;
     ql_fix             bound_radius;
-    /* PHONG, optional: scene + material prepared with ql_shade_prepare
-     * (once per frame); usable ones light pixels with ql_shade_fast. */
+    /* PHONG and GOURAUD, optional: scene + material prepared with
+     * ql_shade_prepare (once per frame); a usable one lights the Phong
+     * pixels, or the Gouraud vertices, with ql_shade_fast (light.h's
+     * accuracy: within 3 levels in 8 bits of ql_shade) instead of
+     * ql_shade.  NULL (zero) or unusable: the exact ql_shade.  FLAT
+     * ignores it. */
     const ql_shade_prep *prep;
 } ql_draw_params;
 
@@ -128,6 +133,9 @@ typedef struct {
     ql_draw_vertex *cache;        /* per-band work: vertex cache, or NULL */
     uint32_t       *cache_tags;   /* vertex number + 1 per slot (0 = empty) */
     uint32_t        cache_mask;   /* slots - 1 */
+    bool            gouraud_fast; /* internal: Gouraud vertices lit by ql_shade_fast */
+    bool            normal_tiny;  /* internal: 32-bit-only normal rows */
+    ql_split16      normal_split[12];   /* internal: rows of normal, 4 a row (4th zero) */
 } ql_draw_ctx;
 
 /* ql_draw_begin results */
