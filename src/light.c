@@ -76,42 +76,122 @@ QL_NOINLINE static int32_t attenuation28(const ql_light *lt, ql_fix d)
 }
 
 /*
- * Fast geometry for ql_shade: 32-bit words only, products from three 16x16
- * partials (the low one dropped), each short of the exact high word by
- * less than 3 units.  Directions come out within about 2^-26 of the exact
- * unit vectors, dot products of them within about 2^-27: far below what an
- * 8-bit channel can show even at shininess 255 (255 * 2^-26 < 2^-17).
+ * Geometry for ql_shade: 32-bit words only, products from three 16x16
+ * partials (the low one dropped).  A direction is never scaled to a unit
+ * vector: it is kept as the magnitudes of its components, shifted so the
+ * largest is in [2^30, 2^31), their signs, and z = 2^62 / |u| from one
+ * reciprocal square root (seed + one Newton step).  A dot product of unit
+ * vectors is then (u_a . u_b) z_a z_b / 2^124: three short products for
+ * u_a . u_b, two for the scale, instead of nine to scale each vector and
+ * three more for the dot.  Every cosine the equation needs (N.L, N.V, L.V,
+ * -L.D) is such a dot; R.V = 2 (N.L)(N.V) - L.V and N.H = (N.L + N.V) /
+ * sqrt(2 + 2 L.V) are scalars of them.  Dot products come out within about
+ * 2^-26 of the exact cosines: far below what an 8-bit channel can show even
+ * at shininess 255 (255 * 2^-26 < 2^-17).
  */
 
-/* A unit vector as the magnitudes of its Q2.30 components and, in s, any
- * values with their signs (those of the vector it came from): a dot
- * product then needs no absolute values. */
-typedef struct { uint32_t m[3]; int32_t s[3]; } uvec;
+/* A direction: u the component magnitudes (largest in [2^30, 2^31)), s any
+ * values with the components' signs, z in (2^30, 2^32) with
+ * 1 / |u| = z / 2^62 (relative error about 2^-26). */
+typedef struct { uint32_t u[3]; int32_t s[3]; uint32_t z; } dir;
 
-QL_NOINLINE static bool unitv(ql_vec3 v, uvec *u, ql_fix *len)
+/* v as a direction; |v| in Q16.16 into len if not NULL (relative error
+ * below 2^-25 before its rounding, saturating).  false for v == 0 (len 0,
+ * d not set). */
+QL_NOINLINE static bool prep(ql_vec3 v, dir *d, ql_fix *len)
 {
-    u->s[0] = v.x;
-    u->s[1] = v.y;
-    u->s[2] = v.z;
-    return ql__normalize_mag(v, u->m, len);
+    uint32_t ux = ql__uabs(v.x), uy = ql__uabs(v.y), uz = ql__uabs(v.z);
+    uint32_t m = ux | uy | uz;
+    if (m == 0) {
+        if (len)
+            *len = 0;
+        return false;
+    }
+    d->s[0] = v.x;
+    d->s[1] = v.y;
+    d->s[2] = v.z;
+    int sh;
+    unsigned s = ql__clz32(m);
+    if (s == 0) {
+        ux >>= 1;
+        uy >>= 1;
+        uz >>= 1;
+        sh = -1;
+    } else {
+        sh = (int)s - 1;
+        ux <<= sh;
+        uy <<= sh;
+        uz <<= sh;
+    }
+    d->u[0] = ux;
+    d->u[1] = uy;
+    d->u[2] = uz;
+    uint32_t S = ql__sq3(ux) + ql__sq3(uy) + ql__sq3(uz); /* |u|^2 / 2^32: [2^28 - 2, 3 * 2^30) */
+    unsigned k = S < 0x40000000u;
+    uint32_t x = S << (2 * k);
+    if (x < 0x40000000u)
+        x = 0x40000000u; /* S short of 2^28 by the truncation */
+    /* y = 2^46 / sqrt(x) in (2^30, 2^31] and x = |u|^2 4^k / 2^32, so
+     * 2^62 / |u| = 2^k y (kept below 2^32). */
+    uint32_t y = ql__rsq_fast(x);
+    d->z = k == 0 ? y : y >= 0x80000000u ? 0xFFFFFFFFu : y << 1;
+    if (len) {
+        uint32_t L = ql__hi3(x, y); /* |u| 2^(k - 2) */
+        int e = (int)k + sh - 2;
+        if (e <= -2)
+            *len = QL_FIX_MAX;
+        else if (e == -1)
+            *len = L >= 0x40000000u ? QL_FIX_MAX : (ql_fix)(L << 1);
+        else if (e == 0)
+            *len = (ql_fix)L;
+        else
+            *len = (ql_fix)((L + (1u << (e - 1))) >> e);
+    }
+    return true;
 }
 
-/* Signed Q2.30 component i of u. */
-QL_INLINE int32_t ucomp(const uvec *u, int i)
+/* The cosine of the angle between two directions in Q2.30, within about
+ * 2^-26, in [-1, 1]. */
+QL_NOINLINE static int32_t ddot(const dir *a, const dir *b)
 {
-    return u->s[i] < 0 ? -(int32_t)u->m[i] : (int32_t)u->m[i];
+    /* u_a . u_b / 2^32 as positive and negative parts, each below 3 * 2^30
+     * (Cauchy-Schwarz on the magnitudes). */
+    uint32_t pos = 0, neg = 0;
+    uint32_t p = ql__hi3(a->u[0], b->u[0]);
+    if ((a->s[0] ^ b->s[0]) < 0)
+        neg = p;
+    else
+        pos = p;
+    p = ql__hi3(a->u[1], b->u[1]);
+    if ((a->s[1] ^ b->s[1]) < 0)
+        neg += p;
+    else
+        pos += p;
+    p = ql__hi3(a->u[2], b->u[2]);
+    if ((a->s[2] ^ b->s[2]) < 0)
+        neg += p;
+    else
+        pos += p;
+    /* cos = P Z / 2^60 with P = pos - neg, Z = z_a z_b / 2^32: in Q2.30,
+     * 4 hi(|P| Z), clamped to 1. */
+    uint32_t Z = ql__hi3(a->z, b->z);
+    bool minus = neg > pos;
+    uint32_t P = minus ? neg - pos : pos - neg;
+    if (P == 0)
+        return 0; /* exactly perpendicular stays 0 (the N.L > 0 gate) */
+    uint32_t c = ql__hi3(P, Z) + 1u;
+    if (c > (1u << 28))
+        c = 1u << 28;
+    return minus ? -(int32_t)(c << 2) : (int32_t)(c << 2);
 }
 
-/* a.b of unit vectors in Q2.30, within about 2^-27 (the sum modular, the
- * result in range for unit vectors; defined for any). */
-QL_NOINLINE static int32_t udot(const uvec *a, const uvec *b)
+/* Signed Q2.30 component i of the unit vector of d. */
+static int32_t dcomp(const dir *d, int i)
 {
-    uint32_t p0 = ql__hi3(a->m[0], b->m[0]), p1 = ql__hi3(a->m[1], b->m[1]);
-    uint32_t p2 = ql__hi3(a->m[2], b->m[2]);
-    uint32_t acc = (a->s[0] ^ b->s[0]) < 0 ? 0u - p0 : p0;
-    acc = (a->s[1] ^ b->s[1]) < 0 ? acc - p1 : acc + p1;
-    acc = (a->s[2] ^ b->s[2]) < 0 ? acc - p2 : acc + p2;
-    return (int32_t)(acc << 2);
+    uint32_t c = ql__hi3(d->u[i], d->z) + 1u;
+    if (c > QL__ONE30)
+        c = QL__ONE30;
+    return d->s[i] < 0 ? -(int32_t)c : (int32_t)c;
 }
 
 /*
@@ -127,7 +207,7 @@ QL_NOINLINE static int32_t udot(const uvec *a, const uvec *b)
  * low half: 2^-16 relative). */
 QL_INLINE uint32_t mulc(uint32_t x, uint32_t c)
 {
-    return (x >> 16) * c + (((x & 0xFFFFu) * (c >> 2)) >> 14);
+    return (x >> 16) * c + ((ql__lo16(x) * (c >> 2)) >> 14);
 }
 
 /* a - b per component, saturating (ql_vec3_sub inline). */
@@ -174,34 +254,34 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
         acc_b = mul16(mul4(scene->ambient.b, m->ka), m->diffuse.b);
     }
 
-    uvec N, V;
-    if (unitv(normal, &N, 0) && scene->lights) {
+    dir N, V;
+    if (prep(normal, &N, 0) && scene->lights) {
         ql_vec3 to_viewer = scene->local_viewer ? vsub(scene->viewer, point) : scene->viewer;
-        bool have_v = unitv(to_viewer, &V, 0) && m->ks != 0;
+        bool have_v = m->ks != 0 && prep(to_viewer, &V, 0);
         bool phong = scene->specular_model != QL_SPECULAR_BLINN;
-        int32_t nv = have_v && phong ? udot(&N, &V) : 0;
+        int32_t nv = have_v ? ddot(&N, &V) : 0;
 
         for (unsigned i = 0; i < scene->light_count; i++) {
             const ql_light *lt = &scene->lights[i];
-            uvec L;
+            dir L;
             int32_t f28 = ONE28;
 
             if (lt->type == QL_LIGHT_DIRECTIONAL) {
-                if (!unitv(lt->position, &L, 0))
+                if (!prep(lt->position, &L, 0))
                     continue;
             } else if (lt->type == QL_LIGHT_POINT || lt->type == QL_LIGHT_SPOT) {
                 ql_fix d = 0;
                 bool need_d = (lt->c2 > 0) || (lt->c3 > 0);
-                if (!unitv(vsub(lt->position, point), &L, need_d ? &d : 0))
+                if (!prep(vsub(lt->position, point), &L, need_d ? &d : 0))
                     continue; /* light at the point: dropped */
                 if (lt->c1 > QL_FIX_ONE || need_d)
                     f28 = attenuation28(lt, d);
                 if (lt->type == QL_LIGHT_SPOT) {
-                    uvec D;
-                    if (!unitv(lt->spot_direction, &D, 0))
+                    dir D;
+                    if (!prep(lt->spot_direction, &D, 0))
                         continue;
                     /* -L.D: the direction from the light to the point against the axis. */
-                    int32_t cs = ql__subs(0, udot(&L, &D));
+                    int32_t cs = -ddot(&L, &D);
                     if (cs < fix_to_30(lt->spot_cos_cutoff))
                         continue;
                     f28 = mul16(f28, ql__pow30(cs, lt->spot_exponent));
@@ -210,7 +290,7 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
                 continue; /* unknown type: no light */
             }
 
-            int32_t nl = udot(&N, &L);
+            int32_t nl = ddot(&N, &L);
             if (nl <= 0)
                 continue;
 
@@ -219,17 +299,32 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
             if (have_v) {
                 int32_t c;
                 bool have_s = true;
-                if (!phong) {
-                    ql_vec3 h = { ucomp(&L, 0) / 2 + ucomp(&V, 0) / 2,
-                                  ucomp(&L, 1) / 2 + ucomp(&V, 1) / 2,
-                                  ucomp(&L, 2) / 2 + ucomp(&V, 2) / 2 };
-                    uvec H;
-                    have_s = unitv(h, &H, 0); /* L + V = 0: no half vector, S = 0 */
-                    c = have_s ? udot(&N, &H) : 0;
-                } else {
+                int32_t lv = ddot(&L, &V);
+                if (phong) {
                     /* R.V = 2 (N.L)(N.V) - L.V (nl > 0), modular: the result is in range. */
                     uint32_t t = ql__hi3((uint32_t)nl, ql__uabs(nv)) << 3;
-                    c = (int32_t)((nv < 0 ? 0u - t : t) - (uint32_t)udot(&L, &V));
+                    c = (int32_t)((nv < 0 ? 0u - t : t) - (uint32_t)lv);
+                } else if (lv >= -(1 << 29)) {
+                    /* N.H = (N.L + N.V) / |L + V| with |L + V|^2 = 2 + 2 L.V in
+                     * [1, 4]: y = 2^31 / |L + V| from x = 2^30 |L + V|^2. */
+                    uint32_t x = lv >= QL__ONE30 ? 0xFFFFFFFFu : 0x80000000u + 2u * (uint32_t)lv;
+                    uint32_t y = ql__rsq_fast(x);
+                    if (nv < 0 && ql__uabs(nv) >= (uint32_t)nl) {
+                        c = 0; /* N.H <= 0 */
+                    } else {
+                        uint32_t q = ql__hi3((uint32_t)nl + (uint32_t)nv, y) << 1;
+                        c = q > QL__ONE30 ? QL__ONE30 : (int32_t)q;
+                    }
+                } else {
+                    /* L and V more than 120 degrees apart: |L + V| from the
+                     * half vector itself (the scalar form loses precision
+                     * as L + V -> 0). */
+                    ql_vec3 h = { dcomp(&L, 0) / 2 + dcomp(&V, 0) / 2,
+                                  dcomp(&L, 1) / 2 + dcomp(&V, 1) / 2,
+                                  dcomp(&L, 2) / 2 + dcomp(&V, 2) / 2 };
+                    dir H;
+                    have_s = prep(h, &H, 0); /* L + V = 0: no half vector, S = 0 */
+                    c = have_s ? ddot(&N, &H) : 0;
                 }
                 if (have_s)
                     S = ql__pow30(c, m->shininess);

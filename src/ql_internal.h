@@ -256,18 +256,31 @@ extern const uint16_t ql__rsqrt_table[QL__RSQRT_TABLE_SIZE];
 extern const uint32_t ql__log2_table[QL__LOG2_TABLE_SIZE];
 extern const uint32_t ql__exp2_table[QL__EXP2_TABLE_SIZE];
 
+/* x & 0xFFFF.  On Thumb-1 (armv6-m) one uxth: GCC lowers the mask to two
+ * shifts there.  Same bits on every target. */
+QL_INLINE uint32_t ql__lo16(uint32_t x)
+{
+#if defined(__GNUC__) && defined(__thumb__) && !defined(__thumb2__)
+    uint32_t r;
+    __asm__("uxth %0, %1" : "=l"(r) : "l"(x));
+    return r;
+#else
+    return x & 0xFFFFu;
+#endif
+}
+
 /* About a*b / 2^32 from three partials (the low one dropped): short of
  * floor(a*b / 2^32) by 0..2. */
 QL_INLINE uint32_t ql__hi3(uint32_t a, uint32_t b)
 {
-    uint32_t ah = a >> 16, al = a & 0xFFFFu, bh = b >> 16, bl = b & 0xFFFFu;
+    uint32_t ah = a >> 16, al = ql__lo16(a), bh = b >> 16, bl = ql__lo16(b);
     return ah * bh + ((al * bh) >> 16) + ((ah * bl) >> 16);
 }
 
 /* About u^2 / 2^32 for u < 2^31 (short by 0..1). */
 QL_INLINE uint32_t ql__sq3(uint32_t u)
 {
-    uint32_t uh = u >> 16, ul = u & 0xFFFFu;
+    uint32_t uh = u >> 16, ul = ql__lo16(u);
     return uh * uh + ((uh * ul) >> 15);
 }
 
@@ -276,7 +289,7 @@ QL_INLINE uint32_t ql__sq3(uint32_t u)
 QL_INLINE uint32_t ql__rsq_fast(uint32_t x)
 {
     unsigned i = (unsigned)(x >> 24) - 64u;
-    uint32_t f = (x >> 8) & 0xFFFFu;
+    uint32_t f = ql__lo16(x >> 8);
     uint32_t t0 = ql__rsqrt_table[i], t1 = ql__rsqrt_table[i + 1];
     uint32_t t = t0 - (((t0 - t1) * f) >> 16); /* seed (1 + t / 2^16) */
     uint32_t y = 0x40000000u + (t << 14);
@@ -327,10 +340,10 @@ QL_INLINE bool ql__normalize_mag(ql_vec3 v, uint32_t mag[3], ql_fix *len)
     uint32_t y = ql__rsq_fast(x);
     /* u_i / |u| in Q2.30 = u_i 2^k y / 2^32 from three partials, + 1: the
      * short products lose 0..3 units, centred on 1.5. */
-    uint32_t yh = y >> 16, yl = y & 0xFFFFu;
+    uint32_t yh = y >> 16, yl = ql__lo16(y);
 #define QL__COMP(c, u)                                                        \
     {                                                                         \
-        uint32_t w = (u) << k, wh = w >> 16, wl = w & 0xFFFFu;                \
+        uint32_t w = (u) << k, wh = w >> 16, wl = ql__lo16(w);                \
         uint32_t r = wh * yh + ((wl * yh) >> 16) + ((wh * yl) >> 16) + 1u;    \
         mag[c] = r;                                                           \
     }
