@@ -24,6 +24,7 @@
 #include <qlight/raster.h>
 #include <qlight/light.h>
 #include "ql_raster.h"
+#include "ql_shade.h"
 
 #define QL__EXACT   (1L << 26)            /* |x|, |y| below: exact path */
 #define QL__CLIPLIM (1L << 25)            /* bigger triangles are clipped to this */
@@ -389,6 +390,22 @@ QL_INLINE uint32_t ql__plane_at(const ql__plane *p, const ql__geom *g, int32_t c
 
 /* -------------------------------------------------------------- triangles */
 
+/*
+ * A per-pixel vector of the incremental Phong spans (N, E - P or a light's
+ * position minus P).  Its components are planes of c 2^(27 - b), c the
+ * Q16.16 value and b the bit length of the largest component at the three
+ * vertices, so a span steps them in 16.16 with one add each and reads
+ * 15-bit integers (the largest vertex component is near 2^14, so squares
+ * and their sum stay below 2^32 with room to spare).  r0 and sh0 seed the
+ * per-pixel Newton iteration for 1 / |v| (see ql__pv_unit) at vertex 0.
+ */
+#define QL__PV 4
+typedef struct {
+    ql__plane pl[3];
+    uint32_t  r0;
+    unsigned  sh0;
+} ql__pvec;
+
 typedef struct {
     /* What the row walks touch first: small offsets (one Thumb-1 load). */
     const ql__bandv *v;
@@ -399,13 +416,22 @@ typedef struct {
     uint32_t grb, ggw;        /* Gouraud RGB565: packed per-pixel steps */
     uint32_t flat[4];         /* Flat: packed value per x & 3 (one row) */
     bool ztest, safe, little;
-    bool fast;                /* Phong: st->prep is usable */
+    bool fast;                /* Phong: st->prep is usable (per-pixel ql_shade_fast) */
+    bool pinc;                /* Phong: incremental spans (ql__pinc_setup) */
     bool swap;                /* RGB565_BE on a little-endian CPU */
     ql__geom g;
     uint32_t lev[3];
     ql__plane ph[6];          /* Phong: normal, position, << fb */
     unsigned fbn, fbp;
     ql_shade_tri stri;        /* Phong: its per-triangle scaling */
+    /* Phong, incremental spans (ql__pinc_setup): N, V (local viewer) and
+     * the vectors to point lights, each as three planes, plus the unit
+     * vectors that do not vary (directional lights, a viewer at infinity). */
+    ql__pvec pv[QL__PV];
+    unsigned pnv;             /* vectors in pv */
+    int8_t pli[QL_PREP_MAX_LIGHTS]; /* light i: its pv index, or -1: constant pcl[i] */
+    int8_t pvi;               /* V: pv index, or -1: constant pcv */
+    int32_t pcl[QL_PREP_MAX_LIGHTS][3], pcv[3];
 } ql__tri;
 
 /* Per-pixel lighting for Phong: the one place the lighting equation is
@@ -753,6 +779,157 @@ QL__SPAN ql__span_phong(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
     }
 }
 
+/*
+ * Incremental Phong spans (the prepared path, QL_SPECULAR_PHONG): per pixel
+ * the components of N, V = E - P and L = Lpos - P step with one add each
+ * (planes of their own, so P itself is never formed), and each vector is
+ * normalized as ql_shade_fast normalizes (14-bit components, the rsqrt
+ * seed table, Q1.15 unit vectors); the lighting after that is the same code
+ * (ql__shade_light).  The exponent of |v|^2 is kept from pixel to pixel and
+ * only recomputed when |v|^2 leaves its power-of-four range; the value it
+ * gives depends on |v|^2 alone, so a pixel's colour depends only on the
+ * triangle and the pixel (bands stay bit-identical).
+ */
+typedef struct {
+    uint32_t c[3], g[3];      /* components 2^16 + 2^31 + 2^15 (c >> 16 = comp + 2^15, rounded) */
+    uint32_t lo;              /* |v|^2 in [lo, 4 lo) keeps sh */
+    unsigned sh, m;           /* |v|^2 2^sh in [2^30, 2^32); m = 16 - sh / 2 */
+} ql__pspan;
+
+QL_INLINE void ql__pspan_start(ql__pspan *q, const ql__pvec *v, int32_t x, int32_t y)
+{
+    int k;
+    for (k = 0; k < 3; k++) {
+        q->c[k] = ((v->pl[k].a + (uint32_t)x * v->pl[k].gx + (uint32_t)y * v->pl[k].gy) << 3) +
+                  0x80008000u;
+        q->g[k] = v->pl[k].gx << 3;
+    }
+    q->sh = v->sh0;
+    q->lo = 0x40000000u >> v->sh0;
+    q->m = 16u - v->sh0 / 2u;
+}
+
+QL_INLINE void ql__pspan_step(ql__pspan *q)
+{
+    q->c[0] += q->g[0];
+    q->c[1] += q->g[1];
+    q->c[2] += q->g[2];
+}
+
+/* The unit vector of q's components in Q1.15 (as ql_shade_fast's); false
+ * for the zero vector. */
+QL_INLINE bool ql__pv_unit(ql__pspan *q, int32_t u[3])
+{
+    int32_t x = (int32_t)(q->c[0] >> 16) - 32768, y = (int32_t)(q->c[1] >> 16) - 32768;
+    int32_t z = (int32_t)(q->c[2] >> 16) - 32768;
+    uint32_t s = (uint32_t)x * (uint32_t)x + (uint32_t)y * (uint32_t)y + (uint32_t)z * (uint32_t)z;
+    uint32_t xs, f, t0, t1, y15, sub;
+    unsigned i, m;
+    if (s - q->lo >= 3u * q->lo) {
+        if (s == 0)
+            return false;
+        q->sh = ql__clz32(s) & ~1u;
+        q->lo = 0x40000000u >> q->sh;
+        q->m = 16u - q->sh / 2u;
+    }
+    xs = s << q->sh;                       /* [2^30, 2^32) */
+    i = (unsigned)(xs >> 24) - 64u;
+    f = (xs >> 8) & 0xFFFFu;
+    t0 = ql__rsqrt_table[i];
+    t1 = ql__rsqrt_table[i + 1];
+    y15 = (0x10000u + t0 - (((t0 - t1) * f) >> 16)) >> 1;
+    m = q->m;
+    sub = 0x80000000u >> m;
+    /* floor(comp y15 / 2^m): |comp y15| < 2^31 for components below 2^15 */
+    u[0] = (int32_t)((((uint32_t)x * y15 + 0x80000000u) >> m) - sub);
+    u[1] = (int32_t)((((uint32_t)y * y15 + 0x80000000u) >> m) - sub);
+    u[2] = (int32_t)((((uint32_t)z * y15 + 0x80000000u) >> m) - sub);
+    return true;
+}
+
+QL_INLINE int32_t ql__dot15(const int32_t a[3], const int32_t b[3])
+{
+    return (int32_t)((uint32_t)a[0] * (uint32_t)b[0] + (uint32_t)a[1] * (uint32_t)b[1] +
+                     (uint32_t)a[2] * (uint32_t)b[2]);
+}
+
+/* nv vectors in t->pv (a compile-time constant in the common cases). */
+QL__ALWAYS_INLINE void ql__span_pinc(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
+                                     uint8_t *rowp, uint16_t *zp, unsigned nv)
+{
+    const ql__bandv *v = t->v;
+    const ql_shade_prep *p = t->st->prep;
+    ql__pspan q[QL__PV];
+    uint32_t z = ql__plane_at(&t->z, &t->g, xl, y), gz = t->z.gx;
+    int direct = v->dither || v->gamma ? -1 : (int)v->fmt;
+    bool swap = v->fmt == QL_FMT_RGB565_BE && t->little;
+    unsigned i, nl = p->light_count;
+    int32_t x;
+    for (i = 0; i < nv; i++)
+        ql__pspan_start(&q[i], &t->pv[i], xl, y);
+    for (x = xl; x < xr; x++, z += gz) {
+        if (!t->ztest || (z >> 8) < zp[x]) {
+            int32_t un[3], uv[3], ul[QL__PV][3], acc[3];
+            bool have_v = true;
+            ql_rgb c;
+            uint32_t r, g, b;
+            if (t->ztest)
+                zp[x] = (uint16_t)(z >> 8);
+            acc[0] = p->ambient[0];
+            acc[1] = p->ambient[1];
+            acc[2] = p->ambient[2];
+            if (ql__pv_unit(&q[0], un)) {
+                int32_t nvd = 0;
+                const int32_t *vv = t->pcv;
+                if (t->pvi >= 0) {
+                    have_v = ql__pv_unit(&q[t->pvi], uv);
+                    vv = uv;
+                }
+                if (have_v)
+                    nvd = ql__dot15(un, vv);
+                for (i = 0; i < nl; i++) {
+                    const int32_t *lv = t->pcl[i];
+                    int32_t nld;
+                    int li = t->pli[i];
+                    if (li >= 0) {
+                        if (!ql__pv_unit(&q[li], ul[li]))
+                            continue;
+                        lv = ul[li];
+                    }
+                    nld = ql__dot15(un, lv);
+                    if (nld <= 0)
+                        continue;
+                    ql__shade_light(p, &p->light[i], acc, nld, have_v, nvd,
+                                    have_v ? ql__dot15(lv, vv) : 0);
+                }
+            }
+            c.r = ql__shade_channel(acc[0]);
+            c.g = ql__shade_channel(acc[1]);
+            c.b = ql__shade_channel(acc[2]);
+            r = (uint32_t)c.r, g = (uint32_t)c.g, b = (uint32_t)c.b;
+            switch (direct) {
+            case QL_FMT_RGB565:
+            case QL_FMT_RGB565_BE: {
+                uint32_t px = ((31u * r + 32768u) >> 16) << 11 | ((63u * g + 32768u) >> 16) << 5 |
+                              ((31u * b + 32768u) >> 16);
+                ((uint16_t *)(void *)rowp)[x] = (uint16_t)(swap ? ql__swap16(px) : px);
+                break;
+            }
+            case QL_FMT_RGB888:
+                rowp[3 * x] = (uint8_t)((255u * r + 32768u) >> 16);
+                rowp[3 * x + 1] = (uint8_t)((255u * g + 32768u) >> 16);
+                rowp[3 * x + 2] = (uint8_t)((255u * b + 32768u) >> 16);
+                break;
+            default:
+                ql__store(v->fmt, rowp, x, ql__pack(v, c, x, y));
+                break;
+            }
+        }
+        for (i = 0; i < nv; i++)
+            ql__pspan_step(&q[i]);
+    }
+}
+
 /* The row walk of one triangle: two edges, the middle row where the short
  * side changes, and the band's rows [ra, rb). */
 typedef struct {
@@ -762,7 +939,7 @@ typedef struct {
     bool longleft;
 } ql__walk;
 
-enum { QL__K_FLAT, QL__K_G565, QL__K_G888, QL__K_GANY, QL__K_PHONG };
+enum { QL__K_FLAT, QL__K_G565, QL__K_G888, QL__K_GANY, QL__K_PHONG, QL__K_PINC, QL__K_PINC3, QL__K_PINC4 };
 
 QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
 {
@@ -792,6 +969,9 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
             case QL__K_G888: ql__span_g888(t, row, xl, xr, rowp, zp); break;
             case QL__K_GANY: ql__span_gany(t, row, xl, xr, rowp, zp); break;
             case QL__K_PHONG: ql__span_phong(t, row, xl, xr, rowp, zp); break;
+            case QL__K_PINC: ql__span_pinc(t, row, xl, xr, rowp, zp, t->pnv); break;
+            case QL__K_PINC3: ql__span_pinc(t, row, xl, xr, rowp, zp, 3); break;
+            case QL__K_PINC4: ql__span_pinc(t, row, xl, xr, rowp, zp, 4); break;
             default:
                 if (v->dither) {
                     int32_t k;
@@ -828,6 +1008,84 @@ static QL__NOINLINE uint32_t ql__rows_g565(ql__tri *t, ql__walk *w) { return ql_
 static QL__NOINLINE uint32_t ql__rows_g888(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_G888); }
 static QL__NOINLINE uint32_t ql__rows_gany(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_GANY); }
 static QL__NOINLINE uint32_t ql__rows_phong(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_PHONG); }
+static QL__NOINLINE uint32_t ql__rows_pinc(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_PINC); }
+static QL__NOINLINE uint32_t ql__rows_pinc3(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_PINC3); }
+static QL__NOINLINE uint32_t ql__rows_pinc4(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_PINC4); }
+
+/* Planes and seed exponent of one vector from its Q16 values c[vertex][axis]
+ * at the sorted vertices: c 2^(27 - b) with b the bit length of the largest. */
+static void ql__pvec_set(ql__pvec *pv, const ql__geom *g, int32_t c[3][3])
+{
+    uint32_t m = 0, s0 = 0;
+    int32_t a[3][3];
+    int sh;
+    unsigned k, j;
+    for (k = 0; k < 3; k++)
+        for (j = 0; j < 3; j++)
+            m |= ql__uabs(c[k][j]);
+    sh = m ? 27 - (int)(32u - ql__clz32(m)) : 0;
+    for (k = 0; k < 3; k++)
+        for (j = 0; j < 3; j++)
+            a[k][j] = sh >= 0 ? (int32_t)((uint32_t)c[k][j] << sh) : ql__sar(c[k][j], (unsigned)-sh);
+    for (j = 0; j < 3; j++) {
+        int32_t c0 = ql__sar(a[0][j] + 4096, 13);   /* the 14-bit component at vertex 0 */
+        ql__plane_small(&pv->pl[j], g, a[0][j], a[1][j], a[2][j]);
+        s0 += (uint32_t)c0 * (uint32_t)c0;
+    }
+    pv->sh0 = s0 ? ql__clz32(s0) & ~1u : 0u;
+}
+
+/* Whether the incremental Phong spans serve this triangle (prepared scene,
+ * Phong's R.V, at most QL__PV per-pixel vectors); sets their planes. */
+static bool ql__pinc_setup(ql__tri *t, const ql_raster_vertex *const s[3])
+{
+    const ql_shade_prep *p = t->st->prep;
+    int32_t c[3][3];
+    unsigned i, k, n = 0, need = 1u + (p->local_viewer ? 1u : 0u);
+    if (p->blinn)
+        return false;
+    for (i = 0; i < p->light_count; i++)
+        need += p->light[i].point ? 1u : 0u;
+    if (need > QL__PV)
+        return false;
+    for (k = 0; k < 3; k++) {
+        c[k][0] = s[k]->normal.x;
+        c[k][1] = s[k]->normal.y;
+        c[k][2] = s[k]->normal.z;
+    }
+    ql__pvec_set(&t->pv[n++], &t->g, c);
+    t->pvi = -1;
+    if (p->local_viewer) {
+        for (k = 0; k < 3; k++) {
+            c[k][0] = ql__subs(p->eye.x, s[k]->pos.x);
+            c[k][1] = ql__subs(p->eye.y, s[k]->pos.y);
+            c[k][2] = ql__subs(p->eye.z, s[k]->pos.z);
+        }
+        t->pvi = (int8_t)n;
+        ql__pvec_set(&t->pv[n++], &t->g, c);
+    } else {
+        for (k = 0; k < 3; k++)
+            t->pcv[k] = 2 * p->vdir[k];
+    }
+    for (i = 0; i < p->light_count; i++) {
+        const ql_prep_light *pl = &p->light[i];
+        if (!pl->point) {
+            t->pli[i] = -1;
+            for (k = 0; k < 3; k++)
+                t->pcl[i][k] = 2 * pl->dir[k];
+            continue;
+        }
+        for (k = 0; k < 3; k++) {
+            c[k][0] = ql__subs(pl->pos.x, s[k]->pos.x);
+            c[k][1] = ql__subs(pl->pos.y, s[k]->pos.y);
+            c[k][2] = ql__subs(pl->pos.z, s[k]->pos.z);
+        }
+        t->pli[i] = (int8_t)n;
+        ql__pvec_set(&t->pv[n++], &t->g, c);
+    }
+    t->pnv = n;
+    return true;
+}
 
 /* Extra fraction bits so that the largest |value| stays below 2^26. */
 static unsigned ql__fbits(const ql_fix *a, const ql_fix *b, const ql_fix *c)
@@ -900,6 +1158,7 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
     t.v = v;
     t.st = st;
     t.ztest = st->depth_test && v->depth;
+    t.pinc = false;
     {
         const uint16_t probe = 1;
         t.little = *(const uint8_t *)&probe == 1;
@@ -996,6 +1255,11 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
     }
     case QL_SHADE_PHONG: {
         t.fast = st->prep && st->prep->usable;
+        if (t.fast && ql__pinc_setup(&t, s)) {
+            t.fast = false;
+            t.pinc = true;
+            break;
+        }
         if (t.fast) {
             ql_vec3 pv[3], nv[3];
             for (k = 0; k < 3; k++) {
@@ -1050,6 +1314,9 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
             return ql__rows_g888(&t, &w);
         return ql__rows_gany(&t, &w);
     case QL_SHADE_PHONG:
+        if (t.pinc)
+            return t.pnv == 3 ? ql__rows_pinc3(&t, &w) : t.pnv == 4 ? ql__rows_pinc4(&t, &w)
+                                                                  : ql__rows_pinc(&t, &w);
         return ql__rows_phong(&t, &w);
     default:
         return ql__rows_flat(&t, &w);

@@ -17,20 +17,9 @@
  */
 #include <qlight/light.h>
 #include "ql_internal.h"
+#include "ql_shade.h"
 
 #define WBITS 14 /* per-pixel vector components below 2^WBITS */
-
-/* floor(q / 2^sh) for sh >= 1 without shifting a negative value; sh <= 0
- * multiplies, modulo 2^32 (the triangle's scaling keeps the product below
- * 2^WBITS; a mismatched one gives a wrong but defined value). */
-static inline int32_t scale_down(int32_t q, int sh)
-{
-    if (sh <= 0)
-        return (int32_t)((uint32_t)q << (-sh & 31));
-    if (sh > 31)
-        sh = 31;
-    return (int32_t)(((uint32_t)q + 0x80000000u) >> sh) - (int32_t)(0x80000000u >> sh);
-}
 
 /* Shift that brings magnitudes below 2^(m's bit length) under 2^WBITS. */
 static int scale_for(uint32_t m)
@@ -83,33 +72,15 @@ static inline bool unit15(int32_t x, int32_t y, int32_t z, v16 *u)
     int32_t y15 = (int32_t)((0x10000u + t0 - (((t0 - t1) * f) >> 16)) >> 1); /* Y in Q1.15 */
     /* u = w Y 2^k / 2^16 in Q1.15: (w y15) >> (16 - k), k in [1, 15]. */
     int sh = 16 - (int)k;
-    u->x = scale_down(mul32(x, y15), sh);
-    u->y = scale_down(mul32(y, y15), sh);
-    u->z = scale_down(mul32(z, y15), sh);
+    u->x = ql__scale_down(mul32(x, y15), sh);
+    u->y = ql__scale_down(mul32(y, y15), sh);
+    u->z = ql__scale_down(mul32(z, y15), sh);
     return true;
 }
 
 static inline int32_t dot15(v16 a, v16 b) /* Q2.30 */
 {
     return add32(add32(mul32(a.x, b.x), mul32(a.y, b.y)), mul32(a.z, b.z));
-}
-
-/* x^n from the material's table, x in Q1.15 (any value; clamped). */
-static inline uint32_t spec_lookup(const ql_shade_prep *p, int32_t x15)
-{
-    if (p->spec_const)
-        return 65535u;
-    if (x15 >= 0x8000)
-        return p->pow_table[QL_PREP_POW_SIZE - 1];
-    int32_t t = x15 - p->pow_x0;
-    if (t <= 0)
-        return 0;
-    uint32_t pos = ((uint32_t)t * p->pow_scale) >> 15; /* Q7.8 over the table */
-    uint32_t j = pos >> 8, fr = pos & 0xFFu;
-    if (j >= QL_PREP_POW_SIZE - 1)
-        return p->pow_table[QL_PREP_POW_SIZE - 1];
-    uint32_t a = p->pow_table[j], b = p->pow_table[j + 1];
-    return a + (((b - a) * fr) >> 8); /* table is increasing */
 }
 
 /* Q16 value in [0, 4] to Q4.12, rounded; outside: not usable. */
@@ -245,14 +216,6 @@ void ql_shade_prepare_triangle(const ql_shade_prep *p, ql_shade_tri *t,
     }
 }
 
-static ql_fix channel(int32_t acc27)
-{
-    if (acc27 <= 0)
-        return 0;
-    uint32_t v = ((uint32_t)acc27 + 0x400u) >> 11;
-    return v > QL_FIX_ONE ? QL_FIX_ONE : (ql_fix)v;
-}
-
 ql_rgb ql_shade_fast(const ql_shade_prep *p, const ql_shade_tri *t, ql_vec3 point, ql_vec3 normal)
 {
     ql_rgb out = { 0, 0, 0 };
@@ -267,13 +230,13 @@ ql_rgb ql_shade_fast(const ql_shade_prep *p, const ql_shade_tri *t, ql_vec3 poin
     int32_t acc[3] = { p->ambient[0], p->ambient[1], p->ambient[2] };
 
     v16 n, v;
-    if (unit15(scale_down(normal.x, t->sh_n), scale_down(normal.y, t->sh_n),
-               scale_down(normal.z, t->sh_n), &n)) {
+    if (unit15(ql__scale_down(normal.x, t->sh_n), ql__scale_down(normal.y, t->sh_n),
+               ql__scale_down(normal.z, t->sh_n), &n)) {
         bool have_v;
         if (p->local_viewer) {
             ql_vec3 d = vsub(p->eye, point);
-            have_v = unit15(scale_down(d.x, t->sh_v), scale_down(d.y, t->sh_v),
-                            scale_down(d.z, t->sh_v), &v);
+            have_v = unit15(ql__scale_down(d.x, t->sh_v), ql__scale_down(d.y, t->sh_v),
+                            ql__scale_down(d.z, t->sh_v), &v);
         } else {
             v.x = p->vdir[0] * 2;
             v.y = p->vdir[1] * 2;
@@ -288,7 +251,7 @@ ql_rgb ql_shade_fast(const ql_shade_prep *p, const ql_shade_tri *t, ql_vec3 poin
             if (pl->point) {
                 ql_vec3 d = vsub(pl->pos, point);
                 int s = t->sh_l[i];
-                if (!unit15(scale_down(d.x, s), scale_down(d.y, s), scale_down(d.z, s), &l))
+                if (!unit15(ql__scale_down(d.x, s), ql__scale_down(d.y, s), ql__scale_down(d.z, s), &l))
                     continue;
             } else {
                 l.x = pl->dir[0] * 2;
@@ -298,20 +261,18 @@ ql_rgb ql_shade_fast(const ql_shade_prep *p, const ql_shade_tri *t, ql_vec3 poin
             int32_t nl = dot15(n, l); /* Q2.30 */
             if (nl <= 0)
                 continue;
-            int32_t nl15 = scale_down(nl, 15);
+            if (!p->blinn) {
+                ql__shade_light(p, pl, acc, nl, have_v, nv, have_v ? dot15(l, v) : 0);
+                continue;
+            }
+            int32_t nl15 = ql__scale_down(nl, 15);
             uint32_t S = 0;
             if (have_v) {
-                if (p->blinn) {
-                    v16 h;
-                    /* H = (L + V) normalized; (L + V) / 4 keeps it below 2^WBITS. */
-                    if (unit15(scale_down(add32(l.x, v.x), 2), scale_down(add32(l.y, v.y), 2),
-                               scale_down(add32(l.z, v.z), 2), &h))
-                        S = spec_lookup(p, scale_down(dot15(n, h), 15));
-                } else {
-                    /* R.V = 2 (N.L)(N.V) - L.V, formed as half of it in Q2.29. */
-                    int32_t half = add32(mul32(nl15, scale_down(nv, 15)), -scale_down(dot15(l, v), 1));
-                    S = spec_lookup(p, scale_down(half, 14));
-                }
+                v16 h;
+                /* H = (L + V) normalized; (L + V) / 4 keeps it below 2^WBITS. */
+                if (unit15(ql__scale_down(add32(l.x, v.x), 2), ql__scale_down(add32(l.y, v.y), 2),
+                           ql__scale_down(add32(l.z, v.z), 2), &h))
+                    S = ql__spec_lookup(p, ql__scale_down(dot15(n, h), 15));
             }
             for (int c = 0; c < 3; c++) {
                 int32_t a = add32(add32(acc[c], mul32(pl->kd[c], nl15)),
@@ -320,8 +281,8 @@ ql_rgb ql_shade_fast(const ql_shade_prep *p, const ql_shade_tri *t, ql_vec3 poin
             }
         }
     }
-    out.r = channel(acc[0]);
-    out.g = channel(acc[1]);
-    out.b = channel(acc[2]);
+    out.r = ql__shade_channel(acc[0]);
+    out.g = ql__shade_channel(acc[1]);
+    out.b = ql__shade_channel(acc[2]);
     return out;
 }
