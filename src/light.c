@@ -23,6 +23,13 @@ QL__MULFN int32_t mul16(int32_t a, int32_t b) { return ql__mulsh16(a, b); }
 QL__MULFN int32_t mul30(int32_t a, int32_t b) { return ql__mulsh30(a, b); }
 QL__MULFN int32_t mul4(int32_t a, int32_t b) { return ql__mulsh4(a, b); }
 
+/* Channel of Q4.28 in [0, 2^29] (the fast path) -> Q16.16 clamped to 1. */
+QL_INLINE ql_fix channel_out29(uint32_t acc28)
+{
+    uint32_t v = (acc28 + 0x800u) >> 12;
+    return v > QL_FIX_ONE ? QL_FIX_ONE : (ql_fix)v;
+}
+
 /* Channel of Q4.28 -> Q16.16 clamped to [0, 1]. */
 static ql_fix channel_out(int32_t acc28)
 {
@@ -98,7 +105,12 @@ typedef struct { uint32_t u[3]; int32_t s[3]; uint32_t z; } dir;
 /* v as a direction; |v| in Q16.16 into len if not NULL (relative error
  * below 2^-25 before its rounding, saturating).  false for v == 0 (len 0,
  * d not set). */
-QL_NOINLINE static bool prep(ql_vec3 v, dir *d, ql_fix *len)
+#if defined(__GNUC__) && !defined(__OPTIMIZE_SIZE__)
+#define QL__HOT_INLINE static inline __attribute__((always_inline))
+#else
+#define QL__HOT_INLINE QL_NOINLINE static
+#endif
+QL__HOT_INLINE bool prep_in(ql_vec3 v, dir *d, ql_fix *len)
 {
     uint32_t ux = ql__uabs(v.x), uy = ql__uabs(v.y), uz = ql__uabs(v.z);
     uint32_t m = ux | uy | uz;
@@ -148,6 +160,13 @@ QL_NOINLINE static bool prep(ql_vec3 v, dir *d, ql_fix *len)
             *len = (ql_fix)((L + (1u << (e - 1))) >> e);
     }
     return true;
+}
+
+/* The same, out of line: for the directions that are not on every call's
+ * path (spot axis, half vector). */
+QL_NOINLINE static bool prep(ql_vec3 v, dir *d, ql_fix *len)
+{
+    return prep_in(v, d, len);
 }
 
 /* The cosine of the angle between two directions in Q2.30, within about
@@ -255,9 +274,9 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
     }
 
     dir N, V;
-    if (prep(normal, &N, 0) && scene->lights) {
+    if (prep_in(normal, &N, 0) && scene->lights) {
         ql_vec3 to_viewer = scene->local_viewer ? vsub(scene->viewer, point) : scene->viewer;
-        bool have_v = m->ks != 0 && prep(to_viewer, &V, 0);
+        bool have_v = m->ks != 0 && prep_in(to_viewer, &V, 0);
         bool phong = scene->specular_model != QL_SPECULAR_BLINN;
         int32_t nv = have_v ? ddot(&N, &V) : 0;
 
@@ -266,14 +285,17 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
             dir L;
             int32_t f28 = ONE28;
 
-            if (lt->type == QL_LIGHT_DIRECTIONAL) {
-                if (!prep(lt->position, &L, 0))
-                    continue;
-            } else if (lt->type == QL_LIGHT_POINT || lt->type == QL_LIGHT_SPOT) {
-                ql_fix d = 0;
-                bool need_d = (lt->c2 > 0) || (lt->c3 > 0);
-                if (!prep(vsub(lt->position, point), &L, need_d ? &d : 0))
-                    continue; /* light at the point: dropped */
+            bool positional = lt->type == QL_LIGHT_POINT || lt->type == QL_LIGHT_SPOT;
+            if (!positional && lt->type != QL_LIGHT_DIRECTIONAL)
+                continue; /* unknown type: no light */
+            ql_vec3 lvec = positional ? vsub(lt->position, point) : lt->position;
+            ql_fix d = 0;
+            bool need_d = positional && ((lt->c2 > 0) || (lt->c3 > 0));
+            /* A zero vector drops the light (a point light at the point, a
+             * directional light without direction). */
+            if (!prep_in(lvec, &L, need_d ? &d : 0))
+                continue;
+            if (positional) {
                 if (lt->c1 > QL_FIX_ONE || need_d)
                     f28 = attenuation28(lt, d);
                 if (lt->type == QL_LIGHT_SPOT) {
@@ -286,8 +308,6 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
                         continue;
                     f28 = mul16(f28, ql__pow30(cs, lt->spot_exponent));
                 }
-            } else {
-                continue; /* unknown type: no light */
             }
 
             int32_t nl = ddot(&N, &L);
@@ -333,9 +353,12 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
             if (fast && ((((uint32_t)lt->intensity.r | (uint32_t)lt->intensity.g |
                            (uint32_t)lt->intensity.b) >> 18) == 0)) {
                 /* a = f kd (N.L), b = f ks S in Q4.28, non-negative, <= 2^29. */
+                /* (f = 1: mulc(2^28, k) is k 2^12 exactly.) */
                 uint32_t f = (uint32_t)f28;
-                uint32_t a = ql__hi3(mulc(f, (uint32_t)m->kd), (uint32_t)nl) << 2;
-                uint32_t b = mulc(mulc(f, (uint32_t)m->ks), (uint32_t)S);
+                uint32_t fkd = f == ONE28 ? (uint32_t)m->kd << 12 : mulc(f, (uint32_t)m->kd);
+                uint32_t fks = f == ONE28 ? (uint32_t)m->ks << 12 : mulc(f, (uint32_t)m->ks);
+                uint32_t a = ql__hi3(fkd, (uint32_t)nl) << 2;
+                uint32_t b = mulc(fks, (uint32_t)S);
 #define CH(acc, od, os, ip)                                                                  \
     {                                                                                        \
         uint32_t t = mulc(a, (uint32_t)(od)) + mulc(b, (uint32_t)(os));                      \
@@ -350,6 +373,7 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
             }
 
             /* Scalars of this light: a = f kd (N.L), b = f ks S, in Q4.28. */
+            fast = false; /* the sums may leave [0, 2^29] */
             int32_t a28 = mul30(mul16(f28, m->kd), nl);
             int32_t b28 = have_v ? mul16(mul16(f28, m->ks), S) : 0;
 
@@ -366,8 +390,14 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
         }
     }
 
-    out.r = channel_out(acc_r);
-    out.g = channel_out(acc_g);
-    out.b = channel_out(acc_b);
+    if (fast) {
+        out.r = channel_out29((uint32_t)acc_r);
+        out.g = channel_out29((uint32_t)acc_g);
+        out.b = channel_out29((uint32_t)acc_b);
+    } else {
+        out.r = channel_out(acc_r);
+        out.g = channel_out(acc_g);
+        out.b = channel_out(acc_b);
+    }
     return out;
 }
