@@ -392,18 +392,20 @@ QL_INLINE uint32_t ql__plane_at(const ql__plane *p, const ql__geom *g, int32_t c
 
 /*
  * A per-pixel vector of the incremental Phong spans (N, E - P or a light's
- * position minus P).  Its components are planes of c 2^(27 - b), c the
+ * position minus P).  Its components are planes of c 2^(24 - b), c the
  * Q16.16 value and b the bit length of the largest component at the three
- * vertices, so a span steps them in 16.16 with one add each and reads
- * 15-bit integers (the largest vertex component is near 2^14, so squares
- * and their sum stay below 2^32 with room to spare).  r0 and sh0 seed the
- * per-pixel Newton iteration for 1 / |v| (see ql__pv_unit) at vertex 0.
+ * vertices (so the common plane setup applies: differences below 2^21), and
+ * a span steps them in 16.16 (<< 6) with one add each, reading 14-bit
+ * integers as ql_shade_fast does.  sh0: the exponent of |v|^2 at vertex 0
+ * (see ql__pv_unit).
  */
 #define QL__PV 4
 typedef struct {
     ql__plane pl[3];
-    uint32_t  r0;
-    unsigned  sh0;
+    uint32_t  row[3];         /* the current row's values at column 0, << 6, biased */
+    uint32_t  g[3];           /* per-pixel steps, << 6 */
+    uint32_t  lo0, sub0;
+    unsigned  sh0, m0;
 } ql__pvec;
 
 typedef struct {
@@ -794,19 +796,35 @@ typedef struct {
     uint32_t c[3], g[3];      /* components 2^16 + 2^31 + 2^15 (c >> 16 = comp + 2^15, rounded) */
     uint32_t lo;              /* |v|^2 in [lo, 4 lo) keeps sh */
     unsigned sh, m;           /* |v|^2 2^sh in [2^30, 2^32); m = 16 - sh / 2 */
+    uint32_t sub;             /* 2^31 >> m */
 } ql__pspan;
 
-QL_INLINE void ql__pspan_start(ql__pspan *q, const ql__pvec *v, int32_t x, int32_t y)
+QL_INLINE void ql__pspan_start(ql__pspan *q, const ql__pvec *v, int32_t x)
 {
     int k;
     for (k = 0; k < 3; k++) {
-        q->c[k] = ((v->pl[k].a + (uint32_t)x * v->pl[k].gx + (uint32_t)y * v->pl[k].gy) << 3) +
-                  0x80008000u;
-        q->g[k] = v->pl[k].gx << 3;
+        q->c[k] = v->row[k] + (uint32_t)x * v->g[k];
+        q->g[k] = v->g[k];
     }
     q->sh = v->sh0;
-    q->lo = 0x40000000u >> v->sh0;
-    q->m = 16u - v->sh0 / 2u;
+    q->lo = v->lo0;
+    q->m = v->m0;
+    q->sub = v->sub0;
+}
+
+/* The values at column 0 of row y (then stepped per row by ql__pvec_down). */
+QL_INLINE void ql__pvec_row(ql__pvec *v, int32_t y)
+{
+    int k;
+    for (k = 0; k < 3; k++)
+        v->row[k] = ((v->pl[k].a + (uint32_t)y * v->pl[k].gy) << 6) + 0x80008000u;
+}
+
+QL_INLINE void ql__pvec_down(ql__pvec *v)
+{
+    v->row[0] += v->pl[0].gy << 6;
+    v->row[1] += v->pl[1].gy << 6;
+    v->row[2] += v->pl[2].gy << 6;
 }
 
 QL_INLINE void ql__pspan_step(ql__pspan *q)
@@ -831,6 +849,7 @@ QL_INLINE bool ql__pv_unit(ql__pspan *q, int32_t u[3])
         q->sh = ql__clz32(s) & ~1u;
         q->lo = 0x40000000u >> q->sh;
         q->m = 16u - q->sh / 2u;
+        q->sub = 0x80000000u >> q->m;
     }
     xs = s << q->sh;                       /* [2^30, 2^32) */
     i = (unsigned)(xs >> 24) - 64u;
@@ -839,7 +858,7 @@ QL_INLINE bool ql__pv_unit(ql__pspan *q, int32_t u[3])
     t1 = ql__rsqrt_table[i + 1];
     y15 = (0x10000u + t0 - (((t0 - t1) * f) >> 16)) >> 1;
     m = q->m;
-    sub = 0x80000000u >> m;
+    sub = q->sub;
     /* floor(comp y15 / 2^m): |comp y15| < 2^31 for components below 2^15 */
     u[0] = (int32_t)((((uint32_t)x * y15 + 0x80000000u) >> m) - sub);
     u[1] = (int32_t)((((uint32_t)y * y15 + 0x80000000u) >> m) - sub);
@@ -853,9 +872,26 @@ QL_INLINE int32_t ql__dot15(const int32_t a[3], const int32_t b[3])
                      (uint32_t)a[2] * (uint32_t)b[2]);
 }
 
-/* nv vectors in t->pv (a compile-time constant in the common cases). */
-QL__ALWAYS_INLINE void ql__span_pinc(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
-                                     uint8_t *rowp, uint16_t *zp, unsigned nv)
+/* The unit vector of the viewer direction: from q (local viewer) or the
+ * constant; false when it is zero. */
+QL_INLINE bool ql__pv_view(const ql__tri *t, ql__pspan *q, int32_t uv[3])
+{
+    if (t->pvi < 0) {
+        uv[0] = t->pcv[0];
+        uv[1] = t->pcv[1];
+        uv[2] = t->pcv[2];
+        return true;
+    }
+    return ql__pv_unit(&q[t->pvi], uv);
+}
+
+/*
+ * nv vectors in t->pv.  pl: the layout N, V, L1 .. L(nv-2) (local viewer,
+ * point lights only), nv then a compile-time constant.  The viewer's unit
+ * vector is only formed at pixels some light faces.
+ */
+QL__ALWAYS_INLINE void ql__span_pinc(ql__tri *t, int32_t y, int32_t xl, int32_t xr,
+                                     uint8_t *rowp, uint16_t *zp, unsigned nv, bool pl)
 {
     const ql__bandv *v = t->v;
     const ql_shade_prep *p = t->st->prep;
@@ -863,14 +899,15 @@ QL__ALWAYS_INLINE void ql__span_pinc(const ql__tri *t, int32_t y, int32_t xl, in
     uint32_t z = ql__plane_at(&t->z, &t->g, xl, y), gz = t->z.gx;
     int direct = v->dither || v->gamma ? -1 : (int)v->fmt;
     bool swap = v->fmt == QL_FMT_RGB565_BE && t->little;
-    unsigned i, nl = p->light_count;
+    unsigned i, nl = pl ? nv - 2u : p->light_count;
     int32_t x;
     for (i = 0; i < nv; i++)
-        ql__pspan_start(&q[i], &t->pv[i], xl, y);
+        ql__pspan_start(&q[i], &t->pv[i], xl);
     for (x = xl; x < xr; x++, z += gz) {
         if (!t->ztest || (z >> 8) < zp[x]) {
-            int32_t un[3], uv[3], ul[QL__PV][3], acc[3];
-            bool have_v = true;
+            int32_t un[3], uv[3], ul[3], acc[3];
+            int have_v = -1;              /* not formed yet */
+            int32_t nvd = 0;
             ql_rgb c;
             uint32_t r, g, b;
             if (t->ztest)
@@ -879,28 +916,28 @@ QL__ALWAYS_INLINE void ql__span_pinc(const ql__tri *t, int32_t y, int32_t xl, in
             acc[1] = p->ambient[1];
             acc[2] = p->ambient[2];
             if (ql__pv_unit(&q[0], un)) {
-                int32_t nvd = 0;
-                const int32_t *vv = t->pcv;
-                if (t->pvi >= 0) {
-                    have_v = ql__pv_unit(&q[t->pvi], uv);
-                    vv = uv;
-                }
-                if (have_v)
-                    nvd = ql__dot15(un, vv);
                 for (i = 0; i < nl; i++) {
-                    const int32_t *lv = t->pcl[i];
+                    const int32_t *lv = ul;
                     int32_t nld;
-                    int li = t->pli[i];
-                    if (li >= 0) {
-                        if (!ql__pv_unit(&q[li], ul[li]))
+                    if (pl) {
+                        if (!ql__pv_unit(&q[2 + i], ul))
                             continue;
-                        lv = ul[li];
+                    } else if (t->pli[i] >= 0) {
+                        if (!ql__pv_unit(&q[t->pli[i]], ul))
+                            continue;
+                    } else {
+                        lv = t->pcl[i];
                     }
                     nld = ql__dot15(un, lv);
                     if (nld <= 0)
                         continue;
-                    ql__shade_light(p, &p->light[i], acc, nld, have_v, nvd,
-                                    have_v ? ql__dot15(lv, vv) : 0);
+                    if (have_v < 0) {
+                        have_v = pl ? ql__pv_unit(&q[1], uv) : ql__pv_view(t, q, uv);
+                        if (have_v)
+                            nvd = ql__dot15(un, uv);
+                    }
+                    ql__shade_light(p, &p->light[i], acc, nld, have_v > 0, nvd,
+                                    have_v > 0 ? ql__dot15(lv, uv) : 0);
                 }
             }
             c.r = ql__shade_channel(acc[0]);
@@ -953,6 +990,11 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
     /* Row values at column 0 (stepped by gy: the same bits as ql__plane_at). */
     if (kind == QL__K_FLAT || kind == QL__K_G565)
         t->yz = t->z.a + (uint32_t)row * t->z.gy;
+    if (kind == QL__K_PINC || kind == QL__K_PINC3 || kind == QL__K_PINC4) {
+        unsigned i;
+        for (i = 0; i < t->pnv; i++)
+            ql__pvec_row(&t->pv[i], row);
+    }
     if (kind == QL__K_G565) {
         t->yc[0] = t->ch[0].a + (uint32_t)row * t->ch[0].gy;
         t->yc[1] = t->ch[1].a + (uint32_t)row * t->ch[1].gy;
@@ -969,9 +1011,9 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
             case QL__K_G888: ql__span_g888(t, row, xl, xr, rowp, zp); break;
             case QL__K_GANY: ql__span_gany(t, row, xl, xr, rowp, zp); break;
             case QL__K_PHONG: ql__span_phong(t, row, xl, xr, rowp, zp); break;
-            case QL__K_PINC: ql__span_pinc(t, row, xl, xr, rowp, zp, t->pnv); break;
-            case QL__K_PINC3: ql__span_pinc(t, row, xl, xr, rowp, zp, 3); break;
-            case QL__K_PINC4: ql__span_pinc(t, row, xl, xr, rowp, zp, 4); break;
+            case QL__K_PINC: ql__span_pinc(t, row, xl, xr, rowp, zp, t->pnv, false); break;
+            case QL__K_PINC3: ql__span_pinc(t, row, xl, xr, rowp, zp, 3, true); break;
+            case QL__K_PINC4: ql__span_pinc(t, row, xl, xr, rowp, zp, 4, true); break;
             default:
                 if (v->dither) {
                     int32_t k;
@@ -994,6 +1036,11 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
             zp += vw;
         if (kind == QL__K_FLAT || kind == QL__K_G565)
             t->yz += t->z.gy;
+        if (kind == QL__K_PINC || kind == QL__K_PINC3 || kind == QL__K_PINC4) {
+            unsigned i, nv = kind == QL__K_PINC3 ? 3u : kind == QL__K_PINC4 ? 4u : t->pnv;
+            for (i = 0; i < nv; i++)
+                ql__pvec_down(&t->pv[i]);
+        }
         if (kind == QL__K_G565) {
             t->yc[0] += t->ch[0].gy;
             t->yc[1] += t->ch[1].gy;
@@ -1023,16 +1070,21 @@ static void ql__pvec_set(ql__pvec *pv, const ql__geom *g, int32_t c[3][3])
     for (k = 0; k < 3; k++)
         for (j = 0; j < 3; j++)
             m |= ql__uabs(c[k][j]);
-    sh = m ? 27 - (int)(32u - ql__clz32(m)) : 0;
+    sh = m ? 24 - (int)(32u - ql__clz32(m)) : 0;
     for (k = 0; k < 3; k++)
         for (j = 0; j < 3; j++)
             a[k][j] = sh >= 0 ? (int32_t)((uint32_t)c[k][j] << sh) : ql__sar(c[k][j], (unsigned)-sh);
     for (j = 0; j < 3; j++) {
-        int32_t c0 = ql__sar(a[0][j] + 4096, 13);   /* the 14-bit component at vertex 0 */
+        int32_t c0 = ql__sar(a[0][j] + 512, 10);    /* the 14-bit component at vertex 0 */
         ql__plane_small(&pv->pl[j], g, a[0][j], a[1][j], a[2][j]);
         s0 += (uint32_t)c0 * (uint32_t)c0;
     }
     pv->sh0 = s0 ? ql__clz32(s0) & ~1u : 0u;
+    pv->lo0 = 0x40000000u >> pv->sh0;
+    pv->m0 = 16u - pv->sh0 / 2u;
+    pv->sub0 = 0x80000000u >> pv->m0;
+    for (j = 0; j < 3; j++)
+        pv->g[j] = pv->pl[j].gx << 6;
 }
 
 /* Whether the incremental Phong spans serve this triangle (prepared scene,
@@ -1314,9 +1366,15 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
             return ql__rows_g888(&t, &w);
         return ql__rows_gany(&t, &w);
     case QL_SHADE_PHONG:
-        if (t.pinc)
-            return t.pnv == 3 ? ql__rows_pinc3(&t, &w) : t.pnv == 4 ? ql__rows_pinc4(&t, &w)
-                                                                  : ql__rows_pinc(&t, &w);
+        if (t.pinc) {
+            /* the layout N, V, L1 [, L2]: a local viewer and point lights only */
+            bool pl = t.pvi == 1 && t.pnv == 2u + st->prep->light_count;
+            if (pl && t.pnv == 3)
+                return ql__rows_pinc3(&t, &w);
+            if (pl && t.pnv == 4)
+                return ql__rows_pinc4(&t, &w);
+            return ql__rows_pinc(&t, &w);
+        }
         return ql__rows_phong(&t, &w);
     default:
         return ql__rows_flat(&t, &w);
