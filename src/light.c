@@ -102,26 +102,37 @@ QL_NOINLINE static int32_t attenuation28(const ql_light *lt, ql_fix d)
  * 1 / |u| = z / 2^62 (relative error about 2^-26). */
 typedef struct { uint32_t u[3]; int32_t s[3]; uint32_t z; } dir;
 
-/* v as a direction; |v| in Q16.16 into len if not NULL (relative error
- * below 2^-25 before its rounding, saturating).  false for v == 0 (len 0,
- * d not set). */
+/* a - b as a direction, the difference exact (its magnitudes fit 32 bits
+ * unsigned: no saturation); |a - b| in Q16.16 into len if not NULL
+ * (relative error below 2^-25 before its rounding, saturating).  false for
+ * a == b (len 0, d not set).  With b = 0 (constant) the compiler keeps
+ * only the absolute values. */
 #if defined(__GNUC__) && !defined(__OPTIMIZE_SIZE__)
 #define QL__HOT_INLINE static inline __attribute__((always_inline))
 #else
 #define QL__HOT_INLINE QL_NOINLINE static
 #endif
-QL__HOT_INLINE bool prep_in(ql_vec3 v, dir *d, ql_fix *len)
+QL__HOT_INLINE bool prep_in(ql_vec3 a, ql_vec3 b, dir *d, ql_fix *len)
 {
-    uint32_t ux = ql__uabs(v.x), uy = ql__uabs(v.y), uz = ql__uabs(v.z);
+    uint32_t ux, uy, uz;
+#define QL__DIFF(u, i, ai, bi)                                                \
+    if ((ai) < (bi)) {                                                        \
+        u = (uint32_t)(bi) - (uint32_t)(ai);                                  \
+        d->s[i] = -1;                                                         \
+    } else {                                                                  \
+        u = (uint32_t)(ai) - (uint32_t)(bi);                                  \
+        d->s[i] = 0;                                                          \
+    }
+    QL__DIFF(ux, 0, a.x, b.x)
+    QL__DIFF(uy, 1, a.y, b.y)
+    QL__DIFF(uz, 2, a.z, b.z)
+#undef QL__DIFF
     uint32_t m = ux | uy | uz;
     if (m == 0) {
         if (len)
             *len = 0;
         return false;
     }
-    d->s[0] = v.x;
-    d->s[1] = v.y;
-    d->s[2] = v.z;
     int sh;
     unsigned s = ql__clz32(m);
     if (s == 0) {
@@ -138,15 +149,21 @@ QL__HOT_INLINE bool prep_in(ql_vec3 v, dir *d, ql_fix *len)
     d->u[0] = ux;
     d->u[1] = uy;
     d->u[2] = uz;
-    uint32_t S = ql__sq3(ux) + ql__sq3(uy) + ql__sq3(uz); /* |u|^2 / 2^32: [2^28 - 2, 3 * 2^30) */
-    unsigned k = S < 0x40000000u;
-    uint32_t x = S << (2 * k);
-    if (x < 0x40000000u)
-        x = 0x40000000u; /* S short of 2^28 by the truncation */
-    /* y = 2^46 / sqrt(x) in (2^30, 2^31] and x = |u|^2 4^k / 2^32, so
-     * 2^62 / |u| = 2^k y (kept below 2^32). */
+    /* |u|^2 / 2^32 in [2^28, 3 * 2^30): the largest square alone is at
+     * least 2^28 (its high half is >= 2^14). */
+    uint32_t S = ql__sq3(ux) + ql__sq3(uy) + ql__sq3(uz);
+    unsigned k = 0;
+    uint32_t x = S;
+    if (S < 0x40000000u) {
+        x = S << 2;
+        k = 1;
+    }
+    /* y = 2^46 / sqrt(x) in (2^30, 2^31) and x = |u|^2 4^k / 2^32, so
+     * 2^62 / |u| = 2^k y.  With k = 1, x is a multiple of 4 below
+     * 1.25 * 2^30 where y is large, and y <= 2^31 - 5 there (checked for
+     * every such x by tests/test_tables.c): z = 2 y fits. */
     uint32_t y = ql__rsq_fast(x);
-    d->z = k == 0 ? y : y >= 0x80000000u ? 0xFFFFFFFFu : y << 1;
+    d->z = y << k;
     if (len) {
         uint32_t L = ql__hi3(x, y); /* |u| 2^(k - 2) */
         int e = (int)k + sh - 2;
@@ -164,9 +181,10 @@ QL__HOT_INLINE bool prep_in(ql_vec3 v, dir *d, ql_fix *len)
 
 /* The same, out of line: for the directions that are not on every call's
  * path (spot axis, half vector). */
-QL_NOINLINE static bool prep(ql_vec3 v, dir *d, ql_fix *len)
+static const ql_vec3 zero3 = { 0, 0, 0 };
+QL_NOINLINE static bool prep(ql_vec3 v, dir *d)
 {
-    return prep_in(v, d, len);
+    return prep_in(v, zero3, d, 0);
 }
 
 /* The cosine of the angle between two directions in Q2.30, within about
@@ -229,13 +247,6 @@ QL_INLINE uint32_t mulc(uint32_t x, uint32_t c)
     return (x >> 16) * c + ((ql__lo16(x) * (c >> 2)) >> 14);
 }
 
-/* a - b per component, saturating (ql_vec3_sub inline). */
-QL_INLINE ql_vec3 vsub(ql_vec3 a, ql_vec3 b)
-{
-    ql_vec3 r = { ql__subs(a.x, b.x), ql__subs(a.y, b.y), ql__subs(a.z, b.z) };
-    return r;
-}
-
 /* Q16.16 -> Q2.30 clamped to the representable [-2, 2). */
 static int32_t fix_to_30(ql_fix a)
 {
@@ -274,9 +285,8 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
     }
 
     dir N, V;
-    if (prep_in(normal, &N, 0) && scene->lights) {
-        ql_vec3 to_viewer = scene->local_viewer ? vsub(scene->viewer, point) : scene->viewer;
-        bool have_v = m->ks != 0 && prep_in(to_viewer, &V, 0);
+    if (prep_in(normal, zero3, &N, 0) && scene->lights) {
+        bool have_v = m->ks != 0 && prep_in(scene->viewer, scene->local_viewer ? point : zero3, &V, 0);
         bool phong = scene->specular_model != QL_SPECULAR_BLINN;
         int32_t nv = have_v ? ddot(&N, &V) : 0;
 
@@ -288,19 +298,18 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
             bool positional = lt->type == QL_LIGHT_POINT || lt->type == QL_LIGHT_SPOT;
             if (!positional && lt->type != QL_LIGHT_DIRECTIONAL)
                 continue; /* unknown type: no light */
-            ql_vec3 lvec = positional ? vsub(lt->position, point) : lt->position;
             ql_fix d = 0;
             bool need_d = positional && ((lt->c2 > 0) || (lt->c3 > 0));
             /* A zero vector drops the light (a point light at the point, a
              * directional light without direction). */
-            if (!prep_in(lvec, &L, need_d ? &d : 0))
+            if (!prep_in(lt->position, positional ? point : zero3, &L, need_d ? &d : 0))
                 continue;
             if (positional) {
                 if (lt->c1 > QL_FIX_ONE || need_d)
                     f28 = attenuation28(lt, d);
                 if (lt->type == QL_LIGHT_SPOT) {
                     dir D;
-                    if (!prep(lt->spot_direction, &D, 0))
+                    if (!prep(lt->spot_direction, &D))
                         continue;
                     /* -L.D: the direction from the light to the point against the axis. */
                     int32_t cs = -ddot(&L, &D);
@@ -343,7 +352,7 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
                                   dcomp(&L, 1) / 2 + dcomp(&V, 1) / 2,
                                   dcomp(&L, 2) / 2 + dcomp(&V, 2) / 2 };
                     dir H;
-                    have_s = prep(h, &H, 0); /* L + V = 0: no half vector, S = 0 */
+                    have_s = prep(h, &H); /* L + V = 0: no half vector, S = 0 */
                     c = have_s ? ddot(&N, &H) : 0;
                 }
                 if (have_s)

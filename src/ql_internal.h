@@ -111,10 +111,12 @@ QL_INLINE unsigned ql__clz32_soft(uint32_t x)
 {
     /* Leading zeros of a nibble (x >> 28 after the shifts below). */
     static const uint8_t nib[16] = { 4, 3, 2, 2, 1, 1, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0 };
+    /* Tests on the top bits (x >> 16 == 0, not x <= 0xFFFF): one shift
+     * each on Thumb-1 instead of building the constant. */
     unsigned n = 0;
-    if (x <= 0x0000FFFFu) { n += 16; x <<= 16; }
-    if (x <= 0x00FFFFFFu) { n += 8; x <<= 8; }
-    if (x <= 0x0FFFFFFFu) { n += 4; x <<= 4; }
+    if ((x >> 16) == 0) { n += 16; x <<= 16; }
+    if ((x >> 24) == 0) { n += 8; x <<= 8; }
+    if ((x >> 28) == 0) { n += 4; x <<= 4; }
     return n + nib[x >> 28];
 }
 QL_INLINE unsigned ql__clz32(uint32_t x)
@@ -296,9 +298,10 @@ QL_INLINE uint32_t ql__rsq_fast(uint32_t x)
     /* y^2 / 2^32 = 2^28 + 2^13 t + t^2 / 16 exactly (bar the floor). */
     uint32_t yy = 0x10000000u + (t << 13) + ((t * t) >> 4);
     uint32_t u = ql__hi3(x, yy) + 1u; /* X y^2 in Q4.28 */
+    /* |X y^2 - 1| in Q4.28: at most 16701 over the whole domain (the seed is
+     * within 2^-14), so (y >> 15) d fits 32 bits (every x checked by
+     * tests/test_tables.c). */
     uint32_t d = u <= 0x10000000u ? 0x10000000u - u : u - 0x10000000u;
-    if (d > 0xFFFFu)
-        d = 0xFFFFu;
     uint32_t c = ((y >> 15) * d) >> 14;
     return u <= 0x10000000u ? y + c : y - c;
 }

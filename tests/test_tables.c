@@ -7,7 +7,8 @@
  * checked against exact 128-bit arithmetic; this file selects their
  * 16x16 partial-product path (QL_CONFIG_WIDE_MUL = 0) in every build, since
  * the wide path is a plain 64-bit product.  ql__rsqrt_norm: relative error
- * below 2^-26 on every 4096th x of [2^30, 2^32) plus random x.
+ * below 2^-26 on every 4096th x of [2^30, 2^32) plus random x; ql__rsq_fast
+ * likewise (below 2^-26), with the bounds its callers rely on.
  */
 #ifndef QL_CONFIG_WIDE_MUL
 #define QL_CONFIG_WIDE_MUL 0
@@ -293,6 +294,78 @@ static void test_v30(void)
     qt_end();
 }
 
+/*
+ * ql__rsq_fast (the seed and one Newton step from short products): its
+ * relative error, and the two facts src/ql_internal.h and src/light.c rely
+ * on without a clamp: the Newton residual d = |x y0^2 - 1| (Q4.28) stays
+ * below 2^16 (so (y >> 15) d fits 32 bits), and y < 2^31 where src/light.c
+ * doubles it (x = 4 S, a multiple of 4, near 2^30).  The residual is
+ * recomputed here from the seed with exact 64-bit products (an upper bound
+ * of the helper's own, which is short by at most 3 units).
+ */
+static void test_rsq_fast(void)
+{
+    qt_rng r = {SEED ^ 3};
+    uint64_t x;
+    long double worst = 0;
+    uint32_t wx = 0, dmax = 0, dx = 0, ymax = 0;
+    unsigned long long cases = 0, i;
+
+    qt_case("ql__rsq_fast: relative error < 2^-26 over [2^30, 2^32) (every 64th + random); "
+            "Newton residual < 2^16; y < 2^31 for 4 | x near 2^30");
+    for (x = 0x40000000u, i = 0; x <= 0xFFFFFFFFu; x += 64, i++) {
+        uint32_t xx = (uint32_t)x;
+        if (i % 2u == 1u)
+            xx += (uint32_t)(qt_u32(&r) % 64u); /* not only multiples of 64 */
+        unsigned k = (xx >> 24) - 64u;
+        uint32_t f = (xx >> 8) & 0xFFFFu, t0 = ql__rsqrt_table[k], t1 = ql__rsqrt_table[k + 1];
+        uint32_t t = t0 - (((t0 - t1) * f) >> 16);
+        u128 y0 = 0x40000000u + ((u128)t << 14);
+        i128 res = (i128)((xx * y0 * y0) >> 64) - 0x10000000; /* x y0^2 / 2^92 - 1, Q4.28 */
+        uint32_t d = (uint32_t)(res < 0 ? -res : res);
+        if (d > dmax) { dmax = d; dx = xx; }
+        if (!QT_CHECK(d < 0x10000u, "rsq_fast(%#lx): Newton residual %lu >= 2^16",
+                      (unsigned long)xx, (unsigned long)d))
+            break;
+        if (i % 16u == 0u || xx < 0x40100000u) {
+            long double want = 70368744177664.0L / sqrtl((long double)xx);
+            long double e = fabsl((long double)ql__rsq_fast(xx) - want) / want;
+            cases++;
+            if (e > worst) { worst = e; wx = xx; }
+            if (!QT_CHECK(e < 1.0L / 67108864.0L, "rsq_fast(%#lx): relative error 2^%.2Lf",
+                          (unsigned long)xx, log2l(e)))
+                break;
+        }
+    }
+    for (i = 0; i < qt_scaled(300000); i++) {
+        uint32_t xx = 0x40000000u + qt_u32(&r) % 0xC0000000u;
+        long double want = 70368744177664.0L / sqrtl((long double)xx);
+        long double e = fabsl((long double)ql__rsq_fast(xx) - want) / want;
+        cases++;
+        if (e > worst) { worst = e; wx = xx; }
+        if (!QT_CHECK(e < 1.0L / 67108864.0L, "rsq_fast(%#lx): relative error 2^%.2Lf",
+                      (unsigned long)xx, log2l(e)))
+            break;
+    }
+    /* y < 2^31: every multiple of 4 in [2^30, 2^30 + 2^20]; beyond, the
+     * exact value is below 2^31 (1 - 2^-11) and the relative error above
+     * (< 2^-26) keeps y below 2^31. */
+    for (x = 0x40000000u; x <= 0x40100000u; x += 4) {
+        uint32_t y = ql__rsq_fast((uint32_t)x);
+        if (y > ymax)
+            ymax = y;
+        if (!QT_CHECK(y < 0x80000000u, "rsq_fast(%#lx) = %#lx >= 2^31", (unsigned long)x,
+                      (unsigned long)y))
+            break;
+    }
+    printf("rsq_fast: max relative error 2^%.2Lf (bound 2^-26) over %llu x, worst x=%#lx; "
+           "Newton residual max %lu at x=%#lx (bound 65535; 16701 over every x); "
+           "max y near 2^30 %#lx (bound 0x7fffffff)\n",
+           worst > 0 ? log2l(worst) : -999.0L, cases, (unsigned long)wx, (unsigned long)dmax,
+           (unsigned long)dx, (unsigned long)ymax);
+    qt_end();
+}
+
 int main(void)
 {
     printf("test_tables: seed 0x%llx, QL_TEST_SCALE=%s\n", (unsigned long long)SEED,
@@ -300,6 +373,7 @@ int main(void)
     test_tables();
     test_clz_mul();
     test_rsqrt_norm();
+    test_rsq_fast();
     test_v30();
     return qt_summary();
 }
