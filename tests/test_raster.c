@@ -17,6 +17,7 @@
 #include <qlight/frame.h>
 #include <qlight/light.h>
 #include "qtest.h"
+#include "ref/ref.h"
 #include "../src/ql_raster.h"   /* internal: ql__recip16, ql__raster_tri_view */
 
 #define SW 64
@@ -912,6 +913,106 @@ static void test_colours(void)
     qt_end();
 }
 
+/*
+ * The prepared Phong path in every scene layout it takes: one or two point
+ * lights with a local viewer (the specialised spans), directional lights,
+ * a viewer at infinity, three lights (the general spans), four point lights
+ * with a local viewer (beyond the spans' four vectors: ql_shade_fast per
+ * pixel) and Blinn.  Each pixel against ql_shade_fast of the Q16 affine
+ * interpolants: within 1 level, >= 90% equal.
+ */
+static void test_phong_prep_layouts(void)
+{
+    static uint8_t pix[SW * SH * 3];
+    static const char *const name[] = { "1 point, local", "2 point, local", "directional, infinite viewer",
+                                         "point + directional, infinite viewer", "3 point, local",
+                                         "4 point, local", "2 point, local, Blinn" };
+    int cfg;
+    qt_case("phong: prepared path in every light/viewer layout = ql_shade_fast within 1 level, >= 90% equal");
+    for (cfg = 0; cfg < 7; cfg++) {
+        ql_light lt[4];
+        ql_scene sc = g_scene;
+        ql_shade_prep prep;
+        qt_rng r = { 0x5EED0100u + (uint32_t)cfg };
+        long n = 0, exact = 0, max = 0;
+        int k, rep, nl = cfg == 0 || cfg == 2 ? 1 : cfg == 4 ? 3 : cfg == 5 ? 4 : 2;
+        for (k = 0; k < 4; k++) {
+            lt[k] = g_light;
+            lt[k].position.x = (k & 1 ? -2 : 2) * QL_FIX_ONE + k * 9000;
+            lt[k].position.y = (k & 2 ? -1 : 2) * QL_FIX_ONE;
+            lt[k].intensity.r = QL_FIX_RATIO(1, 2);
+            if ((cfg == 2 && k == 0) || (cfg == 3 && k == 1))
+                lt[k].type = QL_LIGHT_DIRECTIONAL;
+        }
+        sc.lights = lt;
+        sc.light_count = (unsigned)nl;
+        sc.local_viewer = cfg == 2 || cfg == 3 ? 0 : 1;
+        sc.specular_model = cfg == 6 ? QL_SPECULAR_BLINN : QL_SPECULAR_PHONG;
+        QT_CHECK(ql_shade_prepare(&prep, &sc, &g_mat), "layout %s: not prepared", name[cfg]);
+        for (rep = 0; rep < 30; rep++) {
+            ql_band band;
+            ql_raster_state st;
+            vtx v[3];
+            int x, y;
+            double det;
+            ql_band_init(&band, QL_FMT_RGB888, SW, SH, 0, SH, pix, NULL);
+            memset(&st, 0, sizeof st);
+            st.shading = QL_SHADE_PHONG;
+            st.scene = &sc;
+            st.material = &g_mat;
+            st.prep = &prep;
+            for (k = 0; k < 3; k++) {
+                double th = (double)qt_u32(&r) / 4294967296.0 * 1.2, ph = (double)qt_u32(&r) / 4294967296.0 * 6.28;
+                v[k] = VR(&r, -100, SW * 16 + 100, -100, SH * 16 + 100);
+                v[k].normal.x = (ql_fix)floor(65536 * sin(th) * cos(ph) + 0.5);
+                v[k].normal.y = (ql_fix)floor(65536 * sin(th) * sin(ph) + 0.5);
+                v[k].normal.z = (ql_fix)floor(65536 * cos(th) + 0.5);
+                v[k].pos.x = qt_range(&r, -65536, 65536);
+                v[k].pos.y = qt_range(&r, -65536, 65536);
+                v[k].pos.z = qt_range(&r, -20000, 65536);
+            }
+            ql_raster_triangle(&band, &st, &v[0], &v[1], &v[2]);
+            det = (double)(v[1].x - v[0].x) * (v[2].y - v[0].y) - (double)(v[2].x - v[0].x) * (v[1].y - v[0].y);
+            if (det == 0)
+                continue;
+            for (y = 0; y < SH; y++)
+                for (x = 0; x < SW; x++) {
+                    double px = 16.0 * x + 8, py = 16.0 * y + 8, l1, l2, l0;
+                    ql_vec3 nn, pp;
+                    ql_rgb c;
+                    ql_shade_tri stri;
+                    ql_vec3 tp[3] = { v[0].pos, v[1].pos, v[2].pos }, tn[3] = { v[0].normal, v[1].normal, v[2].normal };
+                    uint8_t *p;
+                    long d = 0, w[3];
+                    int ch;
+                    if (!oracle(&v[0], &v[1], &v[2], x, y))
+                        continue;
+                    l1 = ((px - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (py - v[0].y)) / det;
+                    l2 = ((v[1].x - v[0].x) * (py - v[0].y) - (px - v[0].x) * (v[1].y - v[0].y)) / det;
+                    l0 = 1 - l1 - l2;
+#define LERP(f) (ql_fix)floor(l0 * v[0].f + l1 * v[1].f + l2 * v[2].f + 0.5)
+                    nn.x = LERP(normal.x); nn.y = LERP(normal.y); nn.z = LERP(normal.z);
+                    pp.x = LERP(pos.x); pp.y = LERP(pos.y); pp.z = LERP(pos.z);
+#undef LERP
+                    ql_shade_prepare_triangle(&prep, &stri, tp, tn);
+                    c = ql_shade_fast(&prep, &stri, pp, nn);
+                    w[0] = refq(255.0 * c.r / 65536); w[1] = refq(255.0 * c.g / 65536); w[2] = refq(255.0 * c.b / 65536);
+                    p = (uint8_t *)ql_band_pixel(&band, x, y);
+                    for (ch = 0; ch < 3; ch++)
+                        if (labs(p[ch] - w[ch]) > d) d = labs(p[ch] - w[ch]);
+                    n++;
+                    exact += d == 0;
+                    if (d > max) max = d;
+                }
+        }
+        printf("  %-38s %6ld pixels, %.3f%% equal, max %ld level(s)\n", name[cfg], n,
+               100.0 * (double)exact / (double)(n ? n : 1), max);
+        QT_CHECK(n > 3000 && max <= 1 && exact * 100 >= n * 90, "layout %s: max %ld, %ld of %ld equal", name[cfg],
+                 max, exact, n);
+    }
+    qt_end();
+}
+
 /* Phong: each pixel equals ql_shade of the double affine interpolant of the
  * normals and positions (rounded to Q16) within 1 level; and the depth test. */
 static void test_phong_depth(void)
@@ -919,11 +1020,13 @@ static void test_phong_depth(void)
     static uint8_t pix[SW * SH * 3];
     static uint16_t zb[SW * SH];
     int usep;
-    for (usep = 0; usep < 2; usep++) {
+    for (usep = 0; usep < 3; usep++) {
     qt_rng r = { 0x5EED0007u };
-    long n = 0, exact = 0, max = 0;
+    long n = 0, exact = 0, max = 0, within1 = 0;
     int rep;
-    qt_case(usep ? "phong: prepared path, pixels = ql_shade_fast(affine normal, position) within 1 level"
+    qt_case(usep == 2 ? "phong: prepared path against the double equation of the Q16 affine interpolants: "
+                        "max <= 3 levels, >= 99.9% within 1"
+            : usep ? "phong: prepared path, pixels = ql_shade_fast(affine normal, position) within 1 level"
                  : "phong: pixels = ql_shade(affine normal, position) within 1 level (RGB888)");
     QT_CHECK(!usep || g_prep.usable, "the test scene is not served by the prepared path");
     for (rep = 0; rep < 40; rep++) {
@@ -969,7 +1072,12 @@ static void test_phong_depth(void)
                 nn.x = LERP(normal.x); nn.y = LERP(normal.y); nn.z = LERP(normal.z);
                 pp.x = LERP(pos.x); pp.y = LERP(pos.y); pp.z = LERP(pos.z);
 #undef LERP
-                if (usep) {
+                if (usep == 2) {
+                    ql_ref_rgb rc = ql_ref_shade_q(&g_scene, &g_mat, pp, nn);
+                    c.r = (ql_fix)floor(rc.r * 65536 + 0.5);
+                    c.g = (ql_fix)floor(rc.g * 65536 + 0.5);
+                    c.b = (ql_fix)floor(rc.b * 65536 + 0.5);
+                } else if (usep) {
                     ql_shade_tri stri;
                     ql_vec3 tp[3] = { v[0].pos, v[1].pos, v[2].pos }, tn[3] = { v[0].normal, v[1].normal, v[2].normal };
                     ql_shade_prepare_triangle(&g_prep, &stri, tp, tn);
@@ -984,14 +1092,20 @@ static void test_phong_depth(void)
                     if (labs(p[ch] - w[ch]) > d) d = labs(p[ch] - w[ch]);
                 n++;
                 exact += d == 0;
+                within1 += d <= 1;
                 if (d > max) max = d;
                 if (d > 1 && getenv("QL_DEBUG"))
                     printf("DBG rep %d (%d,%d) n %d %d %d p %d %d %d got %u %u %u want %ld %ld %ld\n", rep, x, y,
                            nn.x, nn.y, nn.z, pp.x, pp.y, pp.z, p[0], p[1], p[2], w[0], w[1], w[2]);
             }
     }
-    printf("  %ld pixels, %.3f%% exact, max %ld level(s)\n", n, 100.0 * (double)exact / (double)(n ? n : 1), max);
-    QT_CHECK(n > 5000 && max <= 1, "max %ld over %ld pixels", max, n);
+    printf("  %ld pixels, %.3f%% exact, %.3f%% within 1, max %ld level(s)\n", n,
+           100.0 * (double)exact / (double)(n ? n : 1), 100.0 * (double)within1 / (double)(n ? n : 1), max);
+    if (usep == 2)
+        QT_CHECK(n > 5000 && max <= 3 && within1 * 1000 >= n * 999, "max %ld, %ld of %ld within 1", max,
+                 within1, n);
+    else
+        QT_CHECK(n > 5000 && max <= 1, "max %ld over %ld pixels", max, n);
     qt_end();
     }
 
@@ -1297,6 +1411,7 @@ int main(void)
     test_pack();
     test_colours();
     test_phong_depth();
+    test_phong_prep_layouts();
     test_bands();
     test_guard();
     test_frame();
