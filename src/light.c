@@ -97,10 +97,10 @@ QL_NOINLINE static int32_t attenuation28(const ql_light *lt, ql_fix d)
  * at shininess 255 (255 * 2^-26 < 2^-17).
  */
 
-/* A direction: u the component magnitudes (largest in [2^30, 2^31)), s any
- * values with the components' signs, z in (2^30, 2^32) with
+/* A direction: u the component magnitudes (largest in [2^30, 2^31)), bit i
+ * of neg set where component i is negative, z in (2^30, 2^32) with
  * 1 / |u| = z / 2^62 (relative error about 2^-26). */
-typedef struct { uint32_t u[3]; int32_t s[3]; uint32_t z; } dir;
+typedef struct { uint32_t u[3]; uint32_t neg; uint32_t z; } dir;
 
 /* a - b as a direction, the difference exact (its magnitudes fit 32 bits
  * unsigned: no saturation); |a - b| in Q16.16 into len if not NULL
@@ -114,14 +114,13 @@ typedef struct { uint32_t u[3]; int32_t s[3]; uint32_t z; } dir;
 #endif
 QL__HOT_INLINE bool prep_in(ql_vec3 a, ql_vec3 b, dir *d, ql_fix *len)
 {
-    uint32_t ux, uy, uz;
+    uint32_t ux, uy, uz, neg = 0;
 #define QL__DIFF(u, i, ai, bi)                                                \
     if ((ai) < (bi)) {                                                        \
         u = (uint32_t)(bi) - (uint32_t)(ai);                                  \
-        d->s[i] = -1;                                                         \
+        neg |= 1u << (i);                                                     \
     } else {                                                                  \
         u = (uint32_t)(ai) - (uint32_t)(bi);                                  \
-        d->s[i] = 0;                                                          \
     }
     QL__DIFF(ux, 0, a.x, b.x)
     QL__DIFF(uy, 1, a.y, b.y)
@@ -133,6 +132,7 @@ QL__HOT_INLINE bool prep_in(ql_vec3 a, ql_vec3 b, dir *d, ql_fix *len)
             *len = 0;
         return false;
     }
+    d->neg = neg;
     int sh;
     unsigned s = ql__clz32(m);
     if (s == 0) {
@@ -193,19 +193,19 @@ QL_NOINLINE static int32_t ddot(const dir *a, const dir *b)
 {
     /* u_a . u_b / 2^32 as positive and negative parts, each below 3 * 2^30
      * (Cauchy-Schwarz on the magnitudes). */
-    uint32_t pos = 0, neg = 0;
+    uint32_t pos = 0, neg = 0, sg = a->neg ^ b->neg;
     uint32_t p = ql__hi3(a->u[0], b->u[0]);
-    if ((a->s[0] ^ b->s[0]) < 0)
+    if (sg & 1u)
         neg = p;
     else
         pos = p;
     p = ql__hi3(a->u[1], b->u[1]);
-    if ((a->s[1] ^ b->s[1]) < 0)
+    if (sg & 2u)
         neg += p;
     else
         pos += p;
     p = ql__hi3(a->u[2], b->u[2]);
-    if ((a->s[2] ^ b->s[2]) < 0)
+    if (sg & 4u)
         neg += p;
     else
         pos += p;
@@ -214,9 +214,7 @@ QL_NOINLINE static int32_t ddot(const dir *a, const dir *b)
     uint32_t Z = ql__hi3(a->z, b->z);
     bool minus = neg > pos;
     uint32_t P = minus ? neg - pos : pos - neg;
-    if (P == 0)
-        return 0; /* exactly perpendicular stays 0 (the N.L > 0 gate) */
-    uint32_t c = ql__hi3(P, Z) + 1u;
+    uint32_t c = ql__hi3(P, Z); /* 0 where P is: the N.L > 0 gate */
     if (c > (1u << 28))
         c = 1u << 28;
     return minus ? -(int32_t)(c << 2) : (int32_t)(c << 2);
@@ -228,7 +226,7 @@ static int32_t dcomp(const dir *d, int i)
     uint32_t c = ql__hi3(d->u[i], d->z) + 1u;
     if (c > QL__ONE30)
         c = QL__ONE30;
-    return d->s[i] < 0 ? -(int32_t)c : (int32_t)c;
+    return (d->neg >> i) & 1u ? -(int32_t)c : (int32_t)c;
 }
 
 /*
