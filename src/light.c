@@ -188,35 +188,35 @@ QL_NOINLINE static bool prep(ql_vec3 v, dir *d)
 }
 
 /* The cosine of the angle between two directions in Q2.30, within about
- * 2^-26, in [-1, 1]. */
+ * 2^-26 (so at most 2^-24 beyond [-1, 1]). */
 QL_NOINLINE static int32_t ddot(const dir *a, const dir *b)
 {
     /* u_a . u_b / 2^32 as positive and negative parts, each below 3 * 2^30
      * (Cauchy-Schwarz on the magnitudes). */
+    uint32_t p0 = ql__hi3(a->u[0], b->u[0]), p1 = ql__hi3(a->u[1], b->u[1]);
+    uint32_t p2 = ql__hi3(a->u[2], b->u[2]);
     uint32_t pos = 0, neg = 0, sg = a->neg ^ b->neg;
-    uint32_t p = ql__hi3(a->u[0], b->u[0]);
     if (sg & 1u)
-        neg = p;
+        neg = p0;
     else
-        pos = p;
-    p = ql__hi3(a->u[1], b->u[1]);
+        pos = p0;
     if (sg & 2u)
-        neg += p;
+        neg += p1;
     else
-        pos += p;
-    p = ql__hi3(a->u[2], b->u[2]);
+        pos += p1;
     if (sg & 4u)
-        neg += p;
+        neg += p2;
     else
-        pos += p;
+        pos += p2;
     /* cos = P Z / 2^60 with P = pos - neg, Z = z_a z_b / 2^32: in Q2.30,
-     * 4 hi(|P| Z), clamped to 1. */
+     * 4 hi(|P| Z).  The short products only lower P and Z, and z is within
+     * 2^-26 of its exact value, so |P Z| < 2^60 (1 + 2^-25): c < 2^29 and
+     * the result is within [-1 - 2^-24, 1 + 2^-24] (every use takes that:
+     * the power clamps at 1, the sums below stay in 32 bits). */
     uint32_t Z = ql__hi3(a->z, b->z);
     bool minus = neg > pos;
     uint32_t P = minus ? neg - pos : pos - neg;
     uint32_t c = ql__hi3(P, Z); /* 0 where P is: the N.L > 0 gate */
-    if (c > (1u << 28))
-        c = 1u << 28;
     return minus ? -(int32_t)(c << 2) : (int32_t)(c << 2);
 }
 
