@@ -47,27 +47,55 @@ static bool ql__p_small(ql_vec3 p)
     return ql__small30(p.x) && ql__small30(p.y) && ql__small30(p.z);
 }
 
-static bool ql__p_tiny(ql_vec3 p, ql__split s[3])
+/*
+ * `rows` rows of a split matrix (4 entries a row) applied to p, into out:
+ * ql__row_small's values (ql_geom.h: m[0] x + m[1] y + m[2] z (+ m[3]) in
+ * Q16, exact, rounded once), from three 32-bit products a term instead of
+ * four: with m = mh 2^16 + ml and p = ph 2^16 + pl,
+ * m p / 2^16 = mh p + ml ph + ml pl / 2^16, where |mh p| < 2^28 and
+ * |ml ph| < 2^22 for |m|, |p| < 2^22, and the three ml pl < 2^32 are
+ * summed with their carries.  The same bits.  false (out untouched) when a
+ * coordinate of p is not below 2^22 in magnitude.  One call a vertex: the
+ * split of p is shared by the rows.
+ */
+static bool ql__xform_t(const ql__split *m, unsigned rows, ql_vec3 p, bool translate, int32_t *out)
 {
+    ql__split s0, s1, s2;
+    unsigned i;
     if (!(ql__small22(p.x) && ql__small22(p.y) && ql__small22(p.z)))
         return false;
-    s[0] = ql__split16(p.x);
-    s[1] = ql__split16(p.y);
-    s[2] = ql__split16(p.z);
+    s0 = ql__split16(p.x);
+    s1 = ql__split16(p.y);
+    s2 = ql__split16(p.z);
+    for (i = 0; i < rows; i++, m += 4) {
+        uint32_t l0 = m[0].l, l1 = m[1].l, l2 = m[2].l;
+        uint32_t c0 = l0 * s0.l, c1 = l1 * s1.l, c2 = l2 * s2.l;
+        int32_t a = m[0].h * p.x + m[1].h * p.y + m[2].h * p.z +
+                    (int32_t)l0 * s0.h + (int32_t)l1 * s1.h + (int32_t)l2 * s2.h;
+        /* c0 + c1 + c2 = cy 2^32 + cs, cy <= 2 (the carries) */
+        uint32_t c01 = c0 + c1, cs = c01 + c2;
+        uint32_t cy = (c01 < c0 ? 1u : 0u) + (cs < c01 ? 1u : 0u);
+        int32_t q;
+        uint32_t r;
+        if (translate)
+            a += m[3].h * 65536 + (int32_t)m[3].l;
+        q = a + (int32_t)(cy << 16) + (int32_t)(cs >> 16);
+        r = cs & 0xFFFFu;
+        out[i] = q + (r > 0x8000u || (r == 0x8000u && q >= 0) ? 1 : 0);
+    }
     return true;
 }
 
 static void ql__vpos(const ql_draw_ctx *c, uint32_t vi, ql_vec4 *clip, ql_draw_vertex *out)
 {
     ql_vec3 p = c->p.mesh->positions[vi];
-    ql__split ps[3];
+    int32_t t[4];
     ql_vec4 q;
-    if (c->mvp_tiny && ql__p_tiny(p, ps)) {
-        const ql__split *m = c->mvp_split;
-        q.x = ql__row_small(m, ps, true);
-        q.y = ql__row_small(m + 4, ps, true);
-        q.z = ql__row_small(m + 8, ps, true);
-        q.w = ql__row_small(m + 12, ps, true);
+    if (c->mvp_tiny && ql__xform_t(c->mvp_split, 4, p, true, t)) {
+        q.x = t[0];
+        q.y = t[1];
+        q.z = t[2];
+        q.w = t[3];
     } else {
         bool fast = c->mvp_small && ql__p_small(p);
         q.x = ql__row4(c->mvp.m[0], p.x, p.y, p.z, fast);
@@ -93,18 +121,18 @@ static ql_vec3 ql__vnormal(const ql_draw_ctx *c, uint32_t vi)
 {
     ql_vec3 zero = { 0, 0, 0 };
     ql_vec3 n;
-    ql__split ns[3];
+    int32_t t[3];
     if (!c->p.mesh->normals)
         return zero;
     n = c->p.mesh->normals[vi];
     /* The normal matrix is scaled to elements of at most 2^16 (always
      * tiny) and mesh normals are about unit length: 32-bit rows, the same
      * bits as ql_mat3_transform. */
-    if (c->normal_tiny && ql__p_tiny(n, ns)) {
+    if (c->normal_tiny && ql__xform_t(c->normal_split, 3, n, false, t)) {
         ql_vec3 o;
-        o.x = ql__row_small(c->normal_split, ns, false);
-        o.y = ql__row_small(c->normal_split + 4, ns, false);
-        o.z = ql__row_small(c->normal_split + 8, ns, false);
+        o.x = t[0];
+        o.y = t[1];
+        o.z = t[2];
         return o;
     }
     return ql_mat3_transform(&c->normal, n);
@@ -113,12 +141,11 @@ static ql_vec3 ql__vnormal(const ql_draw_ctx *c, uint32_t vi)
 static void ql__vattr(const ql_draw_ctx *c, uint32_t vi, ql_draw_vertex *out)
 {
     ql_vec3 p = c->p.mesh->positions[vi], world;
-    ql__split ps[3];
-    if (c->model_tiny && ql__p_tiny(p, ps)) {
-        const ql__split *m = c->model_split;
-        world.x = ql__row_small(m, ps, true);
-        world.y = ql__row_small(m + 4, ps, true);
-        world.z = ql__row_small(m + 8, ps, true);
+    int32_t t[3];
+    if (c->model_tiny && ql__xform_t(c->model_split, 3, p, true, t)) {
+        world.x = t[0];
+        world.y = t[1];
+        world.z = t[2];
     } else {
         bool fast = c->model_small && ql__p_small(p);
         world.x = ql__row4(c->model.m[0], p.x, p.y, p.z, fast);
@@ -164,33 +191,38 @@ static void ql__to_raster(const ql_draw_ctx *c, const ql_draw_vertex *d, ql_rast
     }
 }
 
-/* Exact sign of the screen-space signed area (raster.h: < 0 is front). */
-static int ql__area_sign(const ql_draw_vertex *a, const ql_draw_vertex *b, const ql_draw_vertex *d)
+/* Exact sign of x1 y2 - x2 y1 for any int32 differences (kept out of
+ * line: the common case below needs none of its 64-bit work). */
+static QL_NOINLINE int ql__area_sign_wide(int32_t x1, int32_t y1, int32_t x2, int32_t y2)
 {
     ql__acc acc = { 0, 0 };
     bool neg;
     uint64_t m;
-    /* Vertices inside the guard band (outcode 0) have |x|, |y| < 2^25: the
-     * differences cannot overflow. */
-    int32_t x1 = b->x - a->x, y1 = b->y - a->y;
-    int32_t x2 = d->x - a->x, y2 = d->y - a->y;
-    /* Differences below 2^15 (2048 px): both products below 2^30, exact in int32. */
-    if ((uint32_t)x1 + 0x7FFFu < 0xFFFFu && (uint32_t)y1 + 0x7FFFu < 0xFFFFu &&
-        (uint32_t)x2 + 0x7FFFu < 0xFFFFu && (uint32_t)y2 + 0x7FFFu < 0xFFFFu) {
-        int32_t ar = x1 * y2 - x2 * y1;
-        return ar == 0 ? 0 : ar < 0 ? -1 : 1;
-    }
     ql__acc_mul(&acc, x1, y2);
     ql__acc_mul(&acc, -ql__sat_mag32(ql__uabs_c(x2), x2 < 0), y1);
     m = ql__acc_mag(&acc, &neg);
     return m == 0 ? 0 : neg ? -1 : 1;
 }
 
-/* Whether the raster would draw the triangle at all (winding, culling). */
-static bool ql__keep(const ql_draw_ctx *c, const ql_draw_vertex *a, const ql_draw_vertex *b,
-                     const ql_draw_vertex *d)
+/* Whether the raster would draw the triangle at all: the exact sign of its
+ * screen-space signed area (raster.h: < 0 is front), zero never, back
+ * faces only with QL_DRAW_NO_CULL. */
+static inline bool ql__keep(const ql_draw_ctx *c, const ql_draw_vertex *a, const ql_draw_vertex *b,
+                            const ql_draw_vertex *d)
 {
-    int s = ql__area_sign(a, b, d);
+    /* Vertices inside the guard band (outcode 0) have |x|, |y| < 2^25: the
+     * differences cannot overflow. */
+    int32_t x1 = b->x - a->x, y1 = b->y - a->y;
+    int32_t x2 = d->x - a->x, y2 = d->y - a->y;
+    int s;
+    /* Differences below 2^15 (2048 px): both products below 2^30, exact in int32. */
+    if ((uint32_t)x1 + 0x7FFFu < 0xFFFFu && (uint32_t)y1 + 0x7FFFu < 0xFFFFu &&
+        (uint32_t)x2 + 0x7FFFu < 0xFFFFu && (uint32_t)y2 + 0x7FFFu < 0xFFFFu) {
+        int32_t ar = x1 * y2 - x2 * y1;
+        s = ar == 0 ? 0 : ar < 0 ? -1 : 1;
+    } else {
+        s = ql__area_sign_wide(x1, y1, x2, y2);
+    }
     if (s == 0)
         return false;
     return s < 0 || (c->p.flags & QL_DRAW_NO_CULL);
@@ -386,6 +418,7 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
     ctx->cache = 0;
     ctx->cache_tags = 0;
     ctx->cache_mask = 0;
+    ctx->block_tris = 0;
     if (!p || !p->mesh || width < 1 || height < 1 || width > QL_SCREEN_MAX || height > QL_SCREEN_MAX ||
         (p->shading != QL_SHADE_FLAT && p->shading != QL_SHADE_GOURAUD && p->shading != QL_SHADE_PHONG))
         return QL_DRAW_ERR_PARAM;
@@ -478,6 +511,23 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
     for (i = 0; i < mesh->vertex_count; i++)
         if (verts[i].used)
             ql__vattr(ctx, i, &verts[i]);
+    /* Row bounds of runs of consecutive kept triangles: a band skips the
+     * runs it cannot touch instead of testing each triangle (meshes come
+     * in rows or patches, so a band meets few runs). */
+    {
+        uint32_t bt = (ctx->tris_visible + QL_DRAW_BLOCKS - 1u) / QL_DRAW_BLOCKS, b;
+        ctx->block_tris = bt;
+        for (b = 0; bt && b * bt < ctx->tris_visible; b++) {
+            uint32_t k = b * bt, end = k + bt < ctx->tris_visible ? k + bt : ctx->tris_visible;
+            int16_t lo = tris[k].row0, hi = tris[k].row1;
+            for (k++; k < end; k++) {
+                if (tris[k].row0 < lo) lo = tris[k].row0;
+                if (tris[k].row1 > hi) hi = tris[k].row1;
+            }
+            ctx->block_row0[b] = lo;
+            ctx->block_row1[b] = hi;
+        }
+    }
     ctx->verts = verts;
     ctx->tris = tris;
     return rc;
@@ -488,12 +538,13 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
 static unsigned ql__band_side(const ql_draw_ctx *c, ql_vec3 p, int32_t y0, int32_t y1)
 {
     const ql_mat4 *m = &c->mvp;
-    ql__split ps[3];
+    int32_t t[1];
     ql_fix yc, w;
     int32_t H = c->vp.height;
-    if (c->mvp_tiny && ql__p_tiny(p, ps)) {
-        yc = ql__row_small(c->mvp_split + 4, ps, true);
-        w = ql__row_small(c->mvp_split + 12, ps, true);
+    if (c->mvp_tiny && ql__xform_t(c->mvp_split + 4, 1, p, true, t)) {
+        yc = t[0];
+        (void)ql__xform_t(c->mvp_split + 12, 1, p, true, t);
+        w = t[0];
     } else {
         bool fast = c->mvp_small && ql__p_small(p);
         yc = ql__row4(m->m[1], p.x, p.y, p.z, fast);
@@ -561,6 +612,38 @@ static const ql_draw_vertex *ql__cached(const ql_draw_ctx *c, uint32_t vi, bool 
     return e;
 }
 
+/* A band from the per-frame vertex buffer: the runs of kept triangles
+ * whose rows meet [y0, y1), in order, each triangle tested on its own rows. */
+static uint32_t ql__band_buffered(const ql_draw_ctx *ctx, const ql__bandv *bv, ql_raster_state *st,
+                                  ql_raster_vertex rv[3], int32_t y0, int32_t y1, uint32_t nv)
+{
+    const ql_mesh *mesh = ctx->p.mesh;
+    const ql_draw_vertex *v = ctx->verts;
+    const ql_draw_tri *tl = ctx->tris;
+    uint32_t n = ctx->tris_visible, nt = mesh->triangle_count, px = 0, blk, k0;
+    uint32_t bt = ctx->block_tris ? ctx->block_tris : n;   /* no runs: one */
+    for (blk = 0, k0 = 0; k0 < n && blk < QL_DRAW_BLOCKS; blk++, k0 += bt) {
+        uint32_t k, kend = n - k0 < bt ? n : k0 + bt;
+        if (ctx->block_tris && (ctx->block_row1[blk] <= y0 || ctx->block_row0[blk] >= y1))
+            continue;
+        for (k = k0; k < kend; k++) {
+            const ql_index *ix;
+            uint32_t vi[3], ti = tl[k].tri;
+            if (tl[k].row1 <= y0 || tl[k].row0 >= y1 || ti >= nt)
+                continue;
+            ix = mesh->indices + 3u * ti;
+            vi[0] = ix[0]; vi[1] = ix[1]; vi[2] = ix[2];
+            if (vi[0] >= nv || vi[1] >= nv || vi[2] >= nv)
+                continue;
+            if (v[vi[0]].clip | v[vi[1]].clip | v[vi[2]].clip)
+                px += ql__draw_clipped(ctx, bv, st, vi);
+            else if (v[vi[0]].used & v[vi[1]].used & v[vi[2]].used)
+                px += ql__draw_tri(ctx, bv, st, rv, &v[vi[0]], &v[vi[1]], &v[vi[2]]);
+        }
+    }
+    return px;
+}
+
 uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
 {
     const ql_mesh *mesh;
@@ -587,26 +670,8 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
         ql_raster_vertex zero = { 0 };
         rv[0] = rv[1] = rv[2] = zero;
     }
-    if (ctx->verts) {
-        const ql_draw_vertex *v = ctx->verts;
-        const ql_draw_tri *tl = ctx->tris;
-        uint32_t k, n = ctx->tris_visible;
-        for (k = 0; k < n; k++) {
-            const ql_index *ix;
-            uint32_t vi[3], ti = tl[k].tri;
-            if (tl[k].row1 <= y0 || tl[k].row0 >= y1 || ti >= mesh->triangle_count)
-                continue;
-            ix = mesh->indices + 3u * ti;
-            vi[0] = ix[0]; vi[1] = ix[1]; vi[2] = ix[2];
-            if (vi[0] >= nv || vi[1] >= nv || vi[2] >= nv)
-                continue;
-            if (v[vi[0]].clip | v[vi[1]].clip | v[vi[2]].clip)
-                px += ql__draw_clipped(ctx, &bv, &st, vi);
-            else if (v[vi[0]].used & v[vi[1]].used & v[vi[2]].used)
-                px += ql__draw_tri(ctx, &bv, &st, rv, &v[vi[0]], &v[vi[1]], &v[vi[2]]);
-        }
-        return px;
-    }
+    if (ctx->verts)
+        return ql__band_buffered(ctx, &bv, &st, rv, y0, y1, nv);
     /* Per-band vertex work. */
     if (ctx->memo) {
         uint32_t b;

@@ -409,7 +409,7 @@ static ql_fix ql__ndc(ql_fix c, uint32_t r, unsigned s)
  * increment from overflowing).  One 32x32 high product, no
  * 64-bit shift; |result| < 2^23, no saturation.
  */
-static ql_fix ql__ndc_small(ql_fix c, uint32_t r, unsigned e)
+static inline ql_fix ql__ndc_small(ql_fix c, uint32_t r, unsigned e)
 {
     uint32_t q = ((ql__umulhi(ql__uabs(c) << (e - 6u), r) >> 8) + 1u) >> 1;
     return c < 0 ? -(ql_fix)q : (ql_fix)q;
@@ -454,10 +454,21 @@ ql_screen_pos ql_viewport_map(const ql_viewport *vp, ql_vec4 clip)
     /* r = floor((2^31 - 1) 2^32 / wn) ~ 2^63 / wn = 2^(63 - e) / w. */
     uint32_t r = ql__recip_w(wn);
     ql_fix nx, ny, nz;
+    bool mapped = false;
     if (e >= 7u && ql__ndc_fits(clip.x, e) && ql__ndc_fits(clip.y, e) && ql__ndc_fits(clip.z, e)) {
         nx = ql__ndc_small(clip.x, r, e);
         ny = ql__ndc_small(clip.y, r, e);
         nz = ql__ndc_small(clip.z, r, e);
+        if (ql__small22(nx) && ql__small22(ny) && W < 32768 && H < 32768) {
+            /* ql__to_screen's fast path, inline (the same bits): on-screen
+             * and guard-band vertices of any panel */
+            uint32_t mx = ql__uabs(nx + QL_FIX_ONE), my = ql__uabs(QL_FIX_ONE - ny);
+            uint32_t rx = (mx >> 16) * (uint32_t)W * 8u + (((mx & 0xFFFFu) * (uint32_t)W + 4096u) >> 13);
+            uint32_t ry = (my >> 16) * (uint32_t)H * 8u + (((my & 0xFFFFu) * (uint32_t)H + 4096u) >> 13);
+            s.x = nx + QL_FIX_ONE < 0 ? -(int32_t)rx : (int32_t)rx;
+            s.y = QL_FIX_ONE - ny < 0 ? -(int32_t)ry : (int32_t)ry;
+            mapped = true;
+        }
     } else {
         unsigned sh = 47u - e;                  /* c/w in Q16 = c r / 2^(47 - e) */
         nx = ql__ndc(clip.x, r, sh);
@@ -465,8 +476,10 @@ ql_screen_pos ql_viewport_map(const ql_viewport *vp, ql_vec4 clip)
         nz = ql__ndc(clip.z, r, sh);
     }
     /* (ndc + 1) W/2 pixels, in 1/16 px: (ndc + 1) * W * 8 (Q16) -> >> 13. */
-    s.x = ql__to_screen(nx, QL_FIX_ONE, W);
-    s.y = ql__to_screen(-ql__sat_mag32(ql__uabs_c(ny), ny < 0), QL_FIX_ONE, H);
+    if (!mapped) {
+        s.x = ql__to_screen(nx, QL_FIX_ONE, W);
+        s.y = ql__to_screen(-ql__sat_mag32(ql__uabs_c(ny), ny < 0), QL_FIX_ONE, H);
+    }
     if (nz < -QL_FIX_ONE) nz = -QL_FIX_ONE;
     if (nz > QL_FIX_ONE) nz = QL_FIX_ONE;
     {

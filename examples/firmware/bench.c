@@ -592,7 +592,9 @@ static ql_draw_tri bv_tris[4096];
 
 /* Per vertex: ql_draw_begin's vertex pass over the sphere scene's mesh
  * (64 x 32) with the per-frame vertex buffer, per mesh vertex: transform,
- * project and bin (flat), plus lighting (Gouraud). */
+ * project and bin (flat), plus lighting (Gouraud: exact ql_shade, and
+ * prepared: params.prep, ql_shade_fast, as the "Phong (prepared)" frames;
+ * ql_shade_prepare is once per frame and counted with the vertices). */
 static void bench_vertices(void)
 {
 #if FW_BENCH_VERTEX_BUFFER
@@ -602,13 +604,14 @@ static void bench_vertices(void)
     ql_draw_params dp;
     ql_draw_ctx ctx;
     static const ql_draw_params zero_dp;
-    static const char *const key[2] = { "vertex.transform", "vertex.gouraud" };
+    static const char *const key[3] = { "vertex.transform", "vertex.gouraud", "vertex.gouraud_prep" };
+    static ql_shade_prep prep;
     unsigned s;
     qls_model_matrix(def, 0, 1, &model);
     qls_view_matrix(def, &view);
     qls_projection_matrix(def, 240, 240, &proj);
     scene = qls_light_scene(def, def->specular);
-    for (s = 0; s < 2; s++) {
+    for (s = 0; s < 3; s++) {
         uint64_t t0, t1;
         int rc;
         dp = zero_dp;
@@ -622,6 +625,13 @@ static void bench_vertices(void)
         dp.material = &def->material;
         dp.shading = s == 0 ? QL_SHADE_FLAT : QL_SHADE_GOURAUD;
         t0 = fw_count();
+        if (s == 2) {
+            if (!ql_shade_prepare(&prep, &scene, &def->material)) {
+                fw_printf("ql_shade_prepare refused the sphere scene\n");
+                return;
+            }
+            dp.prep = &prep;
+        }
         rc = ql_draw_begin(&ctx, &dp, 240, 240, bv_verts, 2304, bv_tris, 4096);
         t1 = fw_count();
         if (rc != QL_DRAW_OK) {
@@ -672,7 +682,9 @@ static void profile_raster(void)
         ql_band band;
         ql_rgb black = { 0, 0, 0 };
         static const ql_draw_params zero_dp;
+        static ql_shade_prep prep;
         int32_t y;
+        int pr;
         qls_model_matrix(def, 0, 1, &model);
         qls_view_matrix(def, &view);
         qls_projection_matrix(def, 240, 240, &proj);
@@ -687,15 +699,26 @@ static void profile_raster(void)
         dp.scene = &scene;
         dp.material = &def->material;
         dp.shading = QL_SHADE_GOURAUD;
-        fw_printf("profile 6: sphere scene, Gouraud frame 240x240 (vertex pass + 30 bands), 1 calls\n");
-        fw_prof_begin();
-        (void)ql_draw_begin(&ctx, &dp, 240, 240, bv_verts, 2304, bv_tris, 4096);
-        for (y = 0; y < 240; y += SB_ROWS) {
-            ql_band_init(&band, QL_FMT_RGB565_BE, 240, 240, y, SB_ROWS, sb_px, sb_depth);
-            ql_band_clear(&band, black, QL_DEPTH_FAR);
-            (void)ql_draw_band(&ctx, &band);
+        for (pr = 0; pr < 2; pr++) {
+            /* 6: exact ql_shade per vertex; 7: params.prep (ql_shade_fast) */
+            if (pr == 1) {
+                if (!ql_shade_prepare(&prep, &scene, &def->material)) {
+                    fw_printf("ql_shade_prepare refused the sphere scene\n");
+                    break;
+                }
+                dp.prep = &prep;
+            }
+            fw_printf("profile %d: sphere scene, Gouraud%s frame 240x240 (vertex pass + 30 bands), 1 calls\n",
+                      6 + pr, pr ? " (prepared, ql_shade_fast per vertex)" : "");
+            fw_prof_begin();
+            (void)ql_draw_begin(&ctx, &dp, 240, 240, bv_verts, 2304, bv_tris, 4096);
+            for (y = 0; y < 240; y += SB_ROWS) {
+                ql_band_init(&band, QL_FMT_RGB565_BE, 240, 240, y, SB_ROWS, sb_px, sb_depth);
+                ql_band_clear(&band, black, QL_DEPTH_FAR);
+                (void)ql_draw_band(&ctx, &band);
+            }
+            fw_prof_end();
         }
-        fw_prof_end();
     }
 #endif
 }

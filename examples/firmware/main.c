@@ -3,8 +3,9 @@
  * by band for a 240x240 ST7789 panel, as a display driver would.
  *
  * For the teapot and the sphere scene (ports/host/scenes.c) in flat,
- * Gouraud and Phong shading (Phong also through the prepared fast path,
- * "phong_prep"), one frame each: RGB565 big-endian bands with
+ * Gouraud and Phong shading (Phong and Gouraud also through the prepared
+ * fast path, "phong_prep" and "gouraud_prep": ql_shade_fast per pixel or
+ * per vertex), one frame each: RGB565 big-endian bands with
  * a 16-bit depth buffer, drawn by ql_draw_band from the frame helper's
  * render callback and pushed through the panel driver (ql_panel_flush)
  * to a bus whose write_data computes a CRC-32 of the pixel bytes (on a
@@ -201,10 +202,11 @@ static void flush(void *user, int32_t x0, int32_t y0, int32_t x1, int32_t y1, co
 /* ------------------------------------------------------------- frames */
 
 /* shading 0..2: flat, Gouraud, Phong (ql_shade per pixel); 3: Phong with
- * the prepared fast path (ql_shade_prepare / ql_shade_fast). */
+ * the prepared fast path (ql_shade_prepare / ql_shade_fast per pixel); 4:
+ * Gouraud with the same (ql_shade_fast per vertex). */
 static int frame(const char *name, qls_scene_id id, const ql_mesh *mesh, unsigned mode)
 {
-    ql_shading shading = mode < 3 ? (ql_shading)mode : QL_SHADE_PHONG;
+    ql_shading shading = mode < 3 ? (ql_shading)mode : mode == 3 ? QL_SHADE_PHONG : QL_SHADE_GOURAUD;
     static ql_shade_prep prep;
     const qls_scene_def *def = qls_scene(id);
     ql_mat4 model, view, proj;
@@ -214,7 +216,7 @@ static int frame(const char *name, qls_scene_id id, const ql_mesh *mesh, unsigne
     ql_frame fr;
     uint64_t t0, t1, total, fl;
     int rc, pass;
-    static const char *const names[] = { "flat", "gouraud", "phong", "phong_prep" };
+    static const char *const names[] = { "flat", "gouraud", "phong", "phong_prep", "gouraud_prep" };
     const char *sname = names[mode];
 
     qls_model_matrix(def, 0, 1, &model);
@@ -238,7 +240,7 @@ static int frame(const char *name, qls_scene_id id, const ql_mesh *mesh, unsigne
     dp.scene = &scene;
     dp.material = &def->material;
     dp.shading = shading;
-    if (mode == 3) {
+    if (mode >= 3) {
         if (!ql_shade_prepare(&prep, &scene, &def->material)) {
             OUT("frame %s.%s: scene not served by ql_shade_prepare\n", name, sname);
             return 1;
@@ -346,10 +348,10 @@ int main(void)
     }
     OUT("qlight firmware example: 240x240 RGB565 BE, bands of %d rows, %s\n", FW_BAND_ROWS,
         FW_VERTEX_BUFFER ? "per-frame vertex buffer" : "per-band vertex work");
-    for (s = 0; s < 4; s++)
+    for (s = 0; s < 5; s++)
         fails += frame("teapot", QLS_SCENE_TEAPOT, &ql_teapot, s);
-    for (s = 0; s < 4; s++)
+    for (s = 0; s < 5; s++)
         fails += frame("sphere", QLS_SCENE_SPHERE, &fw_sphere, s);
-    OUT("qtest: %d passed, %d failed\n", 8 - fails, fails);
+    OUT("qtest: %d passed, %d failed\n", 10 - fails, fails);
     return fails ? 1 : 0;
 }

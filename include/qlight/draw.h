@@ -66,6 +66,10 @@ extern "C" {
 /* Guard band of the side clip planes, in units of w (NDC). */
 #define QL_DRAW_GUARD 64
 
+/* Runs of kept triangles whose row bounds a band tests before the
+ * triangles (ql_draw_ctx; 4 bytes of context each). */
+#define QL_DRAW_BLOCKS 32
+
 /* ql_draw_params.flags */
 #define QL_DRAW_NO_CULL  0x1u   /* draw back faces too */
 #define QL_DRAW_NO_DEPTH 0x2u   /* neither test nor write depth */
@@ -136,6 +140,10 @@ typedef struct {
     bool            gouraud_fast; /* internal: Gouraud vertices lit by ql_shade_fast */
     bool            normal_tiny;  /* internal: 32-bit-only normal rows */
     ql_split16      normal_split[12];   /* internal: rows of normal, 4 a row (4th zero) */
+    /* internal: the vertex pass's kept triangles in QL_DRAW_BLOCKS runs of
+     * block_tris (0: none), with each run's screen rows [row0, row1) */
+    uint32_t        block_tris;
+    int16_t         block_row0[QL_DRAW_BLOCKS], block_row1[QL_DRAW_BLOCKS];
 } ql_draw_ctx;
 
 /* ql_draw_begin results */

@@ -11,7 +11,8 @@
  *    RGB565 big-endian (what SPI panels take) and RGB888; no dither, no
  *    gamma.  Phong twice: lit by ql_shade per pixel (draw params without
  *    prep), and prepared (ql_shade_prepare once per frame, inside the timed
- *    frame, so pixels are lit by ql_shade_fast).
+ *    frame, so pixels are lit by ql_shade_fast); Gouraud the same way
+ *    (exact ql_shade per vertex, and prepared: ql_shade_fast per vertex).
  *  - double: ql_refp_render of ports/host/ref/pipeline.h over the whole
  *    frame (transforms, depth, interpolation, ql_ref_shade per pixel or
  *    vertex, all in double) into a linear-colour frame.  Its snapped vertex
@@ -39,7 +40,8 @@
  * --profile-phong-sphere N: render N frames of the Phong sphere at 240x240
  * (RGB565 BE, ql_shade) and nothing else, for `make bench-raster-profile`
  * (callgrind); --profile-prepared-sphere N the same with params.prep
- * (ql_shade_fast); --profile-gouraud-teapot N the Gouraud teapot at 320x240.  --quick: fewer, shorter samples.
+ * (ql_shade_fast); --profile-gouraud-teapot N the Gouraud teapot at 320x240
+ * (--profile-prepared-gouraud-teapot N: with params.prep).  --quick: fewer, shorter samples.
  *
  * Nothing here asserts on time; not part of `make test`.
  */
@@ -88,11 +90,17 @@ static int cmp_double(const void *a, const void *b)
 
 /* ------------------------------------------------------------ the cases */
 
-typedef enum { MODE_FLAT, MODE_GOURAUD, MODE_PHONG, MODE_PHONG_PREP, MODE_COUNT } mode;
+typedef enum { MODE_FLAT, MODE_GOURAUD, MODE_PHONG, MODE_PHONG_PREP, MODE_GOURAUD_PREP, MODE_COUNT } mode;
 
 static const char *const mode_name[MODE_COUNT] = {
-    "flat", "Gouraud", "Phong (ql_shade)", "Phong (prepared)"
+    "flat", "Gouraud", "Phong (ql_shade)", "Phong (prepared)", "Gouraud (prepared)"
 };
+
+/* The shading the double pipeline does for a mode (prepared = the same). */
+static mode base_mode(mode md)
+{
+    return md == MODE_PHONG_PREP ? MODE_PHONG : md == MODE_GOURAUD_PREP ? MODE_GOURAUD : md;
+}
 
 /* Everything one scene needs, fixed and double. */
 typedef struct {
@@ -216,9 +224,10 @@ static void fixed_frame(bench_scene *s, ql_frame_render_fn cb)
     dp.proj = &s->p;
     dp.scene = &s->scene;
     dp.material = &job->def->material;
-    dp.shading = s->md == MODE_FLAT ? QL_SHADE_FLAT
-                 : s->md == MODE_GOURAUD ? QL_SHADE_GOURAUD : QL_SHADE_PHONG;
-    if (s->md == MODE_PHONG_PREP && ql_shade_prepare(&s->prep, &s->scene, &job->def->material))
+    dp.shading = base_mode(s->md) == MODE_FLAT ? QL_SHADE_FLAT
+                 : base_mode(s->md) == MODE_GOURAUD ? QL_SHADE_GOURAUD : QL_SHADE_PHONG;
+    if ((s->md == MODE_PHONG_PREP || s->md == MODE_GOURAUD_PREP) &&
+        ql_shade_prepare(&s->prep, &s->scene, &job->def->material))
         dp.prep = &s->prep;
     rc = ql_draw_begin(&s->draw, &dp, job->width, job->height, s->verts, job->mesh.vertex_count,
                        s->tris, job->mesh.triangle_count);
@@ -544,11 +553,12 @@ static void speed_case(const char *name, int w, int h)
         dcov[md] = double_covered(&s);
     }
     dcov[MODE_PHONG_PREP] = dcov[MODE_PHONG];
+    dcov[MODE_GOURAUD_PREP] = dcov[MODE_GOURAUD];
     for (f = 0; f < 2; f++) {
         for (md = MODE_FLAT; md < MODE_COUNT; md++) {
             result *r = &results[nresults < MAX_RESULTS ? nresults++ : MAX_RESULTS - 1];
             double wall[2], cpu[2], on[2];
-            double_setup(&s, md == MODE_PHONG_PREP ? MODE_PHONG : md);
+            double_setup(&s, base_mode(md));
             s.md = md;
             s.fmt = f ? QL_FMT_RGB888 : QL_FMT_RGB565_BE;
             s.covered = 0;
@@ -569,7 +579,7 @@ static void speed_case(const char *name, int w, int h)
             r->double_cpu = cpu[1];
             r->fixed_on = on[0];
             r->double_on = on[1];
-            printf("   %-7s %3dx%-3d %-17s %-9s %6lu %6lu %7.2f %7.2f %7.2f %6.2fx | %7.2f %7.2f %6.2fx"
+            printf("   %-7s %3dx%-3d %-18s %-9s %6lu %6lu %7.2f %7.2f %7.2f %6.2fx | %7.2f %7.2f %6.2fx"
                    " %3.0f/%3.0f\n",
                    name, w, h, mode_name[md], fmt_name(s.fmt), r->covered, r->covered_ref,
                    r->fixed_s * 1e3, r->covered / r->fixed_s * 1e-6,
@@ -587,14 +597,14 @@ static void speed_case(const char *name, int w, int h)
  * boundaries, one clear).  RGB565 BE. */
 static void breakdown(const char *name, int w, int h)
 {
-    static const mode mds[3] = { MODE_GOURAUD, MODE_PHONG, MODE_PHONG_PREP };
+    static const mode mds[4] = { MODE_GOURAUD, MODE_GOURAUD_PREP, MODE_PHONG, MODE_PHONG_PREP };
     static const frame_fn fns[1] = { run_fixed };
     bench_scene s;
     unsigned i;
     double wall, on, c_begin, c_band, c_full;
     scene_open(&s, name, w, h);
     s.fmt = QL_FMT_RGB565_BE;
-    for (i = 0; i < 3; i++) {
+    for (i = 0; i < 4; i++) {
         s.md = mds[i];
         s.begin_only = 1;
         time_frames_n(&s, fns, 1, &wall, &c_begin, &on);
@@ -606,7 +616,7 @@ static void breakdown(const char *name, int w, int h)
         s.rows = BAND_ROWS;
         s.covered = 0;
         fixed_frame(&s, count_cb);
-        printf("   %-7s %3dx%-3d %-17s %8.3f %8.3f %8.3f %9.3f %6.0f%% %6u %6.1f %6.0f\n", name, w,
+        printf("   %-7s %3dx%-3d %-18s %8.3f %8.3f %8.3f %9.3f %6.0f%% %6u %6.1f %6.0f\n", name, w,
                h, mode_name[s.md], c_begin * 1e3, c_band * 1e3, c_full * 1e3,
                (c_band - c_full) * 1e3, 100.0 * c_begin / c_band, (unsigned)s.draw.tris_visible,
                (double)s.covered / (s.draw.tris_visible ? s.draw.tris_visible : 1),
@@ -621,11 +631,11 @@ static void goals(void)
     printf("\n== Goals (issue 3): Gouraud >= 1.8x and per-pixel Phong >= 2.5x the double pipeline\n");
     for (i = 0; i < nresults; i++) {
         const result *r = &results[i];
-        double goal = r->md == MODE_GOURAUD ? 1.8 : (r->md == MODE_PHONG || r->md == MODE_PHONG_PREP) ? 2.5 : 0;
+        double goal = base_mode(r->md) == MODE_GOURAUD ? 1.8 : base_mode(r->md) == MODE_PHONG ? 2.5 : 0;
         double ratio = r->double_s / r->fixed_s, cratio = r->double_cpu / r->fixed_cpu;
         if (goal == 0)
             continue;
-        printf("   %-7s %-17s %-9s ", r->scene, mode_name[r->md], fmt_name(r->fmt));
+        printf("   %-7s %-18s %-9s ", r->scene, mode_name[r->md], fmt_name(r->fmt));
         if (ratio >= goal)
             printf("goal met: %.2fx >= %.1fx", ratio, goal);
         else
@@ -680,9 +690,12 @@ int main(int argc, char **argv)
             return profile("sphere", 240, 240, MODE_PHONG_PREP, strtol(argv[++i], NULL, 10));
         else if (strcmp(argv[i], "--profile-gouraud-teapot") == 0 && i + 1 < argc)
             return profile("teapot", 320, 240, MODE_GOURAUD, strtol(argv[++i], NULL, 10));
+        else if (strcmp(argv[i], "--profile-prepared-gouraud-teapot") == 0 && i + 1 < argc)
+            return profile("teapot", 320, 240, MODE_GOURAUD_PREP, strtol(argv[++i], NULL, 10));
         else {
             fprintf(stderr, "usage: %s [--stack FILE] [--quick] [--profile-phong-sphere N] "
-                    "[--profile-prepared-sphere N] [--profile-gouraud-teapot N]\n",
+                    "[--profile-prepared-sphere N] [--profile-gouraud-teapot N] "
+                    "[--profile-prepared-gouraud-teapot N]\n",
                     argv[0]);
             return 2;
         }
@@ -696,12 +709,14 @@ int main(int argc, char **argv)
            "interleaved, so both see the same load).\n", BAND_ROWS, reps,
            sample_ns * 1e-6);
     printf("Phong (prepared) = params.prep: ql_shade_fast per pixel; its double column is the same "
-           "double Phong.\n\n");
+           "double Phong.\nGouraud (prepared) = params.prep: ql_shade_fast per vertex (the draw call "
+           "lights Gouraud vertices\nwith it too); its double column is the same double Gouraud.  "
+           "Gouraud = the exact ql_shade per vertex.\n\n");
     printf("covered = the fixed frame's covered pixels, (ref) the double pipeline's.  Left: wall\n"
            "clock (CLOCK_MONOTONIC), the figures.  Right: the same samples in thread CPU time\n"
            "(CLOCK_THREAD_CPUTIME_ID), and on-CPU %% = the share of the timed wall time the thread\n"
            "ran (fixed/double): well below 100 means the shared cores were busy, trust the right.\n\n");
-    printf("   %-7s %-7s %-17s %-9s %6s %6s %7s %7s %7s %7s | %7s %7s %7s %s\n", "scene", "size",
+    printf("   %-7s %-7s %-18s %-9s %6s %6s %7s %7s %7s %7s | %7s %7s %7s %s\n", "scene", "size",
            "shading", "format", "covrd", "(ref)", "ms/fr", "Mpix/s", "double", "ratio", "cpu Mp/s",
            "double", "ratio", "on-CPU %");
     speed_case("teapot", 320, 240);
@@ -712,7 +727,7 @@ int main(int argc, char **argv)
            "   triangle scan); share = vertex pass / banded frame; tris = triangles the vertex pass\n"
            "   kept (front-facing, on screen); px/tri = covered pixels per such triangle;\n"
            "   ns/px = banded frame CPU time per covered pixel\n", BAND_ROWS, "screen");
-    printf("   %-7s %-7s %-17s %8s %8s %8s %9s %7s %6s %6s %6s\n", "scene", "size", "shading",
+    printf("   %-7s %-7s %-18s %8s %8s %8s %9s %7s %6s %6s %6s\n", "scene", "size", "shading",
            "vertex", "banded", "one band", "band cost", "share", "tris", "px/tri", "ns/px");
     breakdown("teapot", 320, 240);
     breakdown("sphere", 240, 240);
