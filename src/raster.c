@@ -403,9 +403,7 @@ QL_INLINE uint32_t ql__plane_at(const ql__plane *p, const ql__geom *g, int32_t c
 typedef struct {
     ql__plane pl[3];
     uint32_t  row[3];         /* the current row's values at column 0, << 6, biased */
-    uint32_t  g[3];           /* per-pixel steps, << 6 */
-    uint32_t  lo0, sub0;
-    unsigned  sh0, m0;
+    unsigned  sh0;
 } ql__pvec;
 
 typedef struct {
@@ -413,7 +411,6 @@ typedef struct {
     const ql__bandv *v;
     const ql_raster_state *st;
     ql__plane z;
-    ql__plane ch[3];          /* Gouraud: levels << 16 (or I << 8 with gamma) */
     uint32_t yz, yc[3];       /* the current row's depth (and RGB565 channels) at column 0 */
     uint32_t grb, ggw;        /* Gouraud RGB565: packed per-pixel steps */
     uint32_t flat[4];         /* Flat: packed value per x & 3 (one row) */
@@ -421,15 +418,20 @@ typedef struct {
     bool fast;                /* Phong: st->prep is usable (per-pixel ql_shade_fast) */
     bool pinc;                /* Phong: incremental spans (ql__pinc_setup) */
     bool swap;                /* RGB565_BE on a little-endian CPU */
+    /* The planes of the shading mode (Gouraud's first: small offsets).
+     * Phong's incremental spans (ql__pinc_setup): N, V (local viewer) and
+     * the vectors to point lights, each as three planes; the unit vectors
+     * that do not vary (directional lights, a viewer at infinity) in pcl
+     * and pcv. */
+    union {
+        ql__plane ch[3];      /* Gouraud: levels << 16 (or I << 8 with gamma) */
+        ql__plane ph[6];      /* Phong, ql_shade per pixel: normal, position, << fb */
+        ql__pvec pv[QL__PV];  /* Phong, incremental spans */
+    } u;
     ql__geom g;
     uint32_t lev[3];
-    ql__plane ph[6];          /* Phong: normal, position, << fb */
     unsigned fbn, fbp;
     ql_shade_tri stri;        /* Phong: its per-triangle scaling */
-    /* Phong, incremental spans (ql__pinc_setup): N, V (local viewer) and
-     * the vectors to point lights, each as three planes, plus the unit
-     * vectors that do not vary (directional lights, a viewer at infinity). */
-    ql__pvec pv[QL__PV];
     unsigned pnv;             /* vectors in pv */
     int8_t pli[QL_PREP_MAX_LIGHTS]; /* light i: its pv index, or -1: constant pcl[i] */
     int8_t pvi;               /* V: pv index, or -1: constant pcv */
@@ -577,9 +579,9 @@ QL__SPAN ql__span_g565(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
                        uint8_t *rowp, uint16_t *zp)
 {
     bool swap = t->swap;
-    uint32_t r = t->yc[0] + (uint32_t)xl * t->ch[0].gx + 32768u;
-    uint32_t g = t->yc[1] + (uint32_t)xl * t->ch[1].gx + 32768u;
-    uint32_t b = t->yc[2] + (uint32_t)xl * t->ch[2].gx + 32768u;
+    uint32_t r = t->yc[0] + (uint32_t)xl * t->u.ch[0].gx + 32768u;
+    uint32_t g = t->yc[1] + (uint32_t)xl * t->u.ch[1].gx + 32768u;
+    uint32_t b = t->yc[2] + (uint32_t)xl * t->u.ch[2].gx + 32768u;
     uint32_t z = t->yz + (uint32_t)xl * t->z.gx;
     uint32_t gz = t->z.gx, grb = t->grb, ggw = t->ggw;
     (void)y;
@@ -640,9 +642,9 @@ QL__SPAN ql__span_g565(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
         if (xl >= xr)
             return;
         /* Re-anchor the next chunk from the exact planes. */
-        r = t->yc[0] + (uint32_t)xl * t->ch[0].gx + 32768u;
-        g = t->yc[1] + (uint32_t)xl * t->ch[1].gx + 32768u;
-        b = t->yc[2] + (uint32_t)xl * t->ch[2].gx + 32768u;
+        r = t->yc[0] + (uint32_t)xl * t->u.ch[0].gx + 32768u;
+        g = t->yc[1] + (uint32_t)xl * t->u.ch[1].gx + 32768u;
+        b = t->yc[2] + (uint32_t)xl * t->u.ch[2].gx + 32768u;
         z = t->yz + (uint32_t)xl * t->z.gx;
     }
 }
@@ -651,11 +653,11 @@ QL__SPAN ql__span_g565(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
 QL__SPAN ql__span_g888(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
                               uint8_t *rowp, uint16_t *zp)
 {
-    uint32_t r = ql__plane_at(&t->ch[0], &t->g, xl, y) + 32768u;
-    uint32_t g = ql__plane_at(&t->ch[1], &t->g, xl, y) + 32768u;
-    uint32_t b = ql__plane_at(&t->ch[2], &t->g, xl, y) + 32768u;
+    uint32_t r = ql__plane_at(&t->u.ch[0], &t->g, xl, y) + 32768u;
+    uint32_t g = ql__plane_at(&t->u.ch[1], &t->g, xl, y) + 32768u;
+    uint32_t b = ql__plane_at(&t->u.ch[2], &t->g, xl, y) + 32768u;
     uint32_t z = ql__plane_at(&t->z, &t->g, xl, y);
-    uint32_t gr = t->ch[0].gx, gg = t->ch[1].gx, gb = t->ch[2].gx;
+    uint32_t gr = t->u.ch[0].gx, gg = t->u.ch[1].gx, gb = t->u.ch[2].gx;
     uint32_t gz = t->z.gx;
     uint8_t *p = rowp + 3 * xl;
     int32_t x;
@@ -694,8 +696,8 @@ QL__SPAN ql__span_gany(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
     unsigned nch = v->fmt == QL_FMT_GRAY8 ? 1u : 3u, k;
     int32_t x;
     for (k = 0; k < nch; k++) {
-        a[k] = ql__plane_at(&t->ch[k], &t->g, xl, y);
-        ga[k] = t->ch[k].gx;
+        a[k] = ql__plane_at(&t->u.ch[k], &t->g, xl, y);
+        ga[k] = t->u.ch[k].gx;
     }
     for (x = xl; x < xr; x++, z += gz) {
         uint32_t off = v->dither ? ql__dith(x, y) : 32768u, px;
@@ -729,16 +731,16 @@ QL__SPAN ql__span_phong(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
 {
     const ql__bandv *v = t->v;
     uint32_t z = ql__plane_at(&t->z, &t->g, xl, y), gz = t->z.gx;
-    uint32_t n0 = ql__plane_at(&t->ph[0], &t->g, xl, y), n1 = ql__plane_at(&t->ph[1], &t->g, xl, y);
-    uint32_t n2 = ql__plane_at(&t->ph[2], &t->g, xl, y), p0 = ql__plane_at(&t->ph[3], &t->g, xl, y);
-    uint32_t p1 = ql__plane_at(&t->ph[4], &t->g, xl, y), p2 = ql__plane_at(&t->ph[5], &t->g, xl, y);
+    uint32_t n0 = ql__plane_at(&t->u.ph[0], &t->g, xl, y), n1 = ql__plane_at(&t->u.ph[1], &t->g, xl, y);
+    uint32_t n2 = ql__plane_at(&t->u.ph[2], &t->g, xl, y), p0 = ql__plane_at(&t->u.ph[3], &t->g, xl, y);
+    uint32_t p1 = ql__plane_at(&t->u.ph[4], &t->g, xl, y), p2 = ql__plane_at(&t->u.ph[5], &t->g, xl, y);
     /* Q16 = round(acc / 2^fb) = ((acc + bias) >> fb) - (2^31 >> fb), bias = 2^31 + half */
     uint32_t bn = 0x80000000u + ((1u << t->fbn) >> 1), cn = 0x80000000u >> t->fbn;
     uint32_t bp = 0x80000000u + ((1u << t->fbp) >> 1), cp = 0x80000000u >> t->fbp;
     unsigned fbn = t->fbn, fbp = t->fbp;
     /* the steps as locals: stack slots are one load on Thumb-1 */
-    const uint32_t gn0 = t->ph[0].gx, gn1 = t->ph[1].gx, gn2 = t->ph[2].gx;
-    const uint32_t gp0 = t->ph[3].gx, gp1 = t->ph[4].gx, gp2 = t->ph[5].gx;
+    const uint32_t gn0 = t->u.ph[0].gx, gn1 = t->u.ph[1].gx, gn2 = t->u.ph[2].gx;
+    const uint32_t gp0 = t->u.ph[3].gx, gp1 = t->u.ph[4].gx, gp2 = t->u.ph[5].gx;
     /* Direct packing unless dither or gamma ask for ql__pack. */
     int direct = v->dither || v->gamma ? -1 : (int)v->fmt;
     bool swap = v->fmt == QL_FMT_RGB565_BE && t->little;
@@ -803,13 +805,13 @@ QL_INLINE void ql__pspan_start(ql__pspan *q, const ql__pvec *v, int32_t x)
 {
     int k;
     for (k = 0; k < 3; k++) {
-        q->c[k] = v->row[k] + (uint32_t)x * v->g[k];
-        q->g[k] = v->g[k];
+        q->g[k] = v->pl[k].gx << 6;
+        q->c[k] = v->row[k] + (uint32_t)x * q->g[k];
     }
     q->sh = v->sh0;
-    q->lo = v->lo0;
-    q->m = v->m0;
-    q->sub = v->sub0;
+    q->lo = 0x40000000u >> v->sh0;
+    q->m = 16u - v->sh0 / 2u;
+    q->sub = 0x80000000u >> q->m;
 }
 
 /* The values at column 0 of row y (then stepped per row by ql__pvec_down). */
@@ -902,7 +904,7 @@ QL__ALWAYS_INLINE void ql__span_pinc(ql__tri *t, int32_t y, int32_t xl, int32_t 
     unsigned i, nl = pl ? nv - 2u : p->light_count;
     int32_t x;
     for (i = 0; i < nv; i++)
-        ql__pspan_start(&q[i], &t->pv[i], xl);
+        ql__pspan_start(&q[i], &t->u.pv[i], xl);
     for (x = xl; x < xr; x++, z += gz) {
         if (!t->ztest || (z >> 8) < zp[x]) {
             int32_t un[3], uv[3], ul[3], acc[3];
@@ -993,12 +995,12 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
     if (kind == QL__K_PINC || kind == QL__K_PINC3 || kind == QL__K_PINC4) {
         unsigned i;
         for (i = 0; i < t->pnv; i++)
-            ql__pvec_row(&t->pv[i], row);
+            ql__pvec_row(&t->u.pv[i], row);
     }
     if (kind == QL__K_G565) {
-        t->yc[0] = t->ch[0].a + (uint32_t)row * t->ch[0].gy;
-        t->yc[1] = t->ch[1].a + (uint32_t)row * t->ch[1].gy;
-        t->yc[2] = t->ch[2].a + (uint32_t)row * t->ch[2].gy;
+        t->yc[0] = t->u.ch[0].a + (uint32_t)row * t->u.ch[0].gy;
+        t->yc[1] = t->u.ch[1].a + (uint32_t)row * t->u.ch[1].gy;
+        t->yc[2] = t->u.ch[2].a + (uint32_t)row * t->u.ch[2].gy;
     }
     for (;;) {
         int32_t xl = lft->f, xr = rgt->f;
@@ -1039,12 +1041,12 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
         if (kind == QL__K_PINC || kind == QL__K_PINC3 || kind == QL__K_PINC4) {
             unsigned i, nv = kind == QL__K_PINC3 ? 3u : kind == QL__K_PINC4 ? 4u : t->pnv;
             for (i = 0; i < nv; i++)
-                ql__pvec_down(&t->pv[i]);
+                ql__pvec_down(&t->u.pv[i]);
         }
         if (kind == QL__K_G565) {
-            t->yc[0] += t->ch[0].gy;
-            t->yc[1] += t->ch[1].gy;
-            t->yc[2] += t->ch[2].gy;
+            t->yc[0] += t->u.ch[0].gy;
+            t->yc[1] += t->u.ch[1].gy;
+            t->yc[2] += t->u.ch[2].gy;
         }
     }
     return n;
@@ -1080,11 +1082,6 @@ static void ql__pvec_set(ql__pvec *pv, const ql__geom *g, int32_t c[3][3])
         s0 += (uint32_t)c0 * (uint32_t)c0;
     }
     pv->sh0 = s0 ? ql__clz32(s0) & ~1u : 0u;
-    pv->lo0 = 0x40000000u >> pv->sh0;
-    pv->m0 = 16u - pv->sh0 / 2u;
-    pv->sub0 = 0x80000000u >> pv->m0;
-    for (j = 0; j < 3; j++)
-        pv->g[j] = pv->pl[j].gx << 6;
 }
 
 /* Whether the incremental Phong spans serve this triangle (prepared scene,
@@ -1105,7 +1102,7 @@ static bool ql__pinc_setup(ql__tri *t, const ql_raster_vertex *const s[3])
         c[k][1] = s[k]->normal.y;
         c[k][2] = s[k]->normal.z;
     }
-    ql__pvec_set(&t->pv[n++], &t->g, c);
+    ql__pvec_set(&t->u.pv[n++], &t->g, c);
     t->pvi = -1;
     if (p->local_viewer) {
         for (k = 0; k < 3; k++) {
@@ -1114,7 +1111,7 @@ static bool ql__pinc_setup(ql__tri *t, const ql_raster_vertex *const s[3])
             c[k][2] = ql__subs(p->eye.z, s[k]->pos.z);
         }
         t->pvi = (int8_t)n;
-        ql__pvec_set(&t->pv[n++], &t->g, c);
+        ql__pvec_set(&t->u.pv[n++], &t->g, c);
     } else {
         for (k = 0; k < 3; k++)
             t->pcv[k] = 2 * p->vdir[k];
@@ -1133,7 +1130,7 @@ static bool ql__pinc_setup(ql__tri *t, const ql_raster_vertex *const s[3])
             c[k][2] = ql__subs(pl->pos.z, s[k]->pos.z);
         }
         t->pli[i] = (int8_t)n;
-        ql__pvec_set(&t->pv[n++], &t->g, c);
+        ql__pvec_set(&t->u.pv[n++], &t->g, c);
     }
     t->pnv = n;
     return true;
@@ -1272,14 +1269,14 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
         if (!gray && !v->gamma) {
             /* The common case straight into the planes (same values as below). */
             const uint32_t lr = t.lev[0], lg = t.lev[1];
-            ql__plane_small(&t.ch[0], &t.g, (int32_t)(lr * ql__chan(s[0]->color.r)),
+            ql__plane_small(&t.u.ch[0], &t.g, (int32_t)(lr * ql__chan(s[0]->color.r)),
                             (int32_t)(lr * ql__chan(s[1]->color.r)), (int32_t)(lr * ql__chan(s[2]->color.r)));
-            ql__plane_small(&t.ch[1], &t.g, (int32_t)(lg * ql__chan(s[0]->color.g)),
+            ql__plane_small(&t.u.ch[1], &t.g, (int32_t)(lg * ql__chan(s[0]->color.g)),
                             (int32_t)(lg * ql__chan(s[1]->color.g)), (int32_t)(lg * ql__chan(s[2]->color.g)));
-            ql__plane_small(&t.ch[2], &t.g, (int32_t)(lr * ql__chan(s[0]->color.b)),
+            ql__plane_small(&t.u.ch[2], &t.g, (int32_t)(lr * ql__chan(s[0]->color.b)),
                             (int32_t)(lr * ql__chan(s[1]->color.b)), (int32_t)(lr * ql__chan(s[2]->color.b)));
-            t.grb = (t.ch[0].gx5 << 16) + t.ch[2].gx5;
-            t.ggw = t.ch[1].gx << 10;
+            t.grb = (t.u.ch[0].gx5 << 16) + t.u.ch[2].gx5;
+            t.ggw = t.u.ch[1].gx << 10;
             break;
         }
         for (k = 0; k < 3; k++) {
@@ -1300,9 +1297,9 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
             }
         }
         for (k = 0; k < (gray ? 1u : 3u); k++)
-            ql__plane_small(&t.ch[k], &t.g, c[0][k], c[1][k], c[2][k]);
-        t.grb = (t.ch[0].gx5 << 16) + t.ch[2].gx5;
-        t.ggw = t.ch[1].gx << 10;
+            ql__plane_small(&t.u.ch[k], &t.g, c[0][k], c[1][k], c[2][k]);
+        t.grb = (t.u.ch[0].gx5 << 16) + t.u.ch[2].gx5;
+        t.ggw = t.u.ch[1].gx << 10;
         break;
     }
     case QL_SHADE_PHONG: {
@@ -1327,10 +1324,10 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
         t.fbn = ql__fbits(ql__v3(&s[0]->normal), ql__v3(&s[1]->normal), ql__v3(&s[2]->normal));
         t.fbp = ql__fbits(ql__v3(&s[0]->pos), ql__v3(&s[1]->pos), ql__v3(&s[2]->pos));
         for (k = 0; k < 3; k++) {
-            ql__plane_set(&t.ph[k], &t.g, ql__pclamp(ql__v3(&s[0]->normal)[k], t.fbn),
+            ql__plane_set(&t.u.ph[k], &t.g, ql__pclamp(ql__v3(&s[0]->normal)[k], t.fbn),
                            ql__pclamp(ql__v3(&s[1]->normal)[k], t.fbn),
                            ql__pclamp(ql__v3(&s[2]->normal)[k], t.fbn));
-            ql__plane_set(&t.ph[3 + k], &t.g, ql__pclamp(ql__v3(&s[0]->pos)[k], t.fbp),
+            ql__plane_set(&t.u.ph[3 + k], &t.g, ql__pclamp(ql__v3(&s[0]->pos)[k], t.fbp),
                            ql__pclamp(ql__v3(&s[1]->pos)[k], t.fbp),
                            ql__pclamp(ql__v3(&s[2]->pos)[k], t.fbp));
         }
