@@ -232,10 +232,11 @@ static int32_t dcomp(const dir *d, int i)
 /*
  * Fast channel arithmetic, for colours, k's and Ia in [0, 2) and Ip in
  * [0, 4): every term is non-negative, so clamping a partial sum at 2^29
- * (2.0 in Q4.28) changes nothing of the result (clamped to 1.0 at the end).
- * Ranges (Q4.28): ambient < 2^31 (clamped), a and b < 2^29 + 2^20, a Od + b Os
- * < 2^31 + 2^22 (clamped to 2^29), its product with Ip < 2^31 + 2^18, the
- * running sum (kept <= 2^29) plus that < 2^32: no step wraps.
+ * (2.0 in Q4.28) changes nothing of the result (clamped to 1.0 at the end),
+ * and neither does clamping a factor that is then multiplied by Ip >= 1.
+ * Ranges (Q4.28): ambient < 2^31 (clamped), a and b < 2^29 + 2^20, t = a Od +
+ * b Os < 2^31 + 2^22 (clamped to 2^29 where Ip >= 1), Ip t < 2^31 + 2^22,
+ * the running sum (kept <= 2^29) plus that < 2^32: no step wraps.
  */
 #define CLAMP29(v) ((v) > (1u << 29) ? (1u << 29) : (v))
 /* floor(x c / 2^16) for x < 2^30, c < 2^18 (c's 2 low bits dropped in the
@@ -286,7 +287,10 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
     if (prep_in(normal, zero3, &N, 0) && scene->lights) {
         bool have_v = m->ks != 0 && prep_in(scene->viewer, scene->local_viewer ? point : zero3, &V, 0);
         bool phong = scene->specular_model != QL_SPECULAR_BLINN;
-        int32_t nv = have_v ? ddot(&N, &V) : 0;
+        /* N.V once, when a light first reaches the specular term (not at
+         * all on the unlit side). */
+        int32_t nv = 0;
+        bool nv_done = false;
 
         for (unsigned i = 0; i < scene->light_count; i++) {
             const ql_light *lt = &scene->lights[i];
@@ -326,6 +330,10 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
             if (have_v) {
                 int32_t c;
                 bool have_s = true;
+                if (!nv_done) {
+                    nv = ddot(&N, &V);
+                    nv_done = true;
+                }
                 int32_t lv = ddot(&L, &V);
                 if (phong) {
                     /* R.V = 2 (N.L)(N.V) - L.V (nl > 0), modular: the result is in range. */
@@ -369,7 +377,9 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
 #define CH(acc, od, os, ip)                                                                  \
     {                                                                                        \
         uint32_t t = mulc(a, (uint32_t)(od)) + mulc(b, (uint32_t)(os));                      \
-        uint32_t v = (uint32_t)(acc) + mulc(CLAMP29(t), (uint32_t)(ip));                     \
+        if ((uint32_t)(ip) >= 0x10000u)                                                      \
+            t = CLAMP29(t);                                                                  \
+        uint32_t v = (uint32_t)(acc) + mulc(t, (uint32_t)(ip));                              \
         acc = (int32_t)CLAMP29(v);                                                           \
     }
                 CH(acc_r, m->diffuse.r, m->specular.r, lt->intensity.r)
