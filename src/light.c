@@ -1,19 +1,23 @@
 /*
  * src/light.c - the lighting equation (see include/qlight/light.h).
  *
- * Working precision: directions are Q2.30 unit vectors, dot products Q2.30,
- * colour terms Q4.28 (range +-8, saturating), so the rounding of the
- * arithmetic stays far below one 8-bit level; what is left is the error of
- * the direction vectors and of the power (see README, "Accuracy").
+ * Working precision: directions are kept as component magnitudes and a
+ * reciprocal length (never scaled to unit vectors), cosines come out in
+ * Q2.30 within about 2^-26, colour terms Q4.28 (range +-8, saturating), so
+ * the rounding of the arithmetic stays far below one 8-bit level; what is
+ * left is the error of the cosines and of the power (see README,
+ * "Accuracy").  Every product is formed from 16x16 partials in 32-bit words:
+ * no 64-bit helper on Cortex-M0.
  */
 #include <qlight/light.h>
 #include "ql_internal.h"
 
 #define ONE28 (1 << 28)
 
-/* The products of this file.  Where they are formed from 16x16 partials,
- * out of line: inlined, their 64-bit temporaries made ql_shade's Cortex-M0
- * frame 800 bytes deep (224 at -O2 now, 256 at -Os). */
+/* The products of the general channel path.  Where they are formed from
+ * 16x16 partials, out of line: inlined, their 64-bit temporaries made
+ * ql_shade's Cortex-M0 frame 800 bytes deep (216 at -O2 now, 232 at -Os,
+ * plus 56 + 40 for the out-of-line direction preparation at -Os). */
 #if QL_CONFIG_WIDE_MUL
 #define QL__MULFN QL_INLINE
 #else

@@ -23,8 +23,9 @@
  * Domain of the stated error bounds: coordinates |c| <= 100, colours and
  * k's in [0, 1], intensities in [0, 4], c1..c3 in [0, 4], shininess 0..255.
  * Outside it every result is still defined: intermediate products and
- * sums saturate and each channel is clamped to [0, 1].  NULL scene or
- * material gives black; NULL lights is taken as no lights.
+ * sums saturate and each channel is clamped to [0, 1] (position - point
+ * and viewer - point are formed exactly, for any coordinates).  NULL scene
+ * or material gives black; NULL lights is taken as no lights.
  *
  * ABI: these structs may grow at the end in minor versions.  Initialise
  * them with = {0} (or memset) and set the fields you use, so new fields
