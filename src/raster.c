@@ -45,7 +45,10 @@
 /* floor(a / 2^s), 0 <= s <= 31, without shifting a negative value. */
 QL_INLINE int32_t ql__sar(int32_t a, unsigned s)
 {
-    return (int32_t)((((uint32_t)a + 0x80000000u) >> s) - (0x80000000u >> s));
+    /* the logical shift with the sign bits filled in: five Thumb-1
+     * instructions and no constants for a constant s */
+    uint32_t u = (uint32_t)a;
+    return (int32_t)((u >> s) | ((0u - (u >> 31)) << (31u - s) << 1));
 }
 QL_INLINE int32_t ql__fl16(int32_t a) { return ql__sar(a, 4); }
 
@@ -649,6 +652,47 @@ QL__SPAN ql__span_g565(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
     }
 }
 
+/*
+ * The same loop for the usual triangle (ql__tri_exact's "lean" case: depth
+ * test on, every span inside the screen's columns and shorter than
+ * QL__CHUNK), the byte swap a constant: no clamping, chunking or tests
+ * left in the row walk.  The same pixels as ql__span_g565.
+ */
+QL__ALWAYS_INLINE void ql__span_g565z(const ql__tri *t, int32_t xl, int32_t xr, uint8_t *rowp,
+                                      uint16_t *zp, bool swap)
+{
+    uint32_t r = t->yc[0] + (uint32_t)xl * t->u.ch[0].gx + 32768u;
+    uint32_t g = t->yc[1] + (uint32_t)xl * t->u.ch[1].gx + 32768u;
+    uint32_t b = t->yc[2] + (uint32_t)xl * t->u.ch[2].gx + 32768u;
+    uint32_t z = t->yz + (uint32_t)xl * t->z.gx;
+    uint32_t gz = t->z.gx, grb = t->grb, ggw = t->ggw;
+    uint32_t rb = ((r >> 5) << 16) + (b >> 5), gw = g << 10;
+    uint8_t *pe = rowp + 2 * xr, *ze = (uint8_t *)(zp + xr);
+    int32_t off = -2 * (xr - xl);
+#if QL__ASM_M0
+    uint32_t t1, t2;
+    if (swap)
+        QL__G565_ASM("rev16 %[t1], %[t1]\n\t");
+    else
+        QL__G565_ASM("");
+    (void)t1;
+    (void)t2;
+#else
+    do {
+        uint32_t zz = z >> 8;
+        if (zz < QL__AT16(ze, off)) {
+            uint32_t c = (rb >> 27) << 11 | (gw >> 26) << 5 | (rb << 16) >> 27;
+            QL__AT16(ze, off) = (uint16_t)zz;
+            QL__AT16(pe, off) = (uint16_t)(swap ? ql__swap16(c) : c);
+        }
+        z += gz;
+        rb += grb;
+        gw += ggw;
+        off += 2;
+    } while (off);
+#endif
+}
+
 /* Gouraud, RGB888, no gamma, safe triangle. */
 QL__SPAN ql__span_g888(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
                               uint8_t *rowp, uint16_t *zp)
@@ -978,7 +1022,8 @@ typedef struct {
     bool longleft;
 } ql__walk;
 
-enum { QL__K_FLAT, QL__K_G565, QL__K_G888, QL__K_GANY, QL__K_PHONG, QL__K_PINC, QL__K_PINC3, QL__K_PINC4 };
+enum { QL__K_FLAT, QL__K_G565, QL__K_G888, QL__K_GANY, QL__K_PHONG, QL__K_PINC, QL__K_PINC3, QL__K_PINC4,
+       QL__K_G565Z, QL__K_G565ZS };
 
 QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
 {
@@ -990,25 +1035,30 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
     uint16_t *zp = v->depth ? v->depth + (size_t)(row - v->y0) * (size_t)vw : 0;
     uint32_t n = 0;
     /* Row values at column 0 (stepped by gy: the same bits as ql__plane_at). */
-    if (kind == QL__K_FLAT || kind == QL__K_G565)
+    const bool lean = kind == QL__K_G565Z || kind == QL__K_G565ZS;
+    if (kind == QL__K_FLAT || kind == QL__K_G565 || lean)
         t->yz = t->z.a + (uint32_t)row * t->z.gy;
     if (kind == QL__K_PINC || kind == QL__K_PINC3 || kind == QL__K_PINC4) {
         unsigned i;
         for (i = 0; i < t->pnv; i++)
             ql__pvec_row(&t->u.pv[i], row);
     }
-    if (kind == QL__K_G565) {
+    if (kind == QL__K_G565 || lean) {
         t->yc[0] = t->u.ch[0].a + (uint32_t)row * t->u.ch[0].gy;
         t->yc[1] = t->u.ch[1].a + (uint32_t)row * t->u.ch[1].gy;
         t->yc[2] = t->u.ch[2].a + (uint32_t)row * t->u.ch[2].gy;
     }
     for (;;) {
         int32_t xl = lft->f, xr = rgt->f;
-        if (xl < 0) xl = 0;
-        if (xr > vw) xr = vw;
+        if (!lean) {
+            if (xl < 0) xl = 0;
+            if (xr > vw) xr = vw;
+        }
         if (xl < xr) {
             n += (uint32_t)(xr - xl);
             switch (kind) {
+            case QL__K_G565Z: ql__span_g565z(t, xl, xr, rowp, zp, false); break;
+            case QL__K_G565ZS: ql__span_g565z(t, xl, xr, rowp, zp, true); break;
             case QL__K_G565: ql__span_g565(t, row, xl, xr, rowp, zp); break;
             case QL__K_G888: ql__span_g888(t, row, xl, xr, rowp, zp); break;
             case QL__K_GANY: ql__span_gany(t, row, xl, xr, rowp, zp); break;
@@ -1034,16 +1084,16 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
         else
             ql__edge_step(&w->es);
         rowp += stride;
-        if (zp)
+        if (lean || zp)
             zp += vw;
-        if (kind == QL__K_FLAT || kind == QL__K_G565)
+        if (kind == QL__K_FLAT || kind == QL__K_G565 || lean)
             t->yz += t->z.gy;
         if (kind == QL__K_PINC || kind == QL__K_PINC3 || kind == QL__K_PINC4) {
             unsigned i, nv = kind == QL__K_PINC3 ? 3u : kind == QL__K_PINC4 ? 4u : t->pnv;
             for (i = 0; i < nv; i++)
                 ql__pvec_down(&t->u.pv[i]);
         }
-        if (kind == QL__K_G565) {
+        if (kind == QL__K_G565 || lean) {
             t->yc[0] += t->u.ch[0].gy;
             t->yc[1] += t->u.ch[1].gy;
             t->yc[2] += t->u.ch[2].gy;
@@ -1054,6 +1104,8 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
 
 static QL__NOINLINE uint32_t ql__rows_flat(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_FLAT); }
 static QL__NOINLINE uint32_t ql__rows_g565(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_G565); }
+static QL__NOINLINE uint32_t ql__rows_g565z(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_G565Z); }
+static QL__NOINLINE uint32_t ql__rows_g565zs(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_G565ZS); }
 static QL__NOINLINE uint32_t ql__rows_g888(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_G888); }
 static QL__NOINLINE uint32_t ql__rows_gany(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_GANY); }
 static QL__NOINLINE uint32_t ql__rows_phong(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_PHONG); }
@@ -1173,6 +1225,8 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
     int32_t ytop, ymid, ybot, ra, rm, rb, x0, y0;
     ql__walk w;
     unsigned k;
+    uint32_t em;
+    bool lean;
 
     /* Sort by y; track the permutation's parity for the winding. */
     if (s[1]->y < s[0]->y) { tmp = s[0]; s[0] = s[1]; s[1] = tmp; flip = !flip; }
@@ -1184,7 +1238,8 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
     t.g.dy1 = s[1]->y - y0;
     t.g.dx2 = s[2]->x - x0;
     t.g.dy2 = s[2]->y - y0;
-    if (((ql__uabs(t.g.dx1) | ql__uabs(t.g.dy1) | ql__uabs(t.g.dx2) | ql__uabs(t.g.dy2)) >> 15) == 0)
+    em = ql__uabs(t.g.dx1) | ql__uabs(t.g.dy1) | ql__uabs(t.g.dx2) | ql__uabs(t.g.dy2);
+    if ((em >> 15) == 0)
         o = (int64_t)(t.g.dx1 * t.g.dy2 - t.g.dx2 * t.g.dy1);
     else
         o = ql__smul64(t.g.dx1, t.g.dy2) - ql__smul64(t.g.dx2, t.g.dy1);
@@ -1223,6 +1278,8 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
         if (xmax <= 8 || xmin > 16 * (v->w - 1) + 8)
             return 0;
         t.safe = xmax - xmin <= QL__SAFE && ybot - ytop <= QL__SAFE;
+        /* every span inside the columns [0, w) and below QL__CHUNK pixels */
+        lean = t.ztest && xmin >= 0 && xmax <= 16 * v->w && xmax - xmin < 16 * QL__CHUNK;
     }
 
     /* Reciprocal of |o| and the anchor. */
@@ -1238,16 +1295,12 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
             m = ql__norm64(mag, &t.g.e);
         }
         t.g.oneg = o < 0;
-        t.g.small = ((ql__uabs(t.g.dx1) | ql__uabs(t.g.dy1) | ql__uabs(t.g.dx2) |
-                      ql__uabs(t.g.dy2)) >> 11) == 0;
+        t.g.small = (em >> 11) == 0;
         t.g.il = ql__recip16(m >> 16);          /* floor((2^32 - 1) / (m >> 16)), in (2^16, 2^17) */
         t.g.inv = t.g.il << 15;
         t.g.il -= 65536u;
-        {
-            uint32_t em = ql__uabs(t.g.dx1) | ql__uabs(t.g.dy1) | ql__uabs(t.g.dx2) | ql__uabs(t.g.dy2);
-            /* em < 2^L: |d| < 2^(30 - L) keeps each product below 2^30 */
-            t.g.lim = em < 128u ? 1u << 23 : em < 512u ? 1u << 21 : 1u << 19;
-        }
+        /* em < 2^L: |d| < 2^(30 - L) keeps each product below 2^30 */
+        t.g.lim = em < 128u ? 1u << 23 : em < 512u ? 1u << 21 : 1u << 19;
         t.g.rsh = t.g.small && t.g.e > -27 && t.g.e < 5 ? (unsigned)(27 + t.g.e) : 0u;
         t.g.c0 = ql__fl16(x0);
         t.g.r0 = ql__fl16(y0);
@@ -1269,12 +1322,26 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
         if (!gray && !v->gamma) {
             /* The common case straight into the planes (same values as below). */
             const uint32_t lr = t.lev[0], lg = t.lev[1];
-            ql__plane_small(&t.u.ch[0], &t.g, (int32_t)(lr * ql__chan(s[0]->color.r)),
-                            (int32_t)(lr * ql__chan(s[1]->color.r)), (int32_t)(lr * ql__chan(s[2]->color.r)));
-            ql__plane_small(&t.u.ch[1], &t.g, (int32_t)(lg * ql__chan(s[0]->color.g)),
-                            (int32_t)(lg * ql__chan(s[1]->color.g)), (int32_t)(lg * ql__chan(s[2]->color.g)));
-            ql__plane_small(&t.u.ch[2], &t.g, (int32_t)(lr * ql__chan(s[0]->color.b)),
-                            (int32_t)(lr * ql__chan(s[1]->color.b)), (int32_t)(lr * ql__chan(s[2]->color.b)));
+            uint32_t cv[3][3];
+            for (k = 0; k < 3; k++) {
+                cv[k][0] = (uint32_t)s[k]->color.r;
+                cv[k][1] = (uint32_t)s[k]->color.g;
+                cv[k][2] = (uint32_t)s[k]->color.b;
+            }
+            /* every channel in [0, 1): no clamping (the usual case) */
+            if ((cv[0][0] | cv[0][1] | cv[0][2] | cv[1][0] | cv[1][1] | cv[1][2] | cv[2][0] | cv[2][1] |
+                 cv[2][2]) >= 65536u)
+                for (k = 0; k < 3; k++) {
+                    cv[k][0] = ql__chan(s[k]->color.r);
+                    cv[k][1] = ql__chan(s[k]->color.g);
+                    cv[k][2] = ql__chan(s[k]->color.b);
+                }
+            ql__plane_small(&t.u.ch[0], &t.g, (int32_t)(lr * cv[0][0]), (int32_t)(lr * cv[1][0]),
+                            (int32_t)(lr * cv[2][0]));
+            ql__plane_small(&t.u.ch[1], &t.g, (int32_t)(lg * cv[0][1]), (int32_t)(lg * cv[1][1]),
+                            (int32_t)(lg * cv[2][1]));
+            ql__plane_small(&t.u.ch[2], &t.g, (int32_t)(lr * cv[0][2]), (int32_t)(lr * cv[1][2]),
+                            (int32_t)(lr * cv[2][2]));
             t.grb = (t.u.ch[0].gx5 << 16) + t.u.ch[2].gx5;
             t.ggw = t.u.ch[1].gx << 10;
             break;
@@ -1357,8 +1424,11 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
         ql__edge_init(&w.es, s[1]->x, ymid, s[2]->x, ybot, ra);
     switch (st->shading) {
     case QL_SHADE_GOURAUD:
-        if (t.safe && !v->dither && !v->gamma && v->bpp == 2)
+        if (t.safe && !v->dither && !v->gamma && v->bpp == 2) {
+            if (lean)
+                return t.swap ? ql__rows_g565zs(&t, &w) : ql__rows_g565z(&t, &w);
             return ql__rows_g565(&t, &w);
+        }
         if (t.safe && !v->gamma && v->fmt == QL_FMT_RGB888)
             return ql__rows_g888(&t, &w);
         return ql__rows_gany(&t, &w);
