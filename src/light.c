@@ -186,10 +186,14 @@ QL__HOT_INLINE bool prep_in(ql_vec3 a, ql_vec3 b, dir *d, ql_fix *len)
 /* The same, out of line: for the directions that are not on every call's
  * path (spot axis, half vector). */
 static const ql_vec3 zero3 = { 0, 0, 0 };
+#if defined(__GNUC__) && !defined(__OPTIMIZE_SIZE__)
 QL_NOINLINE static bool prep(ql_vec3 v, dir *d)
 {
     return prep_in(v, zero3, d, 0);
 }
+#else
+#define prep(v, d) prep_in((v), zero3, (d), 0) /* already out of line */
+#endif
 
 /* The cosine of the angle between two directions in Q2.30, within about
  * 2^-26 (so at most 2^-24 beyond [-1, 1]). */
