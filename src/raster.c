@@ -1316,36 +1316,26 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
     case QL_SHADE_GOURAUD: {
         int32_t c[3][3];
         bool gray = v->fmt == QL_FMT_GRAY8;
+        uint32_t any = 0;
+        for (k = 0; k < 3; k++)
+            any |= (uint32_t)s[k]->color.r | (uint32_t)s[k]->color.g | (uint32_t)s[k]->color.b;
+        if (v->bpp == 2 && !v->gamma && any < 65536u) {
+            /* The usual case (RGB565, every channel in [0, 1): nothing to
+             * clamp) straight into the planes: the same values as below. */
+            ql__plane_small(&t.u.ch[0], &t.g, (int32_t)(31u * (uint32_t)s[0]->color.r),
+                            (int32_t)(31u * (uint32_t)s[1]->color.r), (int32_t)(31u * (uint32_t)s[2]->color.r));
+            ql__plane_small(&t.u.ch[1], &t.g, (int32_t)(63u * (uint32_t)s[0]->color.g),
+                            (int32_t)(63u * (uint32_t)s[1]->color.g), (int32_t)(63u * (uint32_t)s[2]->color.g));
+            ql__plane_small(&t.u.ch[2], &t.g, (int32_t)(31u * (uint32_t)s[0]->color.b),
+                            (int32_t)(31u * (uint32_t)s[1]->color.b), (int32_t)(31u * (uint32_t)s[2]->color.b));
+            t.grb = (t.u.ch[0].gx5 << 16) + t.u.ch[2].gx5;
+            t.ggw = t.u.ch[1].gx << 10;
+            t.lev[0] = t.lev[2] = 31u, t.lev[1] = 63u;
+            break;
+        }
         t.lev[0] = t.lev[1] = t.lev[2] = 255u;
         if (v->bpp == 2)
             t.lev[0] = t.lev[2] = 31u, t.lev[1] = 63u;
-        if (!gray && !v->gamma) {
-            /* The common case straight into the planes (same values as below). */
-            const uint32_t lr = t.lev[0], lg = t.lev[1];
-            uint32_t cv[3][3];
-            for (k = 0; k < 3; k++) {
-                cv[k][0] = (uint32_t)s[k]->color.r;
-                cv[k][1] = (uint32_t)s[k]->color.g;
-                cv[k][2] = (uint32_t)s[k]->color.b;
-            }
-            /* every channel in [0, 1): no clamping (the usual case) */
-            if ((cv[0][0] | cv[0][1] | cv[0][2] | cv[1][0] | cv[1][1] | cv[1][2] | cv[2][0] | cv[2][1] |
-                 cv[2][2]) >= 65536u)
-                for (k = 0; k < 3; k++) {
-                    cv[k][0] = ql__chan(s[k]->color.r);
-                    cv[k][1] = ql__chan(s[k]->color.g);
-                    cv[k][2] = ql__chan(s[k]->color.b);
-                }
-            ql__plane_small(&t.u.ch[0], &t.g, (int32_t)(lr * cv[0][0]), (int32_t)(lr * cv[1][0]),
-                            (int32_t)(lr * cv[2][0]));
-            ql__plane_small(&t.u.ch[1], &t.g, (int32_t)(lg * cv[0][1]), (int32_t)(lg * cv[1][1]),
-                            (int32_t)(lg * cv[2][1]));
-            ql__plane_small(&t.u.ch[2], &t.g, (int32_t)(lr * cv[0][2]), (int32_t)(lr * cv[1][2]),
-                            (int32_t)(lr * cv[2][2]));
-            t.grb = (t.u.ch[0].gx5 << 16) + t.u.ch[2].gx5;
-            t.ggw = t.u.ch[1].gx << 10;
-            break;
-        }
         for (k = 0; k < 3; k++) {
             uint32_t r = ql__chan(s[k]->color.r), g = ql__chan(s[k]->color.g),
                      b = ql__chan(s[k]->color.b);
