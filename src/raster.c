@@ -529,6 +529,27 @@ QL__SPAN ql__span_flat(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
     }
 }
 
+/* Flat, 16-bit pixels, no dither, depth test on (the lean row walk): the
+ * depth-tested loop of ql__span_flat alone. */
+QL__ALWAYS_INLINE void ql__span_flat16z(const ql__tri *t, int32_t xl, int32_t xr, uint8_t *rowp,
+                                        uint16_t *zp)
+{
+    uint32_t z = t->yz + (uint32_t)xl * t->z.gx, gz = t->z.gx, c = t->flat[0];
+    uint8_t *pe = rowp + 2 * xr, *ze = (uint8_t *)(zp + xr);
+    int32_t off = -2 * (xr - xl);
+    if (t->swap)
+        c = ql__swap16(c);
+    do {
+        uint32_t zz = z >> 8;
+        if (zz < QL__AT16(ze, off)) {
+            QL__AT16(ze, off) = (uint16_t)zz;
+            QL__AT16(pe, off) = (uint16_t)c;
+        }
+        z += gz;
+        off += 2;
+    } while (off);
+}
+
 /*
  * The depth-tested packed RGB565 loop in Thumb-1 for armv6-m (Cortex-M0/M0+):
  * GCC spills two of its eleven live values, this keeps the eight that the
@@ -1023,7 +1044,7 @@ typedef struct {
 } ql__walk;
 
 enum { QL__K_FLAT, QL__K_G565, QL__K_G888, QL__K_GANY, QL__K_PHONG, QL__K_PINC, QL__K_PINC3, QL__K_PINC4,
-       QL__K_G565Z, QL__K_G565ZS };
+       QL__K_G565Z, QL__K_G565ZS, QL__K_FLATZ };
 
 QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
 {
@@ -1035,7 +1056,7 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
     uint16_t *zp = v->depth ? v->depth + (size_t)(row - v->y0) * (size_t)vw : 0;
     uint32_t n = 0;
     /* Row values at column 0 (stepped by gy: the same bits as ql__plane_at). */
-    const bool lean = kind == QL__K_G565Z || kind == QL__K_G565ZS;
+    const bool lean = kind == QL__K_G565Z || kind == QL__K_G565ZS || kind == QL__K_FLATZ;
     if (kind == QL__K_FLAT || kind == QL__K_G565 || lean)
         t->yz = t->z.a + (uint32_t)row * t->z.gy;
     if (kind == QL__K_PINC || kind == QL__K_PINC3 || kind == QL__K_PINC4) {
@@ -1043,7 +1064,7 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
         for (i = 0; i < t->pnv; i++)
             ql__pvec_row(&t->u.pv[i], row);
     }
-    if (kind == QL__K_G565 || lean) {
+    if (kind == QL__K_G565 || kind == QL__K_G565Z || kind == QL__K_G565ZS) {
         t->yc[0] = t->u.ch[0].a + (uint32_t)row * t->u.ch[0].gy;
         t->yc[1] = t->u.ch[1].a + (uint32_t)row * t->u.ch[1].gy;
         t->yc[2] = t->u.ch[2].a + (uint32_t)row * t->u.ch[2].gy;
@@ -1059,6 +1080,7 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
             switch (kind) {
             case QL__K_G565Z: ql__span_g565z(t, xl, xr, rowp, zp, false); break;
             case QL__K_G565ZS: ql__span_g565z(t, xl, xr, rowp, zp, true); break;
+            case QL__K_FLATZ: ql__span_flat16z(t, xl, xr, rowp, zp); break;
             case QL__K_G565: ql__span_g565(t, row, xl, xr, rowp, zp); break;
             case QL__K_G888: ql__span_g888(t, row, xl, xr, rowp, zp); break;
             case QL__K_GANY: ql__span_gany(t, row, xl, xr, rowp, zp); break;
@@ -1093,7 +1115,7 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
             for (i = 0; i < nv; i++)
                 ql__pvec_down(&t->u.pv[i]);
         }
-        if (kind == QL__K_G565 || lean) {
+        if (kind == QL__K_G565 || kind == QL__K_G565Z || kind == QL__K_G565ZS) {
             t->yc[0] += t->u.ch[0].gy;
             t->yc[1] += t->u.ch[1].gy;
             t->yc[2] += t->u.ch[2].gy;
@@ -1104,6 +1126,7 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
 
 static QL__NOINLINE uint32_t ql__rows_flat(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_FLAT); }
 static QL__NOINLINE uint32_t ql__rows_g565(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_G565); }
+static QL__NOINLINE uint32_t ql__rows_flatz(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_FLATZ); }
 static QL__NOINLINE uint32_t ql__rows_g565z(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_G565Z); }
 static QL__NOINLINE uint32_t ql__rows_g565zs(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_G565ZS); }
 static QL__NOINLINE uint32_t ql__rows_g888(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_G888); }
@@ -1434,6 +1457,8 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
         }
         return ql__rows_phong(&t, &w);
     default:
+        if (lean && !v->dither && v->bpp == 2)
+            return ql__rows_flatz(&t, &w);
         return ql__rows_flat(&t, &w);
     }
 }
