@@ -13,6 +13,11 @@
 
 #define QL__GUARD_FIX ((ql_fix)QL_DRAW_GUARD * QL_FIX_ONE)
 
+/* The 32-bit-only rows (ql__xform_t) where 64-bit products are library
+ * calls (armv6-m); with a 64-bit multiply instruction the fast ql__row4
+ * path is shorter.  The same bits either way. */
+#define QL__TINY_ROWS (!QL_CONFIG_WIDE_MUL)
+
 /* Outcode against near, far and the guard band (exact; the same planes
  * ql_clip_triangle uses). */
 static unsigned ql__outcode(ql_vec4 v)
@@ -91,7 +96,7 @@ static void ql__vpos(const ql_draw_ctx *c, uint32_t vi, ql_vec4 *clip, ql_draw_v
     ql_vec3 p = c->p.mesh->positions[vi];
     int32_t t[4];
     ql_vec4 q;
-    if (c->mvp_tiny && ql__xform_t(c->mvp_split, 4, p, true, t)) {
+    if (QL__TINY_ROWS && c->mvp_tiny && ql__xform_t(c->mvp_split, 4, p, true, t)) {
         q.x = t[0];
         q.y = t[1];
         q.z = t[2];
@@ -128,11 +133,21 @@ static ql_vec3 ql__vnormal(const ql_draw_ctx *c, uint32_t vi)
     /* The normal matrix is scaled to elements of at most 2^16 (always
      * tiny) and mesh normals are about unit length: 32-bit rows, the same
      * bits as ql_mat3_transform. */
-    if (c->normal_tiny && ql__xform_t(c->normal_split, 3, n, false, t)) {
+    if (QL__TINY_ROWS && c->normal_tiny && ql__xform_t(c->normal_split, 3, n, false, t)) {
         ql_vec3 o;
         o.x = t[0];
         o.y = t[1];
         o.z = t[2];
+        return o;
+    }
+    if (!QL__TINY_ROWS && c->normal_tiny) {
+        /* elements below 2^22: ql_mat3_transform's fast rows without its
+         * per-call checks of the matrix */
+        bool fast = ql__p_small(n);
+        ql_vec3 o;
+        o.x = ql__row3(c->normal.m[0], n.x, n.y, n.z, fast);
+        o.y = ql__row3(c->normal.m[1], n.x, n.y, n.z, fast);
+        o.z = ql__row3(c->normal.m[2], n.x, n.y, n.z, fast);
         return o;
     }
     return ql_mat3_transform(&c->normal, n);
@@ -142,7 +157,7 @@ static void ql__vattr(const ql_draw_ctx *c, uint32_t vi, ql_draw_vertex *out)
 {
     ql_vec3 p = c->p.mesh->positions[vi], world;
     int32_t t[3];
-    if (c->model_tiny && ql__xform_t(c->model_split, 3, p, true, t)) {
+    if (QL__TINY_ROWS && c->model_tiny && ql__xform_t(c->model_split, 3, p, true, t)) {
         world.x = t[0];
         world.y = t[1];
         world.z = t[2];
@@ -541,7 +556,7 @@ static unsigned ql__band_side(const ql_draw_ctx *c, ql_vec3 p, int32_t y0, int32
     int32_t t[1];
     ql_fix yc, w;
     int32_t H = c->vp.height;
-    if (c->mvp_tiny && ql__xform_t(c->mvp_split + 4, 1, p, true, t)) {
+    if (QL__TINY_ROWS && c->mvp_tiny && ql__xform_t(c->mvp_split + 4, 1, p, true, t)) {
         yc = t[0];
         (void)ql__xform_t(c->mvp_split + 12, 1, p, true, t);
         w = t[0];

@@ -5,7 +5,9 @@
  *
  * What is timed.
  *  - fixed: what a user does every frame: ql_draw_begin (matrices, the
- *    per-frame vertex pass into a caller vertex buffer, triangle binning),
+ *    per-frame vertex pass into a caller vertex buffer, triangle binning;
+ *    the mesh's bounding sphere is computed once, before the timing, and
+ *    passed in the draw parameters as the example firmware does),
  *    then ql_frame_render walking 16-line bands (clear colour and depth,
  *    ql_draw_band, a flush callback that only touches the band).  Formats
  *    RGB565 big-endian (what SPI panels take) and RGB888; no dither, no
@@ -114,6 +116,8 @@ typedef struct {
     uint16_t       *band_depth;
     ql_draw_ctx     draw;
     ql_shade_prep   prep;
+    ql_vec3         bound_center;   /* the mesh's bounding sphere, once (as firmware keeps it) */
+    ql_fix          bound_radius;
     mode            md;
     ql_format       fmt;
     int32_t         rows;       /* band rows (BAND_ROWS; the breakdown also uses the height) */
@@ -159,6 +163,10 @@ static void scene_open(bench_scene *s, const char *name, int w, int h)
     s->verts = xmalloc(s->job.mesh.vertex_count * sizeof *s->verts);
     s->tris = xmalloc(s->job.mesh.triangle_count * sizeof *s->tris);
     s->rows = BAND_ROWS;
+    /* A const mesh's bounding sphere is known before the first frame (the
+     * example firmware passes it too): not frame work. */
+    if (ql_mesh_bounds(&s->job.mesh, &s->bound_center, &s->bound_radius) != 0)
+        s->bound_radius = 0;
     /* room for one band as tall as the screen (the breakdown's full-frame run) */
     s->band_px = xmalloc((size_t)h * (size_t)w * 4u);
     s->band_depth = xmalloc((size_t)h * (size_t)w * sizeof *s->band_depth);
@@ -224,6 +232,8 @@ static void fixed_frame(bench_scene *s, ql_frame_render_fn cb)
     dp.proj = &s->p;
     dp.scene = &s->scene;
     dp.material = &job->def->material;
+    dp.bound_center = s->bound_center;
+    dp.bound_radius = s->bound_radius;
     dp.shading = base_mode(s->md) == MODE_FLAT ? QL_SHADE_FLAT
                  : base_mode(s->md) == MODE_GOURAUD ? QL_SHADE_GOURAUD : QL_SHADE_PHONG;
     if ((s->md == MODE_PHONG_PREP || s->md == MODE_GOURAUD_PREP) &&
