@@ -116,8 +116,9 @@ typedef struct { uint32_t u[3]; uint32_t neg; uint32_t z; } dir;
 #else
 #define QL__HOT_INLINE QL_NOINLINE static
 #endif
-QL__HOT_INLINE bool prep_in(ql_vec3 a, ql_vec3 b, dir *d, ql_fix *len)
+QL__HOT_INLINE bool prep_in(const ql_vec3 *pa, const ql_vec3 *pb, dir *d, ql_fix *len)
 {
+    ql_vec3 a = *pa, b = *pb;
     uint32_t ux, uy, uz, neg = 0;
 #define QL__DIFF(u, i, ai, bi)                                                \
     if ((ai) < (bi)) {                                                        \
@@ -189,10 +190,10 @@ static const ql_vec3 zero3 = { 0, 0, 0 };
 #if defined(__GNUC__) && !defined(__OPTIMIZE_SIZE__)
 QL_NOINLINE static bool prep(ql_vec3 v, dir *d)
 {
-    return prep_in(v, zero3, d, 0);
+    return prep_in(&v, &zero3, d, 0);
 }
 #else
-#define prep(v, d) prep_in((v), zero3, (d), 0) /* already out of line */
+#define prep(v, d) prep_in(&(v), &zero3, (d), 0) /* already out of line */
 #endif
 
 /* The cosine of the angle between two directions in Q2.30, within about
@@ -292,8 +293,8 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
     }
 
     dir N, V;
-    if (prep_in(normal, zero3, &N, 0) && scene->lights) {
-        bool have_v = m->ks != 0 && prep_in(scene->viewer, scene->local_viewer ? point : zero3, &V, 0);
+    if (prep_in(&normal, &zero3, &N, 0) && scene->lights) {
+        bool have_v = m->ks != 0 && prep_in(&scene->viewer, scene->local_viewer ? &point : &zero3, &V, 0);
         bool phong = scene->specular_model != QL_SPECULAR_BLINN;
         /* N.V once, when a light first reaches the specular term (not at
          * all on the unlit side). */
@@ -312,7 +313,7 @@ ql_rgb ql_shade(const ql_scene *scene, const ql_material *m, ql_vec3 point, ql_v
             bool need_d = positional && ((lt->c2 > 0) || (lt->c3 > 0));
             /* A zero vector drops the light (a point light at the point, a
              * directional light without direction). */
-            if (!prep_in(lt->position, positional ? point : zero3, &L, need_d ? &d : 0))
+            if (!prep_in(&lt->position, positional ? &point : &zero3, &L, need_d ? &d : 0))
                 continue;
             if (positional) {
                 if (lt->c1 > QL_FIX_ONE || need_d)
