@@ -138,7 +138,7 @@ typedef struct {
     uint32_t       *cache_tags;   /* vertex number + 1 per slot (0 = empty) */
     uint32_t        cache_mask;   /* slots - 1 */
     bool            gouraud_fast; /* internal: Gouraud vertices lit by ql_shade_fast */
-    bool            normal_tiny;  /* internal: 32-bit-only normal rows */
+    bool            normal_tiny;  /* internal: normal elements below 2^22 (fast rows) */
     ql_split16      normal_split[12];   /* internal: rows of normal, 4 a row (4th zero) */
     /* internal: the vertex pass's kept triangles in QL_DRAW_BLOCKS runs of
      * block_tris (0: none), with each run's screen rows [row0, row1) */
