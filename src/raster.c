@@ -429,16 +429,18 @@ typedef struct {
     union {
         ql__plane ch[3];      /* Gouraud: levels << 16 (or I << 8 with gamma) */
         ql__plane ph[6];      /* Phong, ql_shade per pixel: normal, position, << fb */
-        ql__pvec pv[QL__PV];  /* Phong, incremental spans */
+        struct {              /* Phong, incremental spans */
+            ql__pvec pv[QL__PV];
+            int32_t pcl[QL_PREP_MAX_LIGHTS][3], pcv[3];
+            int8_t pli[QL_PREP_MAX_LIGHTS]; /* light i: its pv index, or -1: constant pcl[i] */
+            int8_t pvi;       /* V: pv index, or -1: constant pcv */
+            uint8_t pnv;      /* vectors in pv */
+        } pi;
     } u;
     ql__geom g;
     uint32_t lev[3];
     unsigned fbn, fbp;
     ql_shade_tri stri;        /* Phong: its per-triangle scaling */
-    unsigned pnv;             /* vectors in pv */
-    int8_t pli[QL_PREP_MAX_LIGHTS]; /* light i: its pv index, or -1: constant pcl[i] */
-    int8_t pvi;               /* V: pv index, or -1: constant pcv */
-    int32_t pcl[QL_PREP_MAX_LIGHTS][3], pcv[3];
 } ql__tri;
 
 /* Per-pixel lighting for Phong: the one place the lighting equation is
@@ -943,13 +945,13 @@ QL_INLINE int32_t ql__dot15(const int32_t a[3], const int32_t b[3])
  * constant; false when it is zero. */
 QL_INLINE bool ql__pv_view(const ql__tri *t, ql__pspan *q, int32_t uv[3])
 {
-    if (t->pvi < 0) {
-        uv[0] = t->pcv[0];
-        uv[1] = t->pcv[1];
-        uv[2] = t->pcv[2];
+    if (t->u.pi.pvi < 0) {
+        uv[0] = t->u.pi.pcv[0];
+        uv[1] = t->u.pi.pcv[1];
+        uv[2] = t->u.pi.pcv[2];
         return true;
     }
-    return ql__pv_unit(&q[t->pvi], uv);
+    return ql__pv_unit(&q[t->u.pi.pvi], uv);
 }
 
 /*
@@ -969,7 +971,7 @@ QL__ALWAYS_INLINE void ql__span_pinc(ql__tri *t, int32_t y, int32_t xl, int32_t 
     unsigned i, nl = pl ? nv - 2u : p->light_count;
     int32_t x;
     for (i = 0; i < nv; i++)
-        ql__pspan_start(&q[i], &t->u.pv[i], xl);
+        ql__pspan_start(&q[i], &t->u.pi.pv[i], xl);
     for (x = xl; x < xr; x++, z += gz) {
         if (!t->ztest || (z >> 8) < zp[x]) {
             int32_t un[3], uv[3], ul[3], acc[3];
@@ -989,11 +991,11 @@ QL__ALWAYS_INLINE void ql__span_pinc(ql__tri *t, int32_t y, int32_t xl, int32_t 
                     if (pl) {
                         if (!ql__pv_unit(&q[2 + i], ul))
                             continue;
-                    } else if (t->pli[i] >= 0) {
-                        if (!ql__pv_unit(&q[t->pli[i]], ul))
+                    } else if (t->u.pi.pli[i] >= 0) {
+                        if (!ql__pv_unit(&q[t->u.pi.pli[i]], ul))
                             continue;
                     } else {
-                        lv = t->pcl[i];
+                        lv = t->u.pi.pcl[i];
                     }
                     nld = ql__dot15(un, lv);
                     if (nld <= 0)
@@ -1061,8 +1063,8 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
         t->yz = t->z.a + (uint32_t)row * t->z.gy;
     if (kind == QL__K_PINC || kind == QL__K_PINC3 || kind == QL__K_PINC4) {
         unsigned i;
-        for (i = 0; i < t->pnv; i++)
-            ql__pvec_row(&t->u.pv[i], row);
+        for (i = 0; i < t->u.pi.pnv; i++)
+            ql__pvec_row(&t->u.pi.pv[i], row);
     }
     if (kind == QL__K_G565 || kind == QL__K_G565Z || kind == QL__K_G565ZS) {
         t->yc[0] = t->u.ch[0].a + (uint32_t)row * t->u.ch[0].gy;
@@ -1085,7 +1087,7 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
             case QL__K_G888: ql__span_g888(t, row, xl, xr, rowp, zp); break;
             case QL__K_GANY: ql__span_gany(t, row, xl, xr, rowp, zp); break;
             case QL__K_PHONG: ql__span_phong(t, row, xl, xr, rowp, zp); break;
-            case QL__K_PINC: ql__span_pinc(t, row, xl, xr, rowp, zp, t->pnv, false); break;
+            case QL__K_PINC: ql__span_pinc(t, row, xl, xr, rowp, zp, t->u.pi.pnv, false); break;
             case QL__K_PINC3: ql__span_pinc(t, row, xl, xr, rowp, zp, 3, true); break;
             case QL__K_PINC4: ql__span_pinc(t, row, xl, xr, rowp, zp, 4, true); break;
             default:
@@ -1111,9 +1113,9 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
         if (kind == QL__K_FLAT || kind == QL__K_G565 || lean)
             t->yz += t->z.gy;
         if (kind == QL__K_PINC || kind == QL__K_PINC3 || kind == QL__K_PINC4) {
-            unsigned i, nv = kind == QL__K_PINC3 ? 3u : kind == QL__K_PINC4 ? 4u : t->pnv;
+            unsigned i, nv = kind == QL__K_PINC3 ? 3u : kind == QL__K_PINC4 ? 4u : t->u.pi.pnv;
             for (i = 0; i < nv; i++)
-                ql__pvec_down(&t->u.pv[i]);
+                ql__pvec_down(&t->u.pi.pv[i]);
         }
         if (kind == QL__K_G565 || kind == QL__K_G565Z || kind == QL__K_G565ZS) {
             t->yc[0] += t->u.ch[0].gy;
@@ -1177,26 +1179,26 @@ static bool ql__pinc_setup(ql__tri *t, const ql_raster_vertex *const s[3])
         c[k][1] = s[k]->normal.y;
         c[k][2] = s[k]->normal.z;
     }
-    ql__pvec_set(&t->u.pv[n++], &t->g, c);
-    t->pvi = -1;
+    ql__pvec_set(&t->u.pi.pv[n++], &t->g, c);
+    t->u.pi.pvi = -1;
     if (p->local_viewer) {
         for (k = 0; k < 3; k++) {
             c[k][0] = ql__subs(p->eye.x, s[k]->pos.x);
             c[k][1] = ql__subs(p->eye.y, s[k]->pos.y);
             c[k][2] = ql__subs(p->eye.z, s[k]->pos.z);
         }
-        t->pvi = (int8_t)n;
-        ql__pvec_set(&t->u.pv[n++], &t->g, c);
+        t->u.pi.pvi = (int8_t)n;
+        ql__pvec_set(&t->u.pi.pv[n++], &t->g, c);
     } else {
         for (k = 0; k < 3; k++)
-            t->pcv[k] = 2 * p->vdir[k];
+            t->u.pi.pcv[k] = 2 * p->vdir[k];
     }
     for (i = 0; i < p->light_count; i++) {
         const ql_prep_light *pl = &p->light[i];
         if (!pl->point) {
-            t->pli[i] = -1;
+            t->u.pi.pli[i] = -1;
             for (k = 0; k < 3; k++)
-                t->pcl[i][k] = 2 * pl->dir[k];
+                t->u.pi.pcl[i][k] = 2 * pl->dir[k];
             continue;
         }
         for (k = 0; k < 3; k++) {
@@ -1204,10 +1206,10 @@ static bool ql__pinc_setup(ql__tri *t, const ql_raster_vertex *const s[3])
             c[k][1] = ql__subs(pl->pos.y, s[k]->pos.y);
             c[k][2] = ql__subs(pl->pos.z, s[k]->pos.z);
         }
-        t->pli[i] = (int8_t)n;
-        ql__pvec_set(&t->u.pv[n++], &t->g, c);
+        t->u.pi.pli[i] = (int8_t)n;
+        ql__pvec_set(&t->u.pi.pv[n++], &t->g, c);
     }
-    t->pnv = n;
+    t->u.pi.pnv = n;
     return true;
 }
 
@@ -1448,10 +1450,10 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
     case QL_SHADE_PHONG:
         if (t.pinc) {
             /* the layout N, V, L1 [, L2]: a local viewer and point lights only */
-            bool pl = t.pvi == 1 && t.pnv == 2u + st->prep->light_count;
-            if (pl && t.pnv == 3)
+            bool pl = t.u.pi.pvi == 1 && t.u.pi.pnv == 2u + st->prep->light_count;
+            if (pl && t.u.pi.pnv == 3)
                 return ql__rows_pinc3(&t, &w);
-            if (pl && t.pnv == 4)
+            if (pl && t.u.pi.pnv == 4)
                 return ql__rows_pinc4(&t, &w);
             return ql__rows_pinc(&t, &w);
         }
@@ -1465,7 +1467,9 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
 
 /* --------------------------------------------------- huge coordinates */
 
-typedef struct { int64_t x, y; ql_raster_vertex a; } ql__cv;
+/* Clip vertices are raster vertices: int32 coordinates hold every point
+ * of a clipped int32 triangle (only ql__cross's midpoints need 64 bits). */
+typedef ql_raster_vertex ql__cv;
 
 /* a + (b - a) t / 2^32 for one Q16 value, t in [0, 2^32). */
 static ql_fix ql__lerp32(ql_fix a, ql_fix b, uint32_t t)
@@ -1498,73 +1502,72 @@ static ql__cv ql__cross(const ql__cv *a, const ql__cv *b, int axis, int64_t lim,
         if (in) { ix = mx; iy = my; ti = tm; }
         else { ox = mx; oy = my; to = tm; }
     }
-    r.x = ix;
-    r.y = iy;
-    r.a = a->a;
-    r.a.z = (uint16_t)ql__lerp32(a->a.z, b->a.z, ti);
-    r.a.color.r = ql__lerp32(a->a.color.r, b->a.color.r, ti);
-    r.a.color.g = ql__lerp32(a->a.color.g, b->a.color.g, ti);
-    r.a.color.b = ql__lerp32(a->a.color.b, b->a.color.b, ti);
-    r.a.normal.x = ql__lerp32(a->a.normal.x, b->a.normal.x, ti);
-    r.a.normal.y = ql__lerp32(a->a.normal.y, b->a.normal.y, ti);
-    r.a.normal.z = ql__lerp32(a->a.normal.z, b->a.normal.z, ti);
-    r.a.pos.x = ql__lerp32(a->a.pos.x, b->a.pos.x, ti);
-    r.a.pos.y = ql__lerp32(a->a.pos.y, b->a.pos.y, ti);
-    r.a.pos.z = ql__lerp32(a->a.pos.z, b->a.pos.z, ti);
+    r = *a;
+    r.x = (int32_t)ix;     /* between the two ends: within int32 */
+    r.y = (int32_t)iy;
+    r.z = (uint16_t)ql__lerp32(a->z, b->z, ti);
+    r.color.r = ql__lerp32(a->color.r, b->color.r, ti);
+    r.color.g = ql__lerp32(a->color.g, b->color.g, ti);
+    r.color.b = ql__lerp32(a->color.b, b->color.b, ti);
+    r.normal.x = ql__lerp32(a->normal.x, b->normal.x, ti);
+    r.normal.y = ql__lerp32(a->normal.y, b->normal.y, ti);
+    r.normal.z = ql__lerp32(a->normal.z, b->normal.z, ti);
+    r.pos.x = ql__lerp32(a->pos.x, b->pos.x, ti);
+    r.pos.y = ql__lerp32(a->pos.y, b->pos.y, ti);
+    r.pos.z = ql__lerp32(a->pos.z, b->pos.z, ti);
     return r;
 }
 
-static uint32_t ql__tri_clip(const ql__bandv *v, const ql_raster_state *st,
-                             const ql_raster_vertex *const p[3], int want)
+/*
+ * The triangle clipped to |x|, |y| <= QL__CLIPLIM (subpixels) into out:
+ * the vertex count (below 3: nothing left).  A call of its own, so its
+ * work buffer is gone before the pieces are drawn (the deepest stack of a
+ * draw call does not hold both).  Clipping a triangle against
+ * four lines leaves at most 7 vertices; 9 leaves room for crossings that
+ * rounding moves.
+ */
+#define QL__CLIP_MAX 9
+static QL__NOINLINE unsigned ql__clip_poly(const ql_raster_vertex *const p[3], ql_raster_vertex out[QL__CLIP_MAX])
 {
-    ql__cv buf[2][9];
+    ql__cv buf[QL__CLIP_MAX];   /* passes alternate between out and buf */
     unsigned n = 3, pass, i;
-    uint32_t drawn = 0;
-    for (i = 0; i < 3; i++) {
-        buf[0][i].x = p[i]->x;
-        buf[0][i].y = p[i]->y;
-        buf[0][i].a = *p[i];
-    }
+    for (i = 0; i < 3; i++)
+        out[i] = *p[i];
     for (pass = 0; pass < 4; pass++) {
-        const ql__cv *in = buf[pass & 1];
-        ql__cv *out = buf[(pass & 1) ^ 1];
+        const ql__cv *in = pass & 1 ? buf : out;
+        ql__cv *o = pass & 1 ? out : buf;
         int axis = (int)(pass >> 1);
         bool below = (pass & 1) != 0;
         int64_t lim = below ? QL__CLIPLIM : -QL__CLIPLIM;
         unsigned m = 0;
-        for (i = 0; i < n; i++) {
+        for (i = 0; i < n && m + 2 <= QL__CLIP_MAX; i++) {
             const ql__cv *a = &in[i], *b = &in[(i + 1) % n];
             int64_t ca = axis ? a->y : a->x, cb = axis ? b->y : b->x;
             bool ina = below ? ca <= lim : ca >= lim, inb = below ? cb <= lim : cb >= lim;
             if (ina)
-                out[m++] = *a;
+                o[m++] = *a;
             if (ina != inb) {
                 /* From the inside end, whatever the edge's direction, so
                  * triangles sharing the edge clip it alike. */
                 const ql__cv *pi = ina ? a : b, *po = ina ? b : a;
-                out[m++] = ql__cross(pi, po, axis, lim, below);
+                o[m++] = ql__cross(pi, po, axis, lim, below);
             }
         }
         n = m;
         if (n < 3)
             return 0;
     }
-    {
-        const ql__cv *q = buf[0];
-        ql_raster_vertex w[3];
-        w[0] = q[0].a;
-        w[0].x = (int32_t)q[0].x;
-        w[0].y = (int32_t)q[0].y;
-        for (i = 1; i + 1 < n; i++) {
-            w[1] = q[i].a;
-            w[1].x = (int32_t)q[i].x;
-            w[1].y = (int32_t)q[i].y;
-            w[2] = q[i + 1].a;
-            w[2].x = (int32_t)q[i + 1].x;
-            w[2].y = (int32_t)q[i + 1].y;
-            drawn += ql__tri_exact(v, st, &w[0], &w[1], &w[2], want);
-        }
-    }
+    return n;                   /* four passes: the result is in out */
+}
+
+static uint32_t ql__tri_clip(const ql__bandv *v, const ql_raster_state *st,
+                             const ql_raster_vertex *const p[3], int want)
+{
+    ql_raster_vertex q[QL__CLIP_MAX];
+    unsigned n = ql__clip_poly(p, q), i;
+    uint32_t drawn = 0;
+    for (i = 1; i + 1 < n; i++)
+        drawn += ql__tri_exact(v, st, &q[0], &q[i], &q[i + 1], want);
     return drawn;
 }
 
