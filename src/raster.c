@@ -31,6 +31,15 @@
 #define QL__SAFE    (2048L * QL_SUBPIXEL) /* bbox extent for the unclamped loops */
 #define QL__CHUNK   1024                  /* packed RGB565 spans re-anchor this often */
 
+/* Specialised row walkers (the lean Gouraud and flat walks, Phong's spans
+ * for one and two point lights) cost flash; -Os builds keep the general
+ * ones, which draw the same pixels. */
+#if defined(__OPTIMIZE_SIZE__)
+#define QL__SPECIALISE 0
+#else
+#define QL__SPECIALISE 1
+#endif
+
 /* Span bodies are inlined into one row walker per kind (see ql__walk_rows),
  * so a row costs no call and the triangle's state stays in registers. */
 #define QL__SPAN QL_INLINE void
@@ -905,7 +914,12 @@ QL_INLINE void ql__pspan_step(ql__pspan *q)
 
 /* The unit vector of q's components in Q1.15 (as ql_shade_fast's); false
  * for the zero vector. */
-QL_INLINE bool ql__pv_unit(ql__pspan *q, int32_t u[3])
+#if QL__SPECIALISE
+QL__ALWAYS_INLINE
+#else
+QL_INLINE
+#endif
+bool ql__pv_unit(ql__pspan *q, int32_t u[3])
 {
     int32_t x = (int32_t)(q->c[0] >> 16) - 32768, y = (int32_t)(q->c[1] >> 16) - 32768;
     int32_t z = (int32_t)(q->c[2] >> 16) - 32768;
@@ -1304,7 +1318,7 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
             return 0;
         t.safe = xmax - xmin <= QL__SAFE && ybot - ytop <= QL__SAFE;
         /* every span inside the columns [0, w) and below QL__CHUNK pixels */
-        lean = t.ztest && xmin >= 0 && xmax <= 16 * v->w && xmax - xmin < 16 * QL__CHUNK;
+        lean = QL__SPECIALISE && t.ztest && xmin >= 0 && xmax <= 16 * v->w && xmax - xmin < 16 * QL__CHUNK;
     }
 
     /* Reciprocal of |o| and the anchor. */
@@ -1450,7 +1464,7 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
     case QL_SHADE_PHONG:
         if (t.pinc) {
             /* the layout N, V, L1 [, L2]: a local viewer and point lights only */
-            bool pl = t.u.pi.pvi == 1 && t.u.pi.pnv == 2u + st->prep->light_count;
+            bool pl = QL__SPECIALISE && t.u.pi.pvi == 1 && t.u.pi.pnv == 2u + st->prep->light_count;
             if (pl && t.u.pi.pnv == 3)
                 return ql__rows_pinc3(&t, &w);
             if (pl && t.u.pi.pnv == 4)
