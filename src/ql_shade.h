@@ -47,11 +47,14 @@ QL_INLINE uint32_t ql__spec_lookup(const ql_shade_prep *p, int32_t x15)
 }
 
 /* One light's diffuse and specular terms added to acc[3] (Q5.27, capped at
- * 2.0): nl = N.L in Q2.30 (> 0), nv = N.V and lv = L.V in Q2.30 when have_v. */
-QL_INLINE void ql__shade_light(const ql_shade_prep *p, const ql_prep_light *pl, int32_t acc[3],
-                               int32_t nl, bool have_v, int32_t nv, int32_t lv)
+ * 2.0): nl = N.L in Q2.30 (> 0), nv = N.V and lv = L.V in Q2.30 when have_v.
+ * cap false: no cap, for at most three lights (every term is >= 0: the
+ * ambient term below 2^29 and each light's below 2^30 keep the sum below
+ * 2^32 read as unsigned, and a sum beyond 2.0 gives 1 either way). */
+QL_INLINE void ql__shade_light_c(const ql_shade_prep *p, const ql_prep_light *pl, int32_t acc[3],
+                                 int32_t nl, bool have_v, int32_t nv, int32_t lv, bool cap)
 {
-    int32_t nl15 = ql__scale_down(nl, 15);
+    int32_t nl15 = (int32_t)((uint32_t)nl >> 15);   /* nl > 0 */
     uint32_t S = 0;
     int c;
     if (have_v) {
@@ -61,10 +64,18 @@ QL_INLINE void ql__shade_light(const ql_shade_prep *p, const ql_prep_light *pl, 
         S = ql__spec_lookup(p, ql__scale_down(half, 14));
     }
     for (c = 0; c < 3; c++) {
-        int32_t a = (int32_t)((uint32_t)acc[c] + (uint32_t)pl->kd[c] * (uint32_t)nl15 +
-                              (((uint32_t)pl->ks[c] * S) >> 1));
-        acc[c] = a > (1 << 28) ? (1 << 28) : a; /* beyond 2.0 the result is 1 anyway */
+        uint32_t a = (uint32_t)acc[c] + (uint32_t)pl->kd[c] * (uint32_t)nl15 +
+                     (((uint32_t)pl->ks[c] * S) >> 1);
+        if (cap && a > (1u << 28))
+            a = 1u << 28;           /* beyond 2.0 the result is 1 anyway */
+        acc[c] = (int32_t)a;
     }
+}
+
+QL_INLINE void ql__shade_light(const ql_shade_prep *p, const ql_prep_light *pl, int32_t acc[3],
+                               int32_t nl, bool have_v, int32_t nv, int32_t lv)
+{
+    ql__shade_light_c(p, pl, acc, nl, have_v, nv, lv, true);
 }
 
 /* Q5.27 sum to a Q16 channel in [0, 1]. */
@@ -74,6 +85,14 @@ QL_INLINE ql_fix ql__shade_channel(int32_t acc27)
     if (acc27 <= 0)
         return 0;
     v = ((uint32_t)acc27 + 0x400u) >> 11;
+    return v > QL_FIX_ONE ? QL_FIX_ONE : (ql_fix)v;
+}
+
+/* The same for a sum known to be >= 0 and below 2^32 - 2^10 (read as
+ * unsigned: ql__shade_light_c without the cap). */
+QL_INLINE ql_fix ql__shade_channel_u(uint32_t acc27)
+{
+    uint32_t v = (acc27 + 0x400u) >> 11;
     return v > QL_FIX_ONE ? QL_FIX_ONE : (ql_fix)v;
 }
 

@@ -1019,13 +1019,14 @@ QL__ALWAYS_INLINE void ql__span_pinc(ql__tri *t, int32_t y, int32_t xl, int32_t 
                         if (have_v)
                             nvd = ql__dot15(un, uv);
                     }
-                    ql__shade_light(p, &p->light[i], acc, nld, have_v > 0, nvd,
-                                    have_v > 0 ? ql__dot15(lv, uv) : 0);
+                    ql__shade_light_c(p, &p->light[i], acc, nld, have_v > 0, nvd,
+                                      have_v > 0 ? ql__dot15(lv, uv) : 0, nl > 3u);
                 }
             }
-            c.r = ql__shade_channel(acc[0]);
-            c.g = ql__shade_channel(acc[1]);
-            c.b = ql__shade_channel(acc[2]);
+            /* every term >= 0; uncapped sums (nl <= 3) below 2^32 - 2^10 */
+            c.r = ql__shade_channel_u((uint32_t)acc[0]);
+            c.g = ql__shade_channel_u((uint32_t)acc[1]);
+            c.b = ql__shade_channel_u((uint32_t)acc[2]);
             r = (uint32_t)c.r, g = (uint32_t)c.g, b = (uint32_t)c.b;
             switch (direct) {
             case QL_FMT_RGB565:
