@@ -203,8 +203,12 @@ typedef struct {
     const ql_scene    *scene;     /* QL_SHADE_PHONG (NULL: black) */
     const ql_material *material;  /* QL_SHADE_PHONG (NULL: black) */
     /* QL_SHADE_PHONG, optional: the prepared form of scene + material
-     * (ql_shade_prepare); when set and usable, pixels are lit by
-     * ql_shade_fast (see light.h for its accuracy) instead of ql_shade. */
+     * (ql_shade_prepare); when set and usable, pixels are lit by the
+     * prepared equation instead of ql_shade: incremental spans with
+     * ql_shade_fast's arithmetic (Phong's R.V, at most four per-pixel
+     * vectors: N, a local viewer, point lights), else ql_shade_fast per
+     * pixel.  Within 1 level of ql_shade_fast at the pixel's affine normal
+     * and position (tests/test_raster; light.h for ql_shade_fast's own). */
     const ql_shade_prep *prep;
 } ql_raster_state;
 
