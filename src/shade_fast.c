@@ -197,23 +197,37 @@ bool ql_shade_prepare(ql_shade_prep *p, const ql_scene *scene, const ql_material
     return true;
 }
 
-void ql_shade_prepare_triangle(const ql_shade_prep *p, ql_shade_tri *t,
-                               const ql_vec3 pos[3], const ql_vec3 normal[3])
+/* |a - b| ORed over the components (saturating, as ql_vec3_sub). */
+static inline uint32_t dmag_or(ql_vec3 a, ql_vec3 b)
 {
-    uint32_t mn = vmag_or(normal[0]) | vmag_or(normal[1]) | vmag_or(normal[2]);
+    return ql__uabs(ql__subs(a.x, b.x)) | ql__uabs(ql__subs(a.y, b.y)) | ql__uabs(ql__subs(a.z, b.z));
+}
+
+/* The scaling of n points (3: a triangle's vertices, 1: a point alone). */
+static void prep_scale(const ql_shade_prep *p, ql_shade_tri *t, const ql_vec3 *pos,
+                       const ql_vec3 *normal, int n)
+{
+    uint32_t mn = 0, mv = 0;
+    for (int k = 0; k < n; k++)
+        mn |= vmag_or(normal[k]);
     t->sh_n = (int8_t)scale_for(mn);
-    uint32_t mv = 0;
     if (p->local_viewer)
-        for (int k = 0; k < 3; k++)
-            mv |= vmag_or(ql_vec3_sub(p->eye, pos[k]));
+        for (int k = 0; k < n; k++)
+            mv |= dmag_or(p->eye, pos[k]);
     t->sh_v = (int8_t)scale_for(mv);
     for (unsigned i = 0; i < QL_PREP_MAX_LIGHTS; i++) {
         uint32_t ml = 0;
         if (i < p->light_count && p->light[i].point)
-            for (int k = 0; k < 3; k++)
-                ml |= vmag_or(ql_vec3_sub(p->light[i].pos, pos[k]));
+            for (int k = 0; k < n; k++)
+                ml |= dmag_or(p->light[i].pos, pos[k]);
         t->sh_l[i] = (int8_t)scale_for(ml);
     }
+}
+
+void ql_shade_prepare_triangle(const ql_shade_prep *p, ql_shade_tri *t,
+                               const ql_vec3 pos[3], const ql_vec3 normal[3])
+{
+    prep_scale(p, t, pos, normal, 3);
 }
 
 ql_rgb ql_shade_fast(const ql_shade_prep *p, const ql_shade_tri *t, ql_vec3 point, ql_vec3 normal)
@@ -223,8 +237,7 @@ ql_rgb ql_shade_fast(const ql_shade_prep *p, const ql_shade_tri *t, ql_vec3 poin
         return out;
     ql_shade_tri own;
     if (!t) {
-        ql_vec3 pp[3] = { point, point, point }, nn[3] = { normal, normal, normal };
-        ql_shade_prepare_triangle(p, &own, pp, nn);
+        prep_scale(p, &own, &point, &normal, 1);   /* the same scaling as three copies */
         t = &own;
     }
     int32_t acc[3] = { p->ambient[0], p->ambient[1], p->ambient[2] };
