@@ -62,10 +62,12 @@ for m in microbit mps2-an385 mps2-an386 virt; do
         printf "   %-26s %10s %10s\n", "per vertex (transform+light)", "-O2", "-Os"
         printf "   %-26s %10s %10s\n", "transform + project", t(a["vertex.transform"]), t(b["vertex.transform"])
         printf "   %-26s %10s %10s\n", "transform + light (Gouraud)", t(a["vertex.gouraud"]), t(b["vertex.gouraud"])
+        if ("vertex.gouraud_prep" in a)
+          printf "   %-26s %10s %10s\n", "  the same, params.prep", t(a["vertex.gouraud_prep"]), t(b["vertex.gouraud_prep"])
       }
       hdr = 0
-      split("sphere teapot", sc, " "); split("flat gouraud phong phong_prep", sh, " ")
-      for (i = 1; i <= 2; i++) for (j = 1; j <= 4; j++) {
+      split("sphere teapot", sc, " "); split("flat gouraud gouraud_prep phong phong_prep", sh, " ")
+      for (i = 1; i <= 2; i++) for (j = 1; j <= 5; j++) {
         k = "frame." sc[i] "." sh[j]
         if (!(k in a)) continue
         if (!hdr) { printf "   %-26s %10s %10s %10s %10s %14s\n", "240x240 frame", "-O2", "-Os", "fps@133MHz", "fps@64MHz", "CRC-32"; hdr = 1 }
