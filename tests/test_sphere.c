@@ -180,6 +180,17 @@ int main(void)
         check_judged("fixed pipeline", &j, 48.0, 6);
     }
     qt_end();
+
+    /* The same through the prepared equation (incremental Phong spans). */
+    qt_case("sphere: fixed pipeline, prepared (qlight-sim ... --prepared) vs ray-cast true sphere");
+    job.prepared = 1;
+    rc = qlsim_render_fixed(&job, 0, 1, img, NULL, NULL, err, sizeof err);
+    QT_CHECK(rc == 0, "render: %s", err);
+    if (rc == 0) {
+        j = judge(img);
+        check_judged("fixed pipeline, prepared", &j, 48.0, 6);
+    }
+    qt_end();
     qlsim_job_free(&job);
     return qt_summary();
 }

@@ -4,7 +4,7 @@
  *   qlight-sim [--scene sphere|teapot|torus|cube] [--obj FILE]
  *              [--shading flat|gouraud|phong] [--size WxH] [--band-lines N]
  *              [--format rgb565|rgb888|gray8] [--dither]
- *              [--specular phong|blinn] [--reference] [--diff FILE]
+ *              [--specular phong|blinn] [--prepared] [--reference] [--diff FILE]
  *              [--frames N] [-o FILE]
  *
  * Exit status: 0 on success, 2 for a bad command line, 1 when rendering or
@@ -41,6 +41,8 @@ static const char usage_text[] =
     "  --format FMT          rgb565 | rgb888 | gray8 (default rgb888)\n"
     "  --dither              4x4 ordered dither (rgb565, gray8)\n"
     "  --specular MODEL      phong | blinn (default: the scene's)\n"
+    "  --prepared            light with the prepared equation (ql_shade_prepare: Gouraud\n"
+    "                        vertices, Phong pixels) where it serves the scene\n"
     "  --reference           render through the double-precision pipeline instead\n"
     "  --diff FILE           also write a heat map of |fixed - reference| to FILE and\n"
     "                        print max, mean and PSNR over the covered pixels\n"
@@ -70,7 +72,7 @@ typedef struct {
     int width, height;      /* 0: the scene's */
     int band_lines;
     int format;
-    int dither, reference;
+    int dither, reference, prepared;
     long frames;            /* 0: a single image */
 } options;
 
@@ -204,6 +206,8 @@ static int parse_args(int argc, char **argv, options *o)
             rc = parse_choice(a, val, spec_names, spec_values, 2, &o->specular);
         } else if (strcmp(a, "--reference") == 0) {
             o->reference = 1;
+        } else if (strcmp(a, "--prepared") == 0) {
+            o->prepared = 1;
         } else if (strcmp(a, "--diff") == 0) {
             o->diff = val;
         } else if (strcmp(a, "--frames") == 0) {
@@ -298,6 +302,7 @@ int main(int argc, char **argv)
     job.band_lines = o.band_lines;
     job.format = (ql_format)o.format;
     job.dither = o.dither;
+    job.prepared = o.prepared;
     if (!o.out) {
         snprintf(out_default, sizeof out_default, "out/%s.ppm", job.def->name);
         o.out = out_default;
@@ -349,9 +354,10 @@ int main(int argc, char **argv)
             goto done;
         }
         if (strcmp(path, "-") != 0)
-            printf("wrote %s: %s %dx%d %s %s%s%s in %.1f ms\n", path, o.obj ? o.obj : job.def->name,
+            printf("wrote %s: %s %dx%d %s %s%s%s%s in %.1f ms\n", path, o.obj ? o.obj : job.def->name,
                    job.width, job.height, qlsim_shading_name(job.shading),
                    qlsim_format_name(job.format), job.dither ? " dithered" : "",
+                   job.prepared && !o.reference ? " prepared" : "",
                    o.reference ? " (double reference)" : "", (now_sec() - t1) * 1e3);
         if (o.diff) {
             /* statistics over the pixels both pipelines covered, and over

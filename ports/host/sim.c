@@ -200,6 +200,7 @@ typedef struct {
     const qlsim_job *job;
     ql_mat4          m, v, p;
     ql_scene         scene;
+    ql_shade_prep    prep;      /* job->prepared */
     ql_draw_ctx      draw;
     ql_draw_vertex  *verts;
     ql_draw_tri     *tris;
@@ -226,6 +227,8 @@ static int fixed_begin(fixed_frame *f, const qlsim_job *job, unsigned frame, uns
     qlsim_matrices(job, frame, frames, &f->m, &f->v, &f->p);
     f->scene = qls_light_scene(job->def, job->specular);
     draw_params(job, &f->m, &f->v, &f->p, &f->scene, &dp);
+    if (job->prepared && ql_shade_prepare(&f->prep, &f->scene, &job->def->material))
+        dp.prep = &f->prep;
     f->verts = malloc((job->mesh.vertex_count + 1) * sizeof *f->verts);
     f->tris = malloc((job->mesh.triangle_count + 1) * sizeof *f->tris);
     if (!f->verts || !f->tris) {

@@ -38,6 +38,8 @@ typedef struct {
     ql_format    format;
     int          dither;
     int          cull_back;     /* default 1 (closed meshes) */
+    int          prepared;      /* 1: light with ql_shade_prepare's equation (Gouraud
+                                 * vertices, Phong pixels) where it serves the scene */
     /* geometry */
     ql_mesh      mesh;
     ql_vec3      fit_center;    /* OBJ: model = scene model * S(fit_scale) * T(-fit_center) */
