@@ -56,6 +56,11 @@ render "gray8 cube" 33 17 --scene cube --size 33x17 --format gray8 --shading gou
   check_ppm "gray8 cube" "$tmp/c.ppm" 33 17
 render "teapot reference" 48 36 --scene teapot --size 48x36 --reference --specular blinn -o "$tmp/d.ppm" &&
   check_ppm "teapot reference" "$tmp/d.ppm" 48 36
+if render "teapot prepared" 48 36 --scene teapot --size 48x36 --prepared -o "$tmp/p.ppm" &&
+   check_ppm "teapot prepared" "$tmp/p.ppm" 48 36; then
+  if grep -q ' prepared in ' "$tmp/out"; then ok "--prepared is reported in the summary line"
+  else bad "--prepared: the summary line does not say prepared: $(cat "$tmp/out")"; fi
+fi
 if render "diff heat map" 50 50 --scene sphere --size 50x50 --diff "$tmp/heat.ppm" -o "$tmp/e.ppm"; then
   check_ppm "diff: image" "$tmp/e.ppm" 50 50
   check_ppm "diff: heat map" "$tmp/heat.ppm" 50 50
