@@ -48,7 +48,8 @@ bench-raster-run: bench-raster-build
 	./$(BR_BIN) --stack $(BR_STACK)
 
 # One callgrind run each of 3 Phong sphere frames (ql_shade per pixel), the
-# same prepared (ql_shade_fast) and 3 Gouraud teapot frames (RGB565 BE): functions by their own (exclusive) instructions,
+# same prepared, 3 prepared Phong teapot frames and 3 Gouraud teapot frames (RGB565 BE):
+# functions by their own (exclusive) instructions,
 # inlined code summed into the function it was written as
 # (callgrind_annotate lists inlined parts under their header's file).
 BR_PROFILE_FRAMES ?= 3
@@ -66,12 +67,16 @@ bench-raster-profile: $(BR_BIN)
 	  ./$(BR_BIN) --profile-phong-sphere $(BR_PROFILE_FRAMES)
 	valgrind -q --tool=callgrind --callgrind-out-file=$(BR_DIR)/callgrind-prepared.out \
 	  ./$(BR_BIN) --profile-prepared-sphere $(BR_PROFILE_FRAMES)
+	valgrind -q --tool=callgrind --callgrind-out-file=$(BR_DIR)/callgrind-prepared-teapot.out \
+	  ./$(BR_BIN) --profile-prepared-teapot $(BR_PROFILE_FRAMES)
 	valgrind -q --tool=callgrind --callgrind-out-file=$(BR_DIR)/callgrind-gouraud.out \
 	  ./$(BR_BIN) --profile-gouraud-teapot $(BR_PROFILE_FRAMES)
 	@echo "== Phong sphere 240x240: own instructions per function (share of the run)"
 	@$(call BR_PROFILE_TOP,$(BR_DIR)/callgrind-phong.out)
 	@echo "== Phong sphere 240x240, prepared (params.prep, ql_shade_fast): own instructions per function"
 	@$(call BR_PROFILE_TOP,$(BR_DIR)/callgrind-prepared.out)
+	@echo "== Phong teapot 320x240, prepared: own instructions per function"
+	@$(call BR_PROFILE_TOP,$(BR_DIR)/callgrind-prepared-teapot.out)
 	@echo "== Gouraud teapot 320x240: own instructions per function (share of the run)"
 	@$(call BR_PROFILE_TOP,$(BR_DIR)/callgrind-gouraud.out)
 	@echo "(inclusive view: callgrind_annotate --inclusive=yes $(BR_DIR)/callgrind-*.out)"

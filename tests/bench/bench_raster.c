@@ -698,6 +698,8 @@ int main(int argc, char **argv)
             return profile("sphere", 240, 240, MODE_PHONG, strtol(argv[++i], NULL, 10));
         else if (strcmp(argv[i], "--profile-prepared-sphere") == 0 && i + 1 < argc)
             return profile("sphere", 240, 240, MODE_PHONG_PREP, strtol(argv[++i], NULL, 10));
+        else if (strcmp(argv[i], "--profile-prepared-teapot") == 0 && i + 1 < argc)
+            return profile("teapot", 320, 240, MODE_PHONG_PREP, strtol(argv[++i], NULL, 10));
         else if (strcmp(argv[i], "--profile-gouraud-teapot") == 0 && i + 1 < argc)
             return profile("teapot", 320, 240, MODE_GOURAUD, strtol(argv[++i], NULL, 10));
         else if (strcmp(argv[i], "--profile-prepared-gouraud-teapot") == 0 && i + 1 < argc)
