@@ -253,6 +253,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     sc.light_count = 1;
     sc.viewer.z = 1 << 16;
     sc.specular_model = (h2 & 1u) ? QL_SPECULAR_BLINN : QL_SPECULAR_PHONG;
+    sc.local_viewer = (h2 & 4u) ? 1 : 0;
+    /* The prepared equation (incremental Phong spans) for Phong triangles
+     * with op bit 6; unusable when the scene is outside its domain. */
+    ql_shade_prep prep;
+    ql_shade_prepare(&prep, &sc, &mat);
 
     int32_t band_area = t.valid ? (t.r1 - t.r0) * W : 0;
     uint8_t *before = have_full ? malloc(f.pix_n) : NULL;
@@ -295,6 +300,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         st.flat_color.b = fz_u16(&in);
         st.scene = (op & 32u) ? NULL : &sc;
         st.material = &mat;
+        if (op & 64u)
+            st.prep = &prep;
         uint8_t vm = fz_u8(&in);
         ql_raster_vertex v[4];
         for (int k = 0; k < 3; k++)
