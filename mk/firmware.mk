@@ -214,9 +214,10 @@ $(FWB)/mps2-an385/profile/bench.o: $(FW_DIR)/bench.c $(FW_DIR)/fw.h tests/bench/
 	@mkdir -p $(dir $@)
 	$(FW_CC_m0plus) $(FW_CFLAGS) $(FW_ARCH_m0plus) -DQL_FW -Itests $(FW_SCENE_INC) -DFW_PROFILE \
 		-DFW_MACHINE='"mps2-an385"' $(FW_BENCH_DEFS_mps2-an385) -c $< -o $@
-$(FWB)/mps2-an385/profile.elf: $(FWB)/mps2-an385/profile/bench.o $(FW_MAIN_OBJS_mps2-an385) \
+FW_PROFILE_OBJS := $(addprefix $(FWB)/mps2-an385/main/,scenes.o teapot.o fw_sphere.o)
+$(FWB)/mps2-an385/profile.elf: $(FWB)/mps2-an385/profile/bench.o $(FW_PROFILE_OBJS) \
 		$(FWB)/lib/m0plus-O2/libqlight.a $(FWB)/mps2-an385/librt-nofloat.a
-	$(call fw_link_cmd,mps2-an385,$@,$< $(filter-out %/main.o,$(FW_MAIN_OBJS_mps2-an385)) $(FWB)/lib/m0plus-O2/libqlight.a,librt-nofloat,-lm)
+	$(call fw_link_cmd,mps2-an385,$@,$< $(FW_PROFILE_OBJS) $(FWB)/lib/m0plus-O2/libqlight.a,librt-nofloat,-lm)
 
 .PHONY: profile-mcu
 profile-mcu: fw-deps $(FWB)/mps2-an385/profile.elf
