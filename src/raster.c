@@ -182,7 +182,7 @@ typedef struct {
     uint32_t inv;                  /* ~2^63 / m, |o| = m 2^e, m in [2^31, 2^32) */
     int32_t  e;
     bool     oneg;                 /* o < 0 */
-    bool     small;                /* all of dx1..dy2 below 2^11: the fast setup */
+    bool     small;                /* all of dx1..dy2 below 2^12: the fast setup */
     uint32_t lim;                  /* small: |d| < lim keeps |d dx|, |d dy| < 2^30 */
     unsigned rsh;                  /* small: 27 + g->e when in [1, 31], else 0 */
     uint32_t il;                   /* inv = (2^16 + il) 2^15, il in [1, 2^16) */
@@ -278,8 +278,8 @@ static void ql__plane_init(ql__plane *p, const ql__geom *g, int32_t a0, int32_t 
 }
 
 /*
- * The same plane for a small triangle (g->small: |o| < 2^23) in 32-bit
- * steps with one 32x32 high product per gradient: |num| < 2^38 is split
+ * The same plane for a small triangle (g->small: |o| < 2^25) in 32-bit
+ * steps with one 32x32 high product per gradient: |num| < 2^42 is split
  * into 12-bit halves, 1 / |o| = inv 2^(s - 63) with s = clz |o| = -g->e.
  * Gradients of 2^27 and above go to ql__plane_init.  Precision as there
  * (the products are exact, the reciprocal the same).
@@ -287,7 +287,7 @@ static void ql__plane_init(ql__plane *p, const ql__geom *g, int32_t a0, int32_t 
 QL_INLINE bool ql__grad_fast(const ql__geom *g, int32_t d1, int32_t d2, int32_t ea, int32_t eb,
                              int32_t *out)
 {
-    /* num = d1 ea - d2 eb, |d| < 2^27, |e| < 2^11 */
+    /* num = d1 ea - d2 eb, |d| < 2^29, |e| < 2^12 */
     int32_t sh = -g->e - 27;
     uint32_t n, q;
     bool nneg;
@@ -303,8 +303,15 @@ QL_INLINE bool ql__grad_fast(const ql__geom *g, int32_t d1, int32_t d2, int32_t 
         uint64_t mag = num < 0 ? 0u - (uint64_t)num : (uint64_t)num;
         nneg = num < 0;
         if (mag >> 32) {
-            n = (uint32_t)(mag >> 6);
-            sh += 6;
+            /* |num| < 2^44: 6 bits off below 2^38 (every triangle below
+             * 2^11 subpixels a side), else 12 */
+            if (mag >> 38) {
+                n = (uint32_t)(mag >> 12);
+                sh += 12;
+            } else {
+                n = (uint32_t)(mag >> 6);
+                sh += 6;
+            }
         } else {
             n = (uint32_t)mag;
         }
@@ -564,25 +571,30 @@ QL__ALWAYS_INLINE void ql__span_flat16z(const ql__tri *t, int32_t xl, int32_t xr
 /*
  * The depth-tested packed RGB565 loop in Thumb-1 for armv6-m (Cortex-M0/M0+):
  * GCC spills two of its eleven live values, this keeps the eight that the
- * body touches in r0-r7 and the three increments in r8-r12 (ADD takes high
- * registers): 20 instructions for a drawn RGB565_BE pixel, 19 native, 9 for
- * a pixel behind.  Same arithmetic as the C loop, so the same pixels.
- * GCC at -O1 and above except -Os (which cannot spare the eight low
- * registers); QL_CONFIG_RASTER_ASM 0 (config.h) uses the C loop everywhere.
+ * body touches in r0-r7 and the four constants in r8-r12 (ADD and CMP take
+ * high registers).  Two pixels an iteration: the depth pointer is the only
+ * index (the pixel is at a fixed byte distance from its depth, d1 and d2 =
+ * d1 + 2), so the loop test is paid once for two pixels; an odd count
+ * enters at the second pixel.  19.5 instructions for a drawn RGB565_BE
+ * pixel, 18.5 native, 8.5 for a pixel behind.  Same arithmetic as the C
+ * loop, so the same pixels.  GCC at -O1 and above except -Os (which cannot
+ * spare the eight low registers); QL_CONFIG_RASTER_ASM 0 (config.h) uses
+ * the C loop everywhere.
+ *
+ * Operands: zq = off = -2 n in, then the walking depth address (from
+ * ze + off, 2 less for an odd n); ze and pe just past the last depth entry
+ * and pixel.
  */
 #if QL_CONFIG_RASTER_ASM && defined(__GNUC__) && !defined(__clang__) && \
     defined(__ARM_ARCH_6M__) && defined(__thumb__) && defined(__OPTIMIZE__) && \
     !defined(__OPTIMIZE_SIZE__)
 #define QL__ASM_M0 1
-#define QL__G565_ASM(SWAP)                                                     \
-    __asm__ volatile(                                                          \
-        ".syntax unified\n"                                                   \
-        "1:\n\t"                                                               \
-        "ldrh  %[t2], [%[ze], %[off]]\n\t"                                     \
+#define QL__G565_PIXEL(OFS, D, SKIP, SWAP)                                     \
+        "ldrh  %[t2], [%[zq], #" OFS "]\n\t"                                   \
         "lsrs  %[t1], %[z], #8\n\t"                                            \
         "cmp   %[t1], %[t2]\n\t"                                               \
-        "bhs   2f\n\t"                                                         \
-        "strh  %[t1], [%[ze], %[off]]\n\t"                                     \
+        "bhs   " SKIP "f\n\t"                                                  \
+        "strh  %[t1], [%[zq], #" OFS "]\n\t"                                   \
         "lsrs  %[t1], %[rb], #27\n\t"                                          \
         "lsls  %[t1], %[t1], #11\n\t"                                          \
         "lsrs  %[t2], %[gw], #26\n\t"                                          \
@@ -592,18 +604,45 @@ QL__ALWAYS_INLINE void ql__span_flat16z(const ql__tri *t, int32_t xl, int32_t xr
         "lsrs  %[t2], %[t2], #27\n\t"                                          \
         "orrs  %[t1], %[t2]\n\t"                                               \
         SWAP                                                                   \
-        "strh  %[t1], [%[pe], %[off]]\n"                                       \
-        "2:\n\t"                                                               \
+        "strh  %[t1], [%[zq], %[" D "]]\n"                                     \
+        SKIP ":\n\t"                                                           \
         "add   %[z], %[gz]\n\t"                                                \
         "add   %[rb], %[grb]\n\t"                                              \
-        "add   %[gw], %[ggw]\n\t"                                              \
-        "adds  %[off], #2\n\t"                                                 \
+        "add   %[gw], %[ggw]\n\t"
+#define QL__G565_ASM(SWAP)                                                     \
+    __asm__ volatile(                                                          \
+        ".syntax unified\n\t"                                                  \
+        "lsls  %[t1], %[zq], #31\n\t"      /* C = bit 1 of -2 n: n odd */    \
+        "add   %[zq], %[ze]\n\t"                                               \
+        "bcc   1f\n\t"                                                         \
+        "subs  %[zq], #2\n\t"                                                  \
+        "b     3f\n"                                                           \
+        "1:\n\t"                                                               \
+        QL__G565_PIXEL("0", "d1", "2", SWAP)                                   \
+        "3:\n\t"                                                               \
+        QL__G565_PIXEL("2", "d2", "4", SWAP)                                   \
+        "adds  %[zq], #4\n\t"                                                  \
+        "cmp   %[zq], %[ze]\n\t"                                               \
         "bne   1b\n\t"                                                         \
-        : [off] "+l"(off), [rb] "+l"(rb), [z] "+l"(z), [gw] "+l"(gw),          \
+        : [zq] "+l"(zq), [rb] "+l"(rb), [z] "+l"(z), [gw] "+l"(gw),            \
           [t1] "=&l"(t1), [t2] "=&l"(t2)                                       \
-        : [ze] "l"(ze), [pe] "l"(pe), [grb] "h"(grb), [ggw] "h"(ggw),          \
-          [gz] "h"(gz)                                                         \
+        : [d1] "l"(d1), [d2] "l"(d2), [ze] "h"(ze),                            \
+          [grb] "h"(grb), [ggw] "h"(ggw), [gz] "h"(gz)                         \
         : "cc", "memory")
+/* The loop over the -off / 2 pixels (at least one) ending at pe (pixels)
+ * and ze (depth). */
+#define QL__G565_ASM_RUN(swap)                                                 \
+    do {                                                                       \
+        uint32_t d1 = (uint32_t)(uintptr_t)pe - (uint32_t)(uintptr_t)ze;       \
+        uint32_t d2 = d1 + 2u, zq = (uint32_t)off, t1, t2;                     \
+        if (swap)                                                              \
+            QL__G565_ASM("rev16 %[t1], %[t1]\n\t");                            \
+        else                                                                   \
+            QL__G565_ASM("");                                                  \
+        (void)zq;                                                              \
+        (void)t1;                                                              \
+        (void)t2;                                                              \
+    } while (0)
 #else
 #define QL__ASM_M0 0
 #endif
@@ -636,13 +675,7 @@ QL__SPAN ql__span_g565(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
         } else {
             uint8_t *ze = (uint8_t *)(zp + xl + cnt);
 #if QL__ASM_M0
-            uint32_t t1, t2;
-            if (swap)
-                QL__G565_ASM("rev16 %[t1], %[t1]\n\t");
-            else
-                QL__G565_ASM("");
-            (void)t1;
-            (void)t2;
+            QL__G565_ASM_RUN(swap);
 #else
             if (swap) {
                 do {
@@ -702,13 +735,7 @@ QL__ALWAYS_INLINE void ql__span_g565z(const ql__tri *t, int32_t xl, int32_t xr, 
     uint8_t *pe = rowp + 2 * xr, *ze = (uint8_t *)(zp + xr);
     int32_t off = -2 * (xr - xl);
 #if QL__ASM_M0
-    uint32_t t1, t2;
-    if (swap)
-        QL__G565_ASM("rev16 %[t1], %[t1]\n\t");
-    else
-        QL__G565_ASM("");
-    (void)t1;
-    (void)t2;
+    QL__G565_ASM_RUN(swap);
 #else
     do {
         uint32_t zz = z >> 8;
@@ -1335,12 +1362,12 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
             m = ql__norm64(mag, &t.g.e);
         }
         t.g.oneg = o < 0;
-        t.g.small = (em >> 11) == 0;
+        t.g.small = (em >> 12) == 0;
         t.g.il = ql__recip16(m >> 16);          /* floor((2^32 - 1) / (m >> 16)), in (2^16, 2^17) */
         t.g.inv = t.g.il << 15;
         t.g.il -= 65536u;
         /* em < 2^L: |d| < 2^(30 - L) keeps each product below 2^30 */
-        t.g.lim = em < 128u ? 1u << 23 : em < 512u ? 1u << 21 : 1u << 19;
+        t.g.lim = em < 128u ? 1u << 23 : em < 512u ? 1u << 21 : em < 2048u ? 1u << 19 : 1u << 18;
         t.g.rsh = t.g.small && t.g.e > -27 && t.g.e < 5 ? (unsigned)(27 + t.g.e) : 0u;
         t.g.c0 = ql__fl16(x0);
         t.g.r0 = ql__fl16(y0);
