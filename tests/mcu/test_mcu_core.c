@@ -12,7 +12,7 @@
  *     should select);
  *   - digests: CRC-32 of the results of every public core function over a
  *     fixed pseudo-random input stream (vectors, pow, ql_shade on
- *     random scenes).  Each digest is printed as "digest NAME 0x........";
+ *     random scenes, the rasterizer in every format and shading).  Each digest is printed as "digest NAME 0x........";
  *     tests/mcu/same_digests.sh asserts they are equal on the host (gcc,
  *     clang) and on every target, i.e. the integer pipeline is bit-identical
  *     everywhere; the host suite proves the host results accurate.
@@ -292,6 +292,126 @@ static void digest(const char *name, uint32_t crc, unsigned n)
     qt_end();
 }
 
+/*
+ * The rasterizer, bit for bit: random triangles in every format and shading
+ * (flat, Gouraud, Phong with ql_shade, Phong with the prepared spans), depth
+ * test on and off, dither, culling, into a 48 x 12 band of a 48 x 24
+ * screen.  Most triangles are small and inside the band's columns (the lean
+ * RGB565 walks and, on armv6-m, the assembly loop, odd and even spans);
+ * some are tall (set-up beyond 2^11 subpixels a side), thin slivers, or
+ * have arbitrary int32 coordinates (the clipping paths).  The digest covers
+ * every return value and the band's pixels and depth after every group.
+ */
+#define RD_W 48
+#define RD_ROWS 12
+#define RD_Y0 6
+static unsigned char rd_pix[RD_W * RD_ROWS * 3];
+static uint16_t rd_depth[RD_W * RD_ROWS];
+
+static void rnd_rvertex(qt_rng *r, unsigned mode, ql_raster_vertex *v)
+{
+    static const ql_raster_vertex zero_v;
+    *v = zero_v;
+    switch (mode) {
+    case 5: /* tall: up to 250 pixels, inside the columns */
+        v->x = qt_range(r, 0, 16 * RD_W);
+        v->y = qt_range(r, -16 * 120, 16 * 130);
+        break;
+    case 6: /* anywhere in int32 */
+        v->x = (int32_t)qt_u32(r);
+        v->y = (int32_t)qt_u32(r);
+        break;
+    default: /* around the band, mostly inside its columns */
+        v->x = qt_range(r, mode == 4 ? -64 : 0, 16 * RD_W + (mode == 4 ? 64 : 0));
+        v->y = qt_range(r, 16 * RD_Y0 - 48, 16 * (RD_Y0 + RD_ROWS) + 48);
+        break;
+    }
+    v->z = (uint16_t)qt_u32(r);
+    v->color = rnd_rgb(r, (qt_u32(r) & 7u) ? 65536 : 90000);
+    v->normal.x = rnd_coord(r, 1);
+    v->normal.y = rnd_coord(r, 1);
+    v->normal.z = qt_range(r, 0, 65536);
+    v->pos.x = rnd_coord(r, 2);
+    v->pos.y = rnd_coord(r, 2);
+    v->pos.z = rnd_coord(r, 1);
+}
+
+static void raster_digest(qt_rng *r)
+{
+    static const ql_format fmts[4] = { QL_FMT_RGB565, QL_FMT_RGB565_BE, QL_FMT_RGB888, QL_FMT_GRAY8 };
+    static const ql_light zero_light;
+    static const ql_scene zero_scene;
+    static const ql_material zero_material;
+    static const ql_raster_state zero_st;
+    static ql_shade_prep prep;
+    ql_light l[2];
+    ql_scene sc = zero_scene;
+    ql_material m = zero_material;
+    uint32_t crc = 0;
+    unsigned i, n = 0, g;
+    bool usable;
+    l[0] = l[1] = zero_light;
+    l[0].type = l[1].type = QL_LIGHT_POINT;
+    l[0].position.x = 2 * 65536;
+    l[0].position.y = 2 * 65536;
+    l[0].position.z = 3 * 65536;
+    l[0].intensity.r = l[0].intensity.g = l[0].intensity.b = 65536;
+    l[1].position.x = -3 * 65536;
+    l[1].position.z = 2 * 65536;
+    l[1].intensity.r = 52429;
+    l[1].intensity.b = 26214;
+    l[0].c1 = l[1].c1 = 65536;
+    sc.ambient.r = sc.ambient.g = sc.ambient.b = 6554;
+    sc.lights = l;
+    sc.viewer.z = 3 * 65536;
+    sc.local_viewer = 1;
+    m.diffuse.r = 52429;
+    m.diffuse.g = 19661;
+    m.diffuse.b = 13107;
+    m.specular.r = m.specular.g = m.specular.b = 65536;
+    m.ka = 65536;
+    m.kd = 58982;
+    m.ks = 39322;
+    m.shininess = 32;
+    for (g = 0; g < 96; g++) {
+        ql_band band;
+        ql_raster_state st = zero_st;
+        ql_format fmt = fmts[g & 3u];
+        unsigned shade = (g >> 2) & 3u, bytes;
+        ql_rgb bg;
+        sc.light_count = 1 + (g >> 4 & 1u);
+        usable = ql_shade_prepare(&prep, &sc, &m);
+        crc = crc_i32(crc, usable ? 1 : 0);
+        (void)ql_band_init(&band, fmt, RD_W, 2 * RD_ROWS, RD_Y0, RD_ROWS, rd_pix, rd_depth);
+        band.dither = (g >> 5 & 1u) != 0;
+        bg = rnd_rgb(r, 65536);
+        ql_band_clear(&band, bg, QL_DEPTH_FAR);
+        st.shading = shade == 0 ? QL_SHADE_FLAT : shade == 1 ? QL_SHADE_GOURAUD : QL_SHADE_PHONG;
+        st.prep = shade == 3 ? &prep : 0;
+        st.depth_test = (g % 3u) != 2u;
+        st.cull_back = (g % 5u) == 4u;
+        st.flat_color = rnd_rgb(r, 65536);
+        st.scene = &sc;
+        st.material = &m;
+        for (i = 0; i < 24; i++) {
+            ql_raster_vertex v[3];
+            unsigned k, mode = qt_u32(r) % 8u;
+            for (k = 0; k < 3; k++)
+                rnd_rvertex(r, mode, &v[k]);
+            if (mode == 7) {                /* a sliver: the third vertex near the first */
+                v[2].x = v[0].x + qt_range(r, -2, 2);
+                v[2].y = v[0].y + qt_range(r, -40, 40);
+            }
+            crc = crc_i32(crc, (int32_t)ql_raster_triangle(&band, &st, &v[0], &v[1], &v[2]));
+            n++;
+        }
+        bytes = (unsigned)ql_format_bytes(fmt) * RD_W * RD_ROWS;
+        crc = crc32_update(crc, rd_pix, bytes);
+        crc = crc32_update(crc, rd_depth, sizeof rd_depth);
+    }
+    digest("raster", crc, n);
+}
+
 static void digests(void)
 {
     qt_rng r = { SEED ^ 3u };
@@ -381,6 +501,8 @@ static void digests(void)
         n++;
     }
     digest("shade", crc, n);
+
+    raster_digest(&r);
 }
 
 int main(void)
