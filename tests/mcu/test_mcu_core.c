@@ -412,6 +412,58 @@ static void raster_digest(qt_rng *r)
     digest("raster", crc, n);
 }
 
+/*
+ * The same for the draw call's usual case alone, where armv6-m builds use
+ * their assembly row walks: RGB565 and RGB565_BE with depth, flat and
+ * Gouraud, triangles of 1 to about 40 pixels inside the band's columns
+ * crossing its top and bottom rows, shared edges (fans around a point) and
+ * colours at 0 and 1.
+ */
+static void raster_lean_digest(qt_rng *r)
+{
+    static const ql_raster_state zero_st;
+    uint32_t crc = 0;
+    unsigned g, i, n = 0;
+    for (g = 0; g < 64; g++) {
+        ql_band band;
+        ql_raster_state st = zero_st;
+        ql_format fmt = (g & 1u) ? QL_FMT_RGB565_BE : QL_FMT_RGB565;
+        int32_t size = 16 * (1 + (int32_t)(g % 5u) * 10);   /* 1 .. 41 pixels */
+        ql_raster_vertex hub;
+        (void)ql_band_init(&band, fmt, RD_W, 2 * RD_ROWS, RD_Y0, RD_ROWS, rd_pix, rd_depth);
+        ql_band_clear(&band, rnd_rgb(r, 65536), QL_DEPTH_FAR);
+        st.shading = (g & 2u) ? QL_SHADE_GOURAUD : QL_SHADE_FLAT;
+        st.depth_test = true;
+        st.flat_color = rnd_rgb(r, 65536);
+        rnd_rvertex(r, 0, &hub);
+        for (i = 0; i < 48; i++) {
+            ql_raster_vertex v[3];
+            unsigned k;
+            for (k = 0; k < 3; k++) {
+                rnd_rvertex(r, 0, &v[k]);
+                v[k].x = qt_range(r, 0, 16 * RD_W);
+                v[k].y = qt_range(r, 16 * RD_Y0 - size, 16 * (RD_Y0 + RD_ROWS) + size);
+                if ((qt_u32(r) & 7u) == 0)
+                    v[k].color.r = v[k].color.g = v[k].color.b = (qt_u32(r) & 1u) ? 65536 : 0;
+            }
+            if (g & 4u) {                   /* a fan: every triangle shares the hub */
+                v[0] = hub;
+                v[2] = v[1];
+                v[2].x = qt_range(r, 0, 16 * RD_W);
+            }
+            if (i & 1u)
+                st.flat_color = rnd_rgb(r, 65536);
+            crc = crc_i32(crc, (int32_t)ql_raster_triangle(&band, &st, &v[0], &v[1], &v[2]));
+            n++;
+            if ((i & 7u) == 7u) {
+                crc = crc32_update(crc, rd_pix, 2u * RD_W * RD_ROWS);
+                crc = crc32_update(crc, rd_depth, sizeof rd_depth);
+            }
+        }
+    }
+    digest("raster_lean", crc, n);
+}
+
 static void digests(void)
 {
     qt_rng r = { SEED ^ 3u };
@@ -503,6 +555,7 @@ static void digests(void)
     digest("shade", crc, n);
 
     raster_digest(&r);
+    raster_lean_digest(&r);
 }
 
 int main(void)
