@@ -589,26 +589,31 @@ QL__ALWAYS_INLINE void ql__span_flat16z(const ql__tri *t, int32_t xl, int32_t xr
     defined(__ARM_ARCH_6M__) && defined(__thumb__) && defined(__OPTIMIZE__) && \
     !defined(__OPTIMIZE_SIZE__)
 #define QL__ASM_M0 1
-#define QL__G565_PIXEL(OFS, D, SKIP, SWAP)                                     \
-        "ldrh  %[t2], [%[zq], #" OFS "]\n\t"                                   \
-        "lsrs  %[t1], %[z], #8\n\t"                                            \
-        "cmp   %[t1], %[t2]\n\t"                                               \
+/* One pixel of the loop, register names as strings (the inline loop below
+ * passes its operands, the row walker ql__lrows_m0 fixed registers). */
+#define QL__G565_PIXEL_R(OFS, D, SKIP, SWAP, ZQ, Z, RB, GW, T1, T2, GZ, GRB, GGW) \
+        "ldrh  " T2 ", [" ZQ ", #" OFS "]\n\t"                                 \
+        "lsrs  " T1 ", " Z ", #8\n\t"                                          \
+        "cmp   " T1 ", " T2 "\n\t"                                             \
         "bhs   " SKIP "f\n\t"                                                  \
-        "strh  %[t1], [%[zq], #" OFS "]\n\t"                                   \
-        "lsrs  %[t1], %[rb], #27\n\t"                                          \
-        "lsls  %[t1], %[t1], #11\n\t"                                          \
-        "lsrs  %[t2], %[gw], #26\n\t"                                          \
-        "lsls  %[t2], %[t2], #5\n\t"                                           \
-        "orrs  %[t1], %[t2]\n\t"                                               \
-        "lsls  %[t2], %[rb], #16\n\t"                                          \
-        "lsrs  %[t2], %[t2], #27\n\t"                                          \
-        "orrs  %[t1], %[t2]\n\t"                                               \
+        "strh  " T1 ", [" ZQ ", #" OFS "]\n\t"                                 \
+        "lsrs  " T1 ", " RB ", #27\n\t"                                        \
+        "lsls  " T1 ", " T1 ", #11\n\t"                                        \
+        "lsrs  " T2 ", " GW ", #26\n\t"                                        \
+        "lsls  " T2 ", " T2 ", #5\n\t"                                         \
+        "orrs  " T1 ", " T2 "\n\t"                                             \
+        "lsls  " T2 ", " RB ", #16\n\t"                                        \
+        "lsrs  " T2 ", " T2 ", #27\n\t"                                        \
+        "orrs  " T1 ", " T2 "\n\t"                                             \
         SWAP                                                                   \
-        "strh  %[t1], [%[zq], %[" D "]]\n"                                     \
-        SKIP ":\n\t"                                                           \
-        "add   %[z], %[gz]\n\t"                                                \
-        "add   %[rb], %[grb]\n\t"                                              \
-        "add   %[gw], %[ggw]\n\t"
+        "strh  " T1 ", [" ZQ ", " D "]\n"                                       \
+        SKIP ":\n\t"                                                          \
+        "add   " Z ", " GZ "\n\t"                                              \
+        "add   " RB ", " GRB "\n\t"                                            \
+        "add   " GW ", " GGW "\n\t"
+#define QL__G565_PIXEL(OFS, D, SKIP, SWAP)                                     \
+    QL__G565_PIXEL_R(OFS, "%[" D "]", SKIP, SWAP, "%[zq]", "%[z]", "%[rb]", "%[gw]", \
+                     "%[t1]", "%[t2]", "%[gz]", "%[grb]", "%[ggw]")
 #define QL__G565_ASM(SWAP)                                                     \
     __asm__ volatile(                                                          \
         ".syntax unified\n\t"                                                  \
@@ -1180,6 +1185,280 @@ static QL__NOINLINE uint32_t ql__rows_pinc(ql__tri *t, ql__walk *w) { return ql_
 static QL__NOINLINE uint32_t ql__rows_pinc3(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_PINC3); }
 static QL__NOINLINE uint32_t ql__rows_pinc4(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_PINC4); }
 
+#if QL__ASM_M0
+/*
+ * The lean RGB565 Gouraud row walk (QL__K_G565Z / QL__K_G565ZS) in Thumb-1
+ * for armv6-m.  GCC's code for ql__walk_rows spends about 130 instructions
+ * a row around the pixel loop (it reloads t, steps the edges and the row
+ * values in memory, recomputes r, g, b, z at xl with four multiplies); this
+ * one about 55:
+ *
+ * - the row values are kept at the span's first pixel (xl, row) with the
+ *   rounding bias folded in, and stepped along the left edge with one add
+ *   each: from row to row xl moves by s or s + 1 columns (the edge's carry),
+ *   so the value changes by gy + s gx or gy + (s + 1) gx, both computed once
+ *   a triangle (dv[0], dv[1]).  Modulo 2^32 this is exactly the value the C
+ *   walk computes at (xl, row), so the same pixels;
+ * - G is kept as gw = (g + bias) << 10 (linear, so it steps the same way);
+ * - an edge keeps w = ~r instead of r (r in [0, d)): r - t < 0 exactly when
+ *   w + t carries, so the step is adds / bcc / adds (adcs and subs d on a
+ *   carry), and ldm / stm move the five words of an edge at once;
+ * - the state is one block (ql__lrow) addressed from one register, the
+ *   per-triangle constants of the pixel loop stay in r9-r11, the depth row
+ *   in lr; the pixel's byte distance from its depth entry is constant (the
+ *   walk is used only when the band's stride is 2 w).
+ *
+ * The walk stops after `count` rows (the middle row rm starts a new short
+ * edge; ql__rows_g565m0 restarts it from C).  dv[2] is zero: the first row
+ * of a run enters after the step with it.  Registers in the pixel loop as in
+ * QL__G565_ASM: zq r0, t1 r1, rb r2, t2 r3, gw r4, z r5, d1 r6, d2 r7,
+ * ze r8, grb r9, ggw r10, gz r11; the block in r12.
+ */
+typedef struct {
+    uint32_t e[2][5];      /*   0: left, right edge: s, t, d, f, ~r */
+    uint32_t val[4];       /*  40: R, B, GW, Z at (xl, row), biased */
+    uint32_t dv[3][4];     /*  56: row steps: no carry, carry, zero */
+    uint32_t zrow;         /* 104: address of the row's depth entries */
+    uint32_t vw2;          /* 108: depth row bytes */
+    uint32_t d1;           /* 112: pixel address minus depth address */
+    uint32_t count;        /* 116: rows left in this run (at least 1) */
+    uint32_t nacc;         /* 120: -2 x the pixels in spans */
+    uint32_t row;          /* 124: the first row of the run */
+} ql__lrow;
+
+/* The asm below reads the edges and planes at these offsets. */
+typedef char ql__lrow_chk[offsetof(ql__edge, f) == 0 && offsetof(ql__edge, d) == 16 &&
+                          offsetof(ql__tri, z) == 8 && offsetof(ql__tri, grb) == 40 &&
+                          offsetof(ql__tri, ggw) == 44 && offsetof(ql__tri, u) == 72 &&
+                          sizeof(ql__plane) == 16 && offsetof(ql__lrow, row) == 124 ? 1 : -1];
+
+/* One plane's value at (xl, row) and its two row steps (ql__lrow_run):
+ * r3 = the plane (a, gx, gy, gx5), r1 = xl, r8 = s of the left edge, r9 =
+ * row, r2 = the bias, r0 = &val[0]. */
+#define QL__LROW_PLANE(VOFF, DOFF0, DOFF1, BIAS, SHIFT)                         \
+        "ldm   r3!, {r4, r5, r6, r7}\n\t"                                      \
+        "mov   r7, r9\n\t"                                                     \
+        "muls  r7, r6\n\t"                                                     \
+        "adds  r4, r7\n\t"                     /* a + row gy */               \
+        "movs  r7, r1\n\t"                                                     \
+        "muls  r7, r5\n\t"                                                     \
+        "adds  r4, r7\n\t"                     /* + xl gx */                  \
+        BIAS                                                                   \
+        "mov   r7, r8\n\t"                                                     \
+        "muls  r7, r5\n\t"                                                     \
+        "adds  r6, r7\n\t"                     /* gy + s gx */                \
+        "adds  r5, r6\n\t"                     /* gy + (s + 1) gx */          \
+        SHIFT                                                                  \
+        "str   r4, [r0, #" VOFF "]\n\t"                                        \
+        "str   r6, [r0, #" DOFF0 "]\n\t"                                       \
+        "str   r5, [r0, #" DOFF1 "]\n\t"
+
+#define QL__LROWS_ASM(SWAP)                                                    \
+    __asm__ volatile(                                                          \
+        ".syntax unified\n\t"                                                  \
+        "push  {r4, r5, r6, r7, lr}\n\t"                                       \
+        "mov   r4, r8\n\t"                                                     \
+        "mov   r5, r9\n\t"                                                     \
+        "mov   r6, r10\n\t"                                                    \
+        "mov   r7, r11\n\t"                                                    \
+        "push  {r4, r5, r6, r7}\n\t"                                           \
+        "mov   r12, r0\n\t"                                                    \
+        /* the edges from lft (r1) and rgt (r2): s t d f ~r */                 \
+        "ldm   r1, {r1, r4, r5, r6, r7}\n\t"     /* f r s t d */               \
+        "mvns  r4, r4\n\t"                                                     \
+        "stm   r0!, {r5, r6, r7}\n\t"                                          \
+        "stm   r0!, {r1, r4}\n\t"                                              \
+        "mov   r8, r5\n\t"                                                     \
+        "ldm   r2, {r2, r4, r5, r6, r7}\n\t"                                   \
+        "mvns  r4, r4\n\t"                                                     \
+        "stm   r0!, {r5, r6, r7}\n\t"                                          \
+        "stm   r0!, {r2, r4}\n\t"                /* r0 = val */                \
+        "ldr   r2, [r0, #84]\n\t"                                              \
+        "mov   r9, r2\n\t"                       /* row */                     \
+        "movs  r2, #128\n\t"                                                   \
+        "lsls  r2, #8\n\t"                       /* the bias 32768 */          \
+        /* the planes of t (r3): Z, then R, G, B */                            \
+        "adds  r3, #8\n\t"                                                     \
+        "ldr   r5, [r3, #4]\n\t"                                               \
+        "mov   r11, r5\n\t"                      /* gz */                      \
+        QL__LROW_PLANE("12", "28", "44", "", "")                               \
+        "adds  r3, #48\n\t"                                                    \
+        QL__LROW_PLANE("0", "16", "32", "adds  r4, r2\n\t", "")                \
+        QL__LROW_PLANE("8", "24", "40", "adds  r4, r2\n\t",                    \
+                       "lsls  r4, #10\n\tlsls  r6, #10\n\tlsls  r5, #10\n\t")  \
+        QL__LROW_PLANE("4", "20", "36", "adds  r4, r2\n\t", "")                \
+        "subs  r3, #80\n\t"                                                    \
+        "ldm   r3!, {r4, r5}\n\t"                                              \
+        "mov   r9, r4\n\t"                       /* grb */                     \
+        "mov   r10, r5\n\t"                      /* ggw */                     \
+        "movs  r4, #0\n\t"                                                     \
+        "movs  r5, #0\n\t"                                                     \
+        "movs  r6, #0\n\t"                                                     \
+        "movs  r7, #0\n\t"                                                     \
+        "adds  r0, #48\n\t"                                                    \
+        "stm   r0!, {r4, r5, r6, r7}\n\t"        /* dv[2] */                   \
+        "ldr   r1, [r0, #0]\n\t"                                               \
+        "mov   lr, r1\n\t"                       /* zrow */                    \
+        "mov   r7, r12\n\t"                                                    \
+        "ldr   r3, [r7, #12]\n\t"                /* xl */                      \
+        "ldr   r4, [r7, #32]\n\t"                /* xr */                      \
+        "movs  r6, #32\n\t"                      /* dv[2] - dv[0] */           \
+        "adds  r7, #40\n\t"                                                    \
+        "b     20f\n"                                                          \
+        /* next row: step the edges (r7 = the block) */                        \
+        "10:\n\t"                                                              \
+        "ldm   r7!, {r0, r1, r2, r3, r4}\n\t"    /* left s t d f w */          \
+        "adds  r4, r1\n\t"                                                     \
+        "bcc   11f\n\t"                                                        \
+        "adcs  r3, r0\n\t"                       /* f += s + 1 */              \
+        "subs  r4, r2\n\t"                                                     \
+        "movs  r6, #16\n\t"                      /* dv[1] */                   \
+        "b     12f\n"                                                          \
+        "11:\n\t"                                                              \
+        "adds  r3, r0\n\t"                                                     \
+        "movs  r6, #0\n"                         /* dv[0] */                   \
+        "12:\n\t"                                                              \
+        "subs  r7, #8\n\t"                                                     \
+        "stm   r7!, {r3, r4}\n\t"                                              \
+        "ldm   r7!, {r0, r1, r2, r4, r5}\n\t"    /* right s t d f w */         \
+        "adds  r5, r1\n\t"                                                     \
+        "bcc   13f\n\t"                                                        \
+        "adcs  r4, r0\n\t"                                                     \
+        "subs  r5, r2\n\t"                                                     \
+        "b     14f\n"                                                          \
+        "13:\n\t"                                                              \
+        "adds  r4, r0\n"                                                       \
+        "14:\n\t"                                                              \
+        "subs  r7, #8\n\t"                                                     \
+        "stm   r7!, {r4, r5}\n"                                                \
+        /* r3 = xl, r4 = xr, r6 = the row step's offset in dv, r7 = val */     \
+        "20:\n\t"                                                              \
+        "subs  r3, r4\n\t"                                                     \
+        "bge   40f\n\t"                                                        \
+        "lsls  r4, #1\n\t"                                                     \
+        "mov   r1, lr\n\t"                                                     \
+        "adds  r1, r4\n\t"                                                     \
+        "mov   r8, r1\n\t"                       /* ze = zrow + 2 xr */        \
+        "lsls  r0, r3, #1\n\t"                   /* zq = off = -2 n */         \
+        "ldr   r1, [r7, #80]\n\t"                                              \
+        "adds  r1, r0\n\t"                                                     \
+        "str   r1, [r7, #80]\n\t"                /* nacc */                    \
+        "ldm   r7!, {r2, r3, r4, r5}\n\t"        /* R B GW Z */                \
+        "adds  r6, r7\n\t"                                                     \
+        "ldr   r1, [r6, #0]\n\t"                                               \
+        "adds  r2, r1\n\t"                                                     \
+        "ldr   r1, [r6, #4]\n\t"                                               \
+        "adds  r3, r1\n\t"                                                     \
+        "ldr   r1, [r6, #8]\n\t"                                               \
+        "adds  r4, r1\n\t"                                                     \
+        "ldr   r1, [r6, #12]\n\t"                                              \
+        "adds  r5, r1\n\t"                                                     \
+        "subs  r7, #16\n\t"                                                    \
+        "stm   r7!, {r2, r3, r4, r5}\n\t"                                      \
+        "lsrs  r2, #5\n\t"                                                     \
+        "lsls  r2, #16\n\t"                                                    \
+        "lsrs  r3, #5\n\t"                                                     \
+        "adds  r2, r3\n\t"                       /* rb */                      \
+        "ldr   r6, [r7, #56]\n\t"                /* d1 */                      \
+        "adds  r7, r6, #2\n\t"                   /* d2 */                      \
+        /* the pixel loop of QL__G565_ASM */                                   \
+        "lsls  r1, r0, #31\n\t"                                                \
+        "add   r0, r8\n\t"                                                     \
+        "bcc   1f\n\t"                                                         \
+        "subs  r0, #2\n\t"                                                     \
+        "b     3f\n"                                                           \
+        "1:\n\t"                                                               \
+        QL__G565_PIXEL_R("0", "r6", "2", SWAP, "r0", "r5", "r2", "r4", "r1", "r3", \
+                         "r11", "r9", "r10")                                   \
+        "3:\n\t"                                                               \
+        QL__G565_PIXEL_R("2", "r7", "4", SWAP, "r0", "r5", "r2", "r4", "r1", "r3", \
+                         "r11", "r9", "r10")                                   \
+        "adds  r0, #4\n\t"                                                     \
+        "cmp   r0, r8\n\t"                                                     \
+        "bne   1b\n"                                                           \
+        "30:\n\t"                                                              \
+        "mov   r7, r12\n\t"                                                    \
+        "ldr   r1, [r7, #108]\n\t"                                             \
+        "add   lr, r1\n\t"                       /* zrow += 2 w */             \
+        "ldr   r1, [r7, #116]\n\t"                                             \
+        "subs  r1, #1\n\t"                                                     \
+        "str   r1, [r7, #116]\n\t"                                             \
+        "bne   10b\n\t"                                                        \
+        "pop   {r4, r5, r6, r7}\n\t"                                           \
+        "mov   r8, r4\n\t"                                                     \
+        "mov   r9, r5\n\t"                                                     \
+        "mov   r10, r6\n\t"                                                    \
+        "mov   r11, r7\n\t"                                                    \
+        "pop   {r4, r5, r6, r7, pc}\n"                                         \
+        /* an empty row: the row values only */                                \
+        "40:\n\t"                                                              \
+        "ldm   r7!, {r2, r3, r4, r5}\n\t"                                      \
+        "adds  r6, r7\n\t"                                                     \
+        "ldr   r1, [r6, #0]\n\t"                                               \
+        "adds  r2, r1\n\t"                                                     \
+        "ldr   r1, [r6, #4]\n\t"                                               \
+        "adds  r3, r1\n\t"                                                     \
+        "ldr   r1, [r6, #8]\n\t"                                               \
+        "adds  r4, r1\n\t"                                                     \
+        "ldr   r1, [r6, #12]\n\t"                                              \
+        "adds  r5, r1\n\t"                                                     \
+        "subs  r7, #16\n\t"                                                    \
+        "stm   r7!, {r2, r3, r4, r5}\n\t"                                      \
+        "b     30b\n\t")
+
+/* The walk over s->count rows from s->row, the left edge lft and the right
+ * one rgt at that row, the planes of t: RGB565 and RGB565_BE on a
+ * little-endian CPU.  Naked: the asm is the whole function. */
+#define QL__UNUSED __attribute__((unused))
+__attribute__((naked, noipa)) static void ql__lrows_m0(ql__lrow *s QL__UNUSED, const ql__edge *lft QL__UNUSED,
+                                                     const ql__edge *rgt QL__UNUSED, const ql__tri *t QL__UNUSED)
+{
+    QL__LROWS_ASM("");
+}
+__attribute__((naked, noipa)) static void ql__lrows_m0s(ql__lrow *s QL__UNUSED, const ql__edge *lft QL__UNUSED,
+                                                      const ql__edge *rgt QL__UNUSED, const ql__tri *t QL__UNUSED)
+{
+    QL__LROWS_ASM("rev16 r1, r1\n\t");
+}
+
+/* ql__walk_rows for QL__K_G565Z / QL__K_G565ZS with the band's stride 2 w:
+ * the same pixels and count. */
+static QL__NOINLINE uint32_t ql__rows_g565m0(ql__tri *t, ql__walk *w)
+{
+    const ql__bandv *v = t->v;
+    ql__lrow s;
+    int32_t ra = w->ra, rm = w->rm, rb = w->rb, end = rm > ra && rm < rb ? rm : rb;
+    bool ll = w->longleft;
+    s.vw2 = 2u * (uint32_t)v->w;
+    s.d1 = (uint32_t)(uintptr_t)v->pix - (uint32_t)(uintptr_t)v->depth;
+    s.nacc = 0;
+    s.row = (uint32_t)ra;
+    s.count = (uint32_t)(end - ra);
+    s.zrow = (uint32_t)(uintptr_t)(v->depth + (size_t)(ra - v->y0) * (size_t)v->w);
+    if (t->swap)
+        ql__lrows_m0s(&s, ll ? &w->el : &w->es, ll ? &w->es : &w->el, t);
+    else
+        ql__lrows_m0(&s, ll ? &w->el : &w->es, ll ? &w->es : &w->el, t);
+    if (end < rb) {
+        /* Row rm: the long edge one step on from where the walk left it
+         * (at row rm - 1), the short one restarted as v1-v2. */
+        ql__edge *el = &w->el;
+        el->f = (int32_t)s.e[ll ? 0 : 1][3];
+        el->r = (int32_t)~s.e[ll ? 0 : 1][4];
+        ql__edge_step(el);
+        ql__edge_init(&w->es, w->xm, w->ym, w->xb, w->yb, rm);
+        s.row = (uint32_t)rm;
+        s.count = (uint32_t)(rb - rm);
+        s.zrow = (uint32_t)(uintptr_t)(v->depth + (size_t)(rm - v->y0) * (size_t)v->w);
+        if (t->swap)
+            ql__lrows_m0s(&s, ll ? &w->el : &w->es, ll ? &w->es : &w->el, t);
+        else
+            ql__lrows_m0(&s, ll ? &w->el : &w->es, ll ? &w->es : &w->el, t);
+    }
+    return (0u - s.nacc) >> 1;
+}
+#endif
+
 /* Planes and seed exponent of one vector from its Q16 values c[vertex][axis]
  * at the sorted vertices: c 2^(27 - b) with b the bit length of the largest. */
 static void ql__pvec_set(ql__pvec *pv, const ql__geom *g, int32_t c[3][3])
@@ -1482,6 +1761,10 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
     switch (st->shading) {
     case QL_SHADE_GOURAUD:
         if (t.safe && !v->dither && !v->gamma && v->bpp == 2) {
+#if QL__ASM_M0
+            if (lean && v->stride == 2u * (size_t)v->w)
+                return ql__rows_g565m0(&t, &w);
+#endif
             if (lean)
                 return t.swap ? ql__rows_g565zs(&t, &w) : ql__rows_g565z(&t, &w);
             return ql__rows_g565(&t, &w);
