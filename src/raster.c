@@ -1209,32 +1209,32 @@ static QL__NOINLINE uint32_t ql__rows_pinc4(ql__tri *t, ql__walk *w) { return ql
  *   walk is used only when the band's stride is 2 w).
  *
  * The walk stops after `count` rows (the middle row rm starts a new short
- * edge; ql__rows_g565m0 restarts it from C).  dv[2] is zero: the first row
- * of a run enters after the step with it.  Registers in the pixel loop as in
+ * edge; ql__rows_g565m0 restarts it from C); the first row of a run enters
+ * after the step, with the values as set up.  Registers in the pixel loop as in
  * QL__G565_ASM: zq r0, t1 r1, rb r2, t2 r3, gw r4, z r5, d1 r6, d2 r7,
  * ze r8, grb r9, ggw r10, gz r11; the block in r12.
  */
 typedef struct {
     uint32_t e[2][5];      /*   0: left, right edge: s, t, d, f, ~r */
     uint32_t val[4];       /*  40: R, B, GW, Z at (xl, row), biased */
-    uint32_t dv[3][4];     /*  56: row steps: no carry, carry, zero */
-    uint32_t zrow;         /* 104: address of the row's depth entries */
-    uint32_t vw2;          /* 108: depth row bytes */
-    uint32_t d1;           /* 112: pixel address minus depth address */
-    uint32_t count;        /* 116: rows left in this run (at least 1) */
-    uint32_t nacc;         /* 120: -2 x the pixels in spans */
-    uint32_t row;          /* 124: the first row of the run */
+    uint32_t dv[2][4];     /*  56: row steps: left edge's carry clear, set */
+    uint32_t zrow;         /*  88: address of the row's depth entries */
+    uint32_t vw2;          /*  92: depth row bytes */
+    uint32_t d1;           /*  96: pixel address minus depth address */
+    uint32_t count;        /* 100: rows left in this run (at least 1) */
+    uint32_t nacc;         /* 104: -2 x the pixels in spans */
+    uint32_t row;          /* 108: the first row of the run */
 } ql__lrow;
 
 /* The asm below reads the edges and planes at these offsets. */
 typedef char ql__lrow_chk[offsetof(ql__edge, f) == 0 && offsetof(ql__edge, d) == 16 &&
                           offsetof(ql__tri, z) == 8 && offsetof(ql__tri, grb) == 40 &&
                           offsetof(ql__tri, ggw) == 44 && offsetof(ql__tri, u) == 72 &&
-                          sizeof(ql__plane) == 16 && offsetof(ql__lrow, row) == 124 ? 1 : -1];
+                          sizeof(ql__plane) == 16 && offsetof(ql__lrow, row) == 108 ? 1 : -1];
 
 /* One plane's value at (xl, row) and its two row steps (ql__lrow_run):
  * r3 = the plane (a, gx, gy, gx5), r1 = xl, r8 = s of the left edge, r9 =
- * row, r2 = the bias, r0 = &val[0]. */
+ * row, r10 = the bias, r0 = &val[0]. */
 #define QL__LROW_PLANE(VOFF, DOFF0, DOFF1, BIAS, SHIFT)                         \
         "ldm   r3!, {r4, r5, r6, r7}\n\t"                                      \
         "mov   r7, r9\n\t"                                                     \
@@ -1273,38 +1273,41 @@ typedef char ql__lrow_chk[offsetof(ql__edge, f) == 0 && offsetof(ql__edge, d) ==
         "mvns  r4, r4\n\t"                                                     \
         "stm   r0!, {r5, r6, r7}\n\t"                                          \
         "stm   r0!, {r2, r4}\n\t"                /* r0 = val */                \
-        "ldr   r2, [r0, #84]\n\t"                                              \
-        "mov   r9, r2\n\t"                       /* row */                     \
-        "movs  r2, #128\n\t"                                                   \
-        "lsls  r2, #8\n\t"                       /* the bias 32768 */          \
+        "ldr   r4, [r0, #68]\n\t"                                              \
+        "mov   r9, r4\n\t"                       /* row */                     \
+        "movs  r4, #128\n\t"                                                   \
+        "lsls  r4, #8\n\t"                                                     \
+        "mov   r10, r4\n\t"                      /* the bias 32768 */          \
         /* the planes of t (r3): Z, then R, G, B */                            \
         "adds  r3, #8\n\t"                                                     \
         "ldr   r5, [r3, #4]\n\t"                                               \
         "mov   r11, r5\n\t"                      /* gz */                      \
         QL__LROW_PLANE("12", "28", "44", "", "")                               \
         "adds  r3, #48\n\t"                                                    \
-        QL__LROW_PLANE("0", "16", "32", "adds  r4, r2\n\t", "")                \
-        QL__LROW_PLANE("8", "24", "40", "adds  r4, r2\n\t",                    \
+        QL__LROW_PLANE("0", "16", "32", "add   r4, r10\n\t", "")                \
+        QL__LROW_PLANE("8", "24", "40", "add   r4, r10\n\t",                    \
                        "lsls  r4, #10\n\tlsls  r6, #10\n\tlsls  r5, #10\n\t")  \
-        QL__LROW_PLANE("4", "20", "36", "adds  r4, r2\n\t", "")                \
+        QL__LROW_PLANE("4", "20", "36", "add   r4, r10\n\t", "")                \
         "subs  r3, #80\n\t"                                                    \
         "ldm   r3!, {r4, r5}\n\t"                                              \
         "mov   r9, r4\n\t"                       /* grb */                     \
         "mov   r10, r5\n\t"                      /* ggw */                     \
-        "movs  r4, #0\n\t"                                                     \
-        "movs  r5, #0\n\t"                                                     \
-        "movs  r6, #0\n\t"                                                     \
-        "movs  r7, #0\n\t"                                                     \
-        "adds  r0, #48\n\t"                                                    \
-        "stm   r0!, {r4, r5, r6, r7}\n\t"        /* dv[2] */                   \
-        "ldr   r1, [r0, #0]\n\t"                                               \
-        "mov   lr, r1\n\t"                       /* zrow */                    \
-        "mov   r7, r12\n\t"                                                    \
-        "ldr   r3, [r7, #12]\n\t"                /* xl */                      \
-        "ldr   r4, [r7, #32]\n\t"                /* xr */                      \
-        "movs  r6, #32\n\t"                      /* dv[2] - dv[0] */           \
-        "adds  r7, #40\n\t"                                                    \
-        "b     20f\n"                                                          \
+        "ldr   r4, [r0, #48]\n\t"                                              \
+        "mov   lr, r4\n\t"                       /* zrow */                    \
+        /* the first row: the values as they are (r1 = xl, r2 = xr) */        \
+        "mov   r7, r0\n\t"                                                     \
+        "subs  r3, r1, r2\n\t"                                                 \
+        "bge   30f\n\t"                                                        \
+        "lsls  r2, #1\n\t"                                                     \
+        "mov   r1, lr\n\t"                                                     \
+        "adds  r1, r2\n\t"                                                     \
+        "mov   r8, r1\n\t"                       /* ze */                      \
+        "lsls  r0, r3, #1\n\t"                   /* zq */                      \
+        "ldr   r1, [r7, #64]\n\t"                                              \
+        "adds  r1, r0\n\t"                                                     \
+        "str   r1, [r7, #64]\n\t"                /* nacc */                    \
+        "ldm   r7!, {r2, r3, r4, r5}\n\t"                                      \
+        "b     21f\n"                                                          \
         /* next row: step the edges (r7 = the block) */                        \
         "10:\n\t"                                                              \
         "ldm   r7!, {r0, r1, r2, r3, r4}\n\t"    /* left s t d f w */          \
@@ -1340,9 +1343,9 @@ typedef char ql__lrow_chk[offsetof(ql__edge, f) == 0 && offsetof(ql__edge, d) ==
         "adds  r1, r4\n\t"                                                     \
         "mov   r8, r1\n\t"                       /* ze = zrow + 2 xr */        \
         "lsls  r0, r3, #1\n\t"                   /* zq = off = -2 n */         \
-        "ldr   r1, [r7, #80]\n\t"                                              \
+        "ldr   r1, [r7, #64]\n\t"                                              \
         "adds  r1, r0\n\t"                                                     \
-        "str   r1, [r7, #80]\n\t"                /* nacc */                    \
+        "str   r1, [r7, #64]\n\t"                /* nacc */                    \
         "ldm   r7!, {r2, r3, r4, r5}\n\t"        /* R B GW Z */                \
         "adds  r6, r7\n\t"                                                     \
         "ldr   r1, [r6, #0]\n\t"                                               \
@@ -1354,12 +1357,13 @@ typedef char ql__lrow_chk[offsetof(ql__edge, f) == 0 && offsetof(ql__edge, d) ==
         "ldr   r1, [r6, #12]\n\t"                                              \
         "adds  r5, r1\n\t"                                                     \
         "subs  r7, #16\n\t"                                                    \
-        "stm   r7!, {r2, r3, r4, r5}\n\t"                                      \
+        "stm   r7!, {r2, r3, r4, r5}\n"                                         \
+        "21:\n\t"                                                              \
         "lsrs  r2, #5\n\t"                                                     \
         "lsls  r2, #16\n\t"                                                    \
         "lsrs  r3, #5\n\t"                                                     \
         "adds  r2, r3\n\t"                       /* rb */                      \
-        "ldr   r6, [r7, #56]\n\t"                /* d1 */                      \
+        "ldr   r6, [r7, #40]\n\t"                /* d1 */                      \
         "adds  r7, r6, #2\n\t"                   /* d2 */                      \
         /* the pixel loop of QL__G565_ASM */                                   \
         "lsls  r1, r0, #31\n\t"                                                \
@@ -1378,11 +1382,11 @@ typedef char ql__lrow_chk[offsetof(ql__edge, f) == 0 && offsetof(ql__edge, d) ==
         "bne   1b\n"                                                           \
         "30:\n\t"                                                              \
         "mov   r7, r12\n\t"                                                    \
-        "ldr   r1, [r7, #108]\n\t"                                             \
+        "ldr   r1, [r7, #92]\n\t"                                              \
         "add   lr, r1\n\t"                       /* zrow += 2 w */             \
-        "ldr   r1, [r7, #116]\n\t"                                             \
+        "ldr   r1, [r7, #100]\n\t"                                             \
         "subs  r1, #1\n\t"                                                     \
-        "str   r1, [r7, #116]\n\t"                                             \
+        "str   r1, [r7, #100]\n\t"                                             \
         "bne   10b\n\t"                                                        \
         "pop   {r4, r5, r6, r7}\n\t"                                           \
         "mov   r8, r4\n\t"                                                     \
