@@ -1253,8 +1253,8 @@ typedef char ql__lrow_chk[offsetof(ql__edge, f) == 0 && offsetof(ql__edge, d) ==
         "str   r6, [r0, #" DOFF0 "]\n\t"                                       \
         "str   r5, [r0, #" DOFF1 "]\n\t"
 
-#define QL__LROWS_ASM(SWAP)                                                    \
-    __asm__ volatile(                                                          \
+/* Parts shared by the Gouraud and flat walks. */
+#define QL__LROWS_ENTER                                                         \
         ".syntax unified\n\t"                                                  \
         "push  {r4, r5, r6, r7, lr}\n\t"                                       \
         "mov   r4, r8\n\t"                                                     \
@@ -1262,7 +1262,8 @@ typedef char ql__lrow_chk[offsetof(ql__edge, f) == 0 && offsetof(ql__edge, d) ==
         "mov   r6, r10\n\t"                                                    \
         "mov   r7, r11\n\t"                                                    \
         "push  {r4, r5, r6, r7}\n\t"                                           \
-        "mov   r12, r0\n\t"                                                    \
+        "mov   r12, r0\n\t"
+#define QL__LROWS_EDGES                                                         \
         /* the edges from lft (r1) and rgt (r2): s t d f ~r */                 \
         "ldm   r1, {r1, r4, r5, r6, r7}\n\t"     /* f r s t d */               \
         "mvns  r4, r4\n\t"                                                     \
@@ -1272,7 +1273,46 @@ typedef char ql__lrow_chk[offsetof(ql__edge, f) == 0 && offsetof(ql__edge, d) ==
         "ldm   r2, {r2, r4, r5, r6, r7}\n\t"                                   \
         "mvns  r4, r4\n\t"                                                     \
         "stm   r0!, {r5, r6, r7}\n\t"                                          \
-        "stm   r0!, {r2, r4}\n\t"                /* r0 = val */                \
+        "stm   r0!, {r2, r4}\n\t"                /* r0 = val */
+#define QL__LROWS_STEP                                                         \
+        /* next row: step the edges (r7 = the block) */                        \
+        "10:\n\t"                                                              \
+        "ldm   r7!, {r0, r1, r2, r3, r4}\n\t"    /* left s t d f w */          \
+        "adds  r4, r1\n\t"                                                     \
+        "bcc   11f\n\t"                                                        \
+        "adcs  r3, r0\n\t"                       /* f += s + 1 */              \
+        "subs  r4, r2\n\t"                                                     \
+        "movs  r6, #16\n\t"                      /* dv[1] */                   \
+        "b     12f\n"                                                          \
+        "11:\n\t"                                                              \
+        "adds  r3, r0\n\t"                                                     \
+        "movs  r6, #0\n"                         /* dv[0] */                   \
+        "12:\n\t"                                                              \
+        "subs  r7, #8\n\t"                                                     \
+        "stm   r7!, {r3, r4}\n\t"                                              \
+        "ldm   r7!, {r0, r1, r2, r4, r5}\n\t"    /* right s t d f w */         \
+        "adds  r5, r1\n\t"                                                     \
+        "bcc   13f\n\t"                                                        \
+        "adcs  r4, r0\n\t"                                                     \
+        "subs  r5, r2\n\t"                                                     \
+        "b     14f\n"                                                          \
+        "13:\n\t"                                                              \
+        "adds  r4, r0\n"                                                       \
+        "14:\n\t"                                                              \
+        "subs  r7, #8\n\t"                                                     \
+        "stm   r7!, {r4, r5}\n"
+#define QL__LROWS_LEAVE                                                         \
+        "pop   {r4, r5, r6, r7}\n\t"                                           \
+        "mov   r8, r4\n\t"                                                     \
+        "mov   r9, r5\n\t"                                                     \
+        "mov   r10, r6\n\t"                                                    \
+        "mov   r11, r7\n\t"                                                    \
+        "pop   {r4, r5, r6, r7, pc}\n"
+
+#define QL__LROWS_ASM(SWAP)                                                    \
+    __asm__ volatile(                                                          \
+        QL__LROWS_ENTER                                                        \
+        QL__LROWS_EDGES                                                        \
         "ldr   r4, [r0, #68]\n\t"                                              \
         "mov   r9, r4\n\t"                       /* row */                     \
         "movs  r4, #128\n\t"                                                   \
@@ -1308,32 +1348,7 @@ typedef char ql__lrow_chk[offsetof(ql__edge, f) == 0 && offsetof(ql__edge, d) ==
         "str   r1, [r7, #64]\n\t"                /* nacc */                    \
         "ldm   r7!, {r2, r3, r4, r5}\n\t"                                      \
         "b     21f\n"                                                          \
-        /* next row: step the edges (r7 = the block) */                        \
-        "10:\n\t"                                                              \
-        "ldm   r7!, {r0, r1, r2, r3, r4}\n\t"    /* left s t d f w */          \
-        "adds  r4, r1\n\t"                                                     \
-        "bcc   11f\n\t"                                                        \
-        "adcs  r3, r0\n\t"                       /* f += s + 1 */              \
-        "subs  r4, r2\n\t"                                                     \
-        "movs  r6, #16\n\t"                      /* dv[1] */                   \
-        "b     12f\n"                                                          \
-        "11:\n\t"                                                              \
-        "adds  r3, r0\n\t"                                                     \
-        "movs  r6, #0\n"                         /* dv[0] */                   \
-        "12:\n\t"                                                              \
-        "subs  r7, #8\n\t"                                                     \
-        "stm   r7!, {r3, r4}\n\t"                                              \
-        "ldm   r7!, {r0, r1, r2, r4, r5}\n\t"    /* right s t d f w */         \
-        "adds  r5, r1\n\t"                                                     \
-        "bcc   13f\n\t"                                                        \
-        "adcs  r4, r0\n\t"                                                     \
-        "subs  r5, r2\n\t"                                                     \
-        "b     14f\n"                                                          \
-        "13:\n\t"                                                              \
-        "adds  r4, r0\n"                                                       \
-        "14:\n\t"                                                              \
-        "subs  r7, #8\n\t"                                                     \
-        "stm   r7!, {r4, r5}\n"                                                \
+        QL__LROWS_STEP                                                         \
         /* r3 = xl, r4 = xr, r6 = the row step's offset in dv, r7 = val */     \
         "20:\n\t"                                                              \
         "subs  r3, r4\n\t"                                                     \
@@ -1388,12 +1403,7 @@ typedef char ql__lrow_chk[offsetof(ql__edge, f) == 0 && offsetof(ql__edge, d) ==
         "subs  r1, #1\n\t"                                                     \
         "str   r1, [r7, #100]\n\t"                                             \
         "bne   10b\n\t"                                                        \
-        "pop   {r4, r5, r6, r7}\n\t"                                           \
-        "mov   r8, r4\n\t"                                                     \
-        "mov   r9, r5\n\t"                                                     \
-        "mov   r10, r6\n\t"                                                    \
-        "mov   r11, r7\n\t"                                                    \
-        "pop   {r4, r5, r6, r7, pc}\n"                                         \
+        QL__LROWS_LEAVE                                                        \
         /* an empty row: the row values only */                                \
         "40:\n\t"                                                              \
         "ldm   r7!, {r2, r3, r4, r5}\n\t"                                      \
@@ -1408,6 +1418,96 @@ typedef char ql__lrow_chk[offsetof(ql__edge, f) == 0 && offsetof(ql__edge, d) ==
         "adds  r5, r1\n\t"                                                     \
         "subs  r7, #16\n\t"                                                    \
         "stm   r7!, {r2, r3, r4, r5}\n\t"                                      \
+        "b     30b\n\t")
+
+/* The flat walk (QL__K_FLATZ): the same rows with Z alone, the pixel loop of
+ * ql__span_flat16z two pixels an iteration (9 instructions for a drawn
+ * pixel, 7 behind, were 10 and 8).  SWAP byte-swaps the colour (r4). */
+#define QL__LROWSF_PIXEL(OFS, D, SKIP)                                         \
+        "ldrh  r3, [r0, #" OFS "]\n\t"                                         \
+        "lsrs  r1, r5, #8\n\t"                                                 \
+        "cmp   r1, r3\n\t"                                                     \
+        "bhs   " SKIP "f\n\t"                                                  \
+        "strh  r1, [r0, #" OFS "]\n\t"                                         \
+        "strh  r4, [r0, " D "]\n"                                              \
+        SKIP ":\n\t"                                                           \
+        "add   r5, r11\n\t"
+#define QL__LROWSF_ASM(SWAP)                                                   \
+    __asm__ volatile(                                                          \
+        QL__LROWS_ENTER                                                        \
+        QL__LROWS_EDGES                                                        \
+        "ldr   r4, [r0, #68]\n\t"                                              \
+        "mov   r9, r4\n\t"                       /* row */                     \
+        "adds  r3, #8\n\t"                                                     \
+        "ldr   r5, [r3, #4]\n\t"                                               \
+        "mov   r11, r5\n\t"                      /* gz */                      \
+        QL__LROW_PLANE("12", "28", "44", "", "")                               \
+        "ldr   r4, [r3, #24]\n\t"                /* flat[0] */                 \
+        SWAP                                                                   \
+        "mov   r10, r4\n\t"                                                    \
+        "ldr   r4, [r0, #48]\n\t"                                              \
+        "mov   lr, r4\n\t"                       /* zrow */                    \
+        "mov   r7, r0\n\t"                                                     \
+        "subs  r3, r1, r2\n\t"                                                 \
+        "bge   30f\n\t"                                                        \
+        "lsls  r2, #1\n\t"                                                     \
+        "mov   r1, lr\n\t"                                                     \
+        "adds  r1, r2\n\t"                                                     \
+        "mov   r8, r1\n\t"                       /* ze */                      \
+        "lsls  r0, r3, #1\n\t"                   /* zq */                      \
+        "ldr   r1, [r7, #64]\n\t"                                              \
+        "adds  r1, r0\n\t"                                                     \
+        "str   r1, [r7, #64]\n\t"                /* nacc */                    \
+        "ldr   r5, [r7, #12]\n\t"                /* Z */                       \
+        "b     21f\n"                                                          \
+        QL__LROWS_STEP                                                         \
+        "20:\n\t"                                                              \
+        "subs  r3, r4\n\t"                                                     \
+        "bge   40f\n\t"                                                        \
+        "lsls  r4, #1\n\t"                                                     \
+        "mov   r1, lr\n\t"                                                     \
+        "adds  r1, r4\n\t"                                                     \
+        "mov   r8, r1\n\t"                       /* ze = zrow + 2 xr */        \
+        "lsls  r0, r3, #1\n\t"                   /* zq = off = -2 n */         \
+        "ldr   r1, [r7, #64]\n\t"                                              \
+        "adds  r1, r0\n\t"                                                     \
+        "str   r1, [r7, #64]\n\t"                /* nacc */                    \
+        "ldr   r5, [r7, #12]\n\t"                                              \
+        "adds  r6, r7\n\t"                                                     \
+        "ldr   r1, [r6, #28]\n\t"                /* dv[c][3] */                \
+        "adds  r5, r1\n\t"                                                     \
+        "str   r5, [r7, #12]\n"                  /* Z */                       \
+        "21:\n\t"                                                              \
+        "mov   r4, r10\n\t"                      /* the colour */              \
+        "ldr   r6, [r7, #56]\n\t"                /* d1 */                      \
+        "adds  r7, r6, #2\n\t"                   /* d2 */                      \
+        "lsls  r1, r0, #31\n\t"                                                \
+        "add   r0, r8\n\t"                                                     \
+        "bcc   1f\n\t"                                                         \
+        "subs  r0, #2\n\t"                                                     \
+        "b     3f\n"                                                           \
+        "1:\n\t"                                                               \
+        QL__LROWSF_PIXEL("0", "r6", "2")                                       \
+        "3:\n\t"                                                               \
+        QL__LROWSF_PIXEL("2", "r7", "4")                                       \
+        "adds  r0, #4\n\t"                                                     \
+        "cmp   r0, r8\n\t"                                                     \
+        "bne   1b\n"                                                           \
+        "30:\n\t"                                                              \
+        "mov   r7, r12\n\t"                                                    \
+        "ldr   r1, [r7, #92]\n\t"                                              \
+        "add   lr, r1\n\t"                       /* zrow += 2 w */             \
+        "ldr   r1, [r7, #100]\n\t"                                             \
+        "subs  r1, #1\n\t"                                                     \
+        "str   r1, [r7, #100]\n\t"                                             \
+        "bne   10b\n\t"                                                        \
+        QL__LROWS_LEAVE                                                        \
+        "40:\n\t"                                                              \
+        "ldr   r5, [r7, #12]\n\t"                                              \
+        "adds  r6, r7\n\t"                                                     \
+        "ldr   r1, [r6, #28]\n\t"                                              \
+        "adds  r5, r1\n\t"                                                     \
+        "str   r5, [r7, #12]\n\t"                                              \
         "b     30b\n\t")
 
 /* The walk over s->count rows from s->row, the left edge lft and the right
@@ -1425,9 +1525,23 @@ __attribute__((naked, noipa)) static void ql__lrows_m0s(ql__lrow *s QL__UNUSED, 
     QL__LROWS_ASM("rev16 r1, r1\n\t");
 }
 
-/* ql__walk_rows for QL__K_G565Z / QL__K_G565ZS with the band's stride 2 w:
- * the same pixels and count. */
-static QL__NOINLINE uint32_t ql__rows_g565m0(ql__tri *t, ql__walk *w)
+/* The same for the flat walk, RGB565 and RGB565_BE (little-endian CPU). */
+__attribute__((naked, noipa)) static void ql__lrowsf_m0(ql__lrow *s QL__UNUSED, const ql__edge *lft QL__UNUSED,
+                                                      const ql__edge *rgt QL__UNUSED, const ql__tri *t QL__UNUSED)
+{
+    QL__LROWSF_ASM("");
+}
+__attribute__((naked, noipa)) static void ql__lrowsf_m0s(ql__lrow *s QL__UNUSED, const ql__edge *lft QL__UNUSED,
+                                                       const ql__edge *rgt QL__UNUSED, const ql__tri *t QL__UNUSED)
+{
+    QL__LROWSF_ASM("rev16 r4, r4\n\t");
+}
+
+typedef void (*ql__lrows_fn)(ql__lrow *, const ql__edge *, const ql__edge *, const ql__tri *);
+
+/* ql__walk_rows for the lean kinds with the band's stride 2 w, walked by
+ * run (native) or runs (RGB565_BE byte swap): the same pixels and count. */
+QL__ALWAYS_INLINE uint32_t ql__rows_m0(ql__tri *t, ql__walk *w, ql__lrows_fn run, ql__lrows_fn runs)
 {
     const ql__bandv *v = t->v;
     ql__lrow s;
@@ -1440,9 +1554,9 @@ static QL__NOINLINE uint32_t ql__rows_g565m0(ql__tri *t, ql__walk *w)
     s.count = (uint32_t)(end - ra);
     s.zrow = (uint32_t)(uintptr_t)(v->depth + (size_t)(ra - v->y0) * (size_t)v->w);
     if (t->swap)
-        ql__lrows_m0s(&s, ll ? &w->el : &w->es, ll ? &w->es : &w->el, t);
+        runs(&s, ll ? &w->el : &w->es, ll ? &w->es : &w->el, t);
     else
-        ql__lrows_m0(&s, ll ? &w->el : &w->es, ll ? &w->es : &w->el, t);
+        run(&s, ll ? &w->el : &w->es, ll ? &w->es : &w->el, t);
     if (end < rb) {
         /* Row rm: the long edge one step on from where the walk left it
          * (at row rm - 1), the short one restarted as v1-v2. */
@@ -1455,11 +1569,19 @@ static QL__NOINLINE uint32_t ql__rows_g565m0(ql__tri *t, ql__walk *w)
         s.count = (uint32_t)(rb - rm);
         s.zrow = (uint32_t)(uintptr_t)(v->depth + (size_t)(rm - v->y0) * (size_t)v->w);
         if (t->swap)
-            ql__lrows_m0s(&s, ll ? &w->el : &w->es, ll ? &w->es : &w->el, t);
+            runs(&s, ll ? &w->el : &w->es, ll ? &w->es : &w->el, t);
         else
-            ql__lrows_m0(&s, ll ? &w->el : &w->es, ll ? &w->es : &w->el, t);
+            run(&s, ll ? &w->el : &w->es, ll ? &w->es : &w->el, t);
     }
     return (0u - s.nacc) >> 1;
+}
+static QL__NOINLINE uint32_t ql__rows_g565m0(ql__tri *t, ql__walk *w)
+{
+    return ql__rows_m0(t, w, ql__lrows_m0, ql__lrows_m0s);
+}
+static QL__NOINLINE uint32_t ql__rows_flatm0(ql__tri *t, ql__walk *w)
+{
+    return ql__rows_m0(t, w, ql__lrowsf_m0, ql__lrowsf_m0s);
 }
 #endif
 
@@ -1788,6 +1910,10 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
         }
         return ql__rows_phong(&t, &w);
     default:
+#if QL__ASM_M0
+        if (lean && !v->dither && v->bpp == 2 && v->stride == 2u * (size_t)v->w)
+            return ql__rows_flatm0(&t, &w);
+#endif
         if (lean && !v->dither && v->bpp == 2)
             return ql__rows_flatz(&t, &w);
         return ql__rows_flat(&t, &w);
