@@ -1230,7 +1230,11 @@ typedef struct {
 typedef char ql__lrow_chk[offsetof(ql__edge, f) == 0 && offsetof(ql__edge, d) == 16 &&
                           offsetof(ql__tri, z) == 8 && offsetof(ql__tri, grb) == 40 &&
                           offsetof(ql__tri, ggw) == 44 && offsetof(ql__tri, u) == 72 &&
-                          sizeof(ql__plane) == 16 && offsetof(ql__lrow, row) == 108 ? 1 : -1];
+                          sizeof(ql__plane) == 16 && offsetof(ql__lrow, row) == 108 &&
+                          offsetof(ql__walk, es) == 20 && offsetof(ql__walk, longleft) == 68 &&
+                          sizeof(bool) == 1 && offsetof(ql__bandv, pix) == 0 &&
+                          offsetof(ql__bandv, depth) == 8 && offsetof(ql__bandv, w) == 12 &&
+                          offsetof(ql__bandv, y0) == 20 ? 1 : -1];
 
 /* One plane's value at (xl, row) and its two row steps (ql__lrow_run):
  * r3 = the plane (a, gx, gy, gx5), r1 = xl, r8 = s of the left edge, r9 =
@@ -1262,7 +1266,34 @@ typedef char ql__lrow_chk[offsetof(ql__edge, f) == 0 && offsetof(ql__edge, d) ==
         "mov   r6, r10\n\t"                                                    \
         "mov   r7, r11\n\t"                                                    \
         "push  {r4, r5, r6, r7}\n\t"                                           \
-        "mov   r12, r0\n\t"
+        "mov   r12, r0\n\t"                                                    \
+        /* the band's constants: r0 = s, r1 = w, r2 = t */                     \
+        "movs  r3, r2\n\t"                                                     \
+        "ldr   r4, [r3, #0]\n\t"                 /* t->v */                    \
+        "ldr   r5, [r4, #12]\n\t"                                              \
+        "lsls  r5, #1\n\t"                       /* vw2 = 2 w */               \
+        "ldr   r6, [r4, #0]\n\t"                                               \
+        "ldr   r7, [r4, #8]\n\t"                                               \
+        "subs  r6, r7\n\t"                       /* d1 = pix - depth */        \
+        "str   r5, [r0, #92]\n\t"                                              \
+        "str   r6, [r0, #96]\n\t"                                              \
+        "ldr   r6, [r4, #20]\n\t"                                              \
+        "ldr   r4, [r0, #108]\n\t"                                             \
+        "subs  r4, r6\n\t"                                                     \
+        "muls  r4, r5\n\t"                                                     \
+        "adds  r7, r4\n\t"                                                     \
+        "str   r7, [r0, #88]\n\t"                /* zrow of s->row */          \
+        /* lft = el, rgt = es when the long edge is on the left */             \
+        "movs  r2, #68\n\t"                                                    \
+        "ldrb  r4, [r1, r2]\n\t"                                               \
+        "movs  r2, r1\n\t"                                                     \
+        "adds  r2, #20\n\t"                                                    \
+        "cmp   r4, #0\n\t"                                                     \
+        "bne   5f\n\t"                                                         \
+        "movs  r4, r1\n\t"                                                     \
+        "movs  r1, r2\n\t"                                                     \
+        "movs  r2, r4\n"                                                        \
+        "5:\n\t"
 #define QL__LROWS_EDGES                                                         \
         /* the edges from lft (r1) and rgt (r2): s t d f ~r */                 \
         "ldm   r1, {r1, r4, r5, r6, r7}\n\t"     /* f r s t d */               \
@@ -1510,68 +1541,59 @@ typedef char ql__lrow_chk[offsetof(ql__edge, f) == 0 && offsetof(ql__edge, d) ==
         "str   r5, [r7, #12]\n\t"                                              \
         "b     30b\n\t")
 
-/* The walk over s->count rows from s->row, the left edge lft and the right
- * one rgt at that row, the planes of t: RGB565 and RGB565_BE on a
+/* The walk over s->count rows from s->row with w's edges (at that row) and
+ * t's planes, adding -2 x its pixels to s->nacc: RGB565 and RGB565_BE on a
  * little-endian CPU.  Naked: the asm is the whole function. */
 #define QL__UNUSED __attribute__((unused))
-__attribute__((naked, noipa)) static void ql__lrows_m0(ql__lrow *s QL__UNUSED, const ql__edge *lft QL__UNUSED,
-                                                     const ql__edge *rgt QL__UNUSED, const ql__tri *t QL__UNUSED)
+__attribute__((naked, noipa)) static void ql__lrows_m0(ql__lrow *s QL__UNUSED, const ql__walk *w QL__UNUSED,
+                                                       const ql__tri *t QL__UNUSED)
 {
     QL__LROWS_ASM("");
 }
-__attribute__((naked, noipa)) static void ql__lrows_m0s(ql__lrow *s QL__UNUSED, const ql__edge *lft QL__UNUSED,
-                                                      const ql__edge *rgt QL__UNUSED, const ql__tri *t QL__UNUSED)
+__attribute__((naked, noipa)) static void ql__lrows_m0s(ql__lrow *s QL__UNUSED, const ql__walk *w QL__UNUSED,
+                                                        const ql__tri *t QL__UNUSED)
 {
     QL__LROWS_ASM("rev16 r1, r1\n\t");
 }
 
 /* The same for the flat walk, RGB565 and RGB565_BE (little-endian CPU). */
-__attribute__((naked, noipa)) static void ql__lrowsf_m0(ql__lrow *s QL__UNUSED, const ql__edge *lft QL__UNUSED,
-                                                      const ql__edge *rgt QL__UNUSED, const ql__tri *t QL__UNUSED)
+__attribute__((naked, noipa)) static void ql__lrowsf_m0(ql__lrow *s QL__UNUSED, const ql__walk *w QL__UNUSED,
+                                                        const ql__tri *t QL__UNUSED)
 {
     QL__LROWSF_ASM("");
 }
-__attribute__((naked, noipa)) static void ql__lrowsf_m0s(ql__lrow *s QL__UNUSED, const ql__edge *lft QL__UNUSED,
-                                                       const ql__edge *rgt QL__UNUSED, const ql__tri *t QL__UNUSED)
+__attribute__((naked, noipa)) static void ql__lrowsf_m0s(ql__lrow *s QL__UNUSED, const ql__walk *w QL__UNUSED,
+                                                         const ql__tri *t QL__UNUSED)
 {
     QL__LROWSF_ASM("rev16 r4, r4\n\t");
 }
 
-typedef void (*ql__lrows_fn)(ql__lrow *, const ql__edge *, const ql__edge *, const ql__tri *);
+typedef void (*ql__lrows_fn)(ql__lrow *, const ql__walk *, const ql__tri *);
 
 /* ql__walk_rows for the lean kinds with the band's stride 2 w, walked by
  * run (native) or runs (RGB565_BE byte swap): the same pixels and count. */
 QL__ALWAYS_INLINE uint32_t ql__rows_m0(ql__tri *t, ql__walk *w, ql__lrows_fn run, ql__lrows_fn runs)
 {
-    const ql__bandv *v = t->v;
     ql__lrow s;
-    int32_t ra = w->ra, rm = w->rm, rb = w->rb, end = rm > ra && rm < rb ? rm : rb;
-    bool ll = w->longleft;
-    s.vw2 = 2u * (uint32_t)v->w;
-    s.d1 = (uint32_t)(uintptr_t)v->pix - (uint32_t)(uintptr_t)v->depth;
+    int32_t ra = w->ra, rm = w->rm, rb = w->rb;
+    bool split = rm > ra && rm < rb;
+    if (t->swap)
+        run = runs;
     s.nacc = 0;
     s.row = (uint32_t)ra;
-    s.count = (uint32_t)(end - ra);
-    s.zrow = (uint32_t)(uintptr_t)(v->depth + (size_t)(ra - v->y0) * (size_t)v->w);
-    if (t->swap)
-        runs(&s, ll ? &w->el : &w->es, ll ? &w->es : &w->el, t);
-    else
-        run(&s, ll ? &w->el : &w->es, ll ? &w->es : &w->el, t);
-    if (end < rb) {
+    s.count = (uint32_t)((split ? rm : rb) - ra);
+    run(&s, w, t);
+    if (split) {
         /* Row rm: the long edge one step on from where the walk left it
-         * (at row rm - 1), the short one restarted as v1-v2. */
-        ql__edge *el = &w->el;
-        el->f = (int32_t)s.e[ll ? 0 : 1][3];
-        el->r = (int32_t)~s.e[ll ? 0 : 1][4];
-        ql__edge_step(el);
+         * (row rm - 1), the short one restarted as v1-v2. */
+        unsigned k = w->longleft ? 0u : 1u;
+        w->el.f = (int32_t)s.e[k][3];
+        w->el.r = (int32_t)~s.e[k][4];
+        ql__edge_step(&w->el);
         ql__edge_init(&w->es, w->xm, w->ym, w->xb, w->yb, rm);
         s.row = (uint32_t)rm;
         s.count = (uint32_t)(rb - rm);
-        s.zrow = (uint32_t)(uintptr_t)(v->depth + (size_t)(rm - v->y0) * (size_t)v->w);
-        if (t->swap)
-            runs(&s, ll ? &w->el : &w->es, ll ? &w->es : &w->el, t);
-        else
-            run(&s, ll ? &w->el : &w->es, ll ? &w->es : &w->el, t);
+        run(&s, w, t);
     }
     return (0u - s.nacc) >> 1;
 }
