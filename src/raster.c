@@ -1188,31 +1188,35 @@ static QL__NOINLINE uint32_t ql__rows_pinc4(ql__tri *t, ql__walk *w) { return ql
 #if QL__ASM_M0
 /*
  * The lean RGB565 Gouraud row walk (QL__K_G565Z / QL__K_G565ZS) in Thumb-1
- * for armv6-m.  GCC's code for ql__walk_rows spends about 130 instructions
- * a row around the pixel loop (it reloads t, steps the edges and the row
- * values in memory, recomputes r, g, b, z at xl with four multiplies); this
- * one about 55:
+ * for armv6-m, and the flat one (QL__K_FLATZ) below.  GCC's code for
+ * ql__walk_rows spent about 112 instructions a row around the pixel loop
+ * (it reloads t, steps the edges and the row values in memory, recomputes
+ * r, g, b, z at xl with four multiplies); this one about 45 (make
+ * profile-mcu, sphere Gouraud frame), for about 140 more a run of rows in
+ * set-up (the walk pays for itself from two rows a triangle):
  *
  * - the row values are kept at the span's first pixel (xl, row) with the
  *   rounding bias folded in, and stepped along the left edge with one add
  *   each: from row to row xl moves by s or s + 1 columns (the edge's carry),
  *   so the value changes by gy + s gx or gy + (s + 1) gx, both computed once
- *   a triangle (dv[0], dv[1]).  Modulo 2^32 this is exactly the value the C
- *   walk computes at (xl, row), so the same pixels;
+ *   a run (dv[0], dv[1]).  Modulo 2^32 this is exactly the value the C walk
+ *   computes at (xl, row), so the same pixels;
  * - G is kept as gw = (g + bias) << 10 (linear, so it steps the same way);
  * - an edge keeps w = ~r instead of r (r in [0, d)): r - t < 0 exactly when
  *   w + t carries, so the step is adds / bcc / adds (adcs and subs d on a
  *   carry), and ldm / stm move the five words of an edge at once;
- * - the state is one block (ql__lrow) addressed from one register, the
- *   per-triangle constants of the pixel loop stay in r9-r11, the depth row
- *   in lr; the pixel's byte distance from its depth entry is constant (the
- *   walk is used only when the band's stride is 2 w).
+ * - the state is one block (ql__lrow, in the caller's frame) addressed from
+ *   one register, the per-triangle constants of the pixel loop stay in
+ *   r9-r11, the depth row in lr; the pixel's byte distance from its depth
+ *   entry is constant (the walk is used only when the band's stride is 2 w).
  *
- * The walk stops after `count` rows (the middle row rm starts a new short
- * edge; ql__rows_g565m0 restarts it from C); the first row of a run enters
- * after the step, with the values as set up.  Registers in the pixel loop as in
- * QL__G565_ASM: zq r0, t1 r1, rb r2, t2 r3, gw r4, z r5, d1 r6, d2 r7,
- * ze r8, grb r9, ggw r10, gz r11; the block in r12.
+ * A run stops after `count` rows (the middle row rm starts a new short edge;
+ * ql__rows_m0 restarts it from C); its first row enters after the step, with
+ * the values as set up.  Registers in the pixel loop as in QL__G565_ASM:
+ * zq r0, t1 r1, rb r2, t2 r3, gw r4, z r5, d1 r6, d2 r7, ze r8, grb r9,
+ * ggw r10, gz r11; the block in r12.  r8-r11 are saved and restored, so a
+ * build that reserves one of them (-ffixed-r9, -msingle-pic-base) must set
+ * QL_CONFIG_RASTER_ASM 0.
  */
 typedef struct {
     uint32_t e[2][5];      /*   0: left, right edge: s, t, d, f, ~r */
@@ -1545,25 +1549,32 @@ typedef char ql__lrow_chk[offsetof(ql__edge, f) == 0 && offsetof(ql__edge, d) ==
  * t's planes, adding -2 x its pixels to s->nacc: RGB565 and RGB565_BE on a
  * little-endian CPU.  Naked: the asm is the whole function. */
 #define QL__UNUSED __attribute__((unused))
-__attribute__((naked, noipa)) static void ql__lrows_m0(ql__lrow *s QL__UNUSED, const ql__walk *w QL__UNUSED,
-                                                       const ql__tri *t QL__UNUSED)
+/* noipa: GCC must not assume from the (opaque) body that *s is left alone
+ * (GCC 8 and later; before, noinline and noclone do the same). */
+#if __GNUC__ >= 8
+#define QL__NAKED __attribute__((naked, noipa))
+#else
+#define QL__NAKED __attribute__((naked, noinline, noclone))
+#endif
+QL__NAKED static void ql__lrows_m0(ql__lrow *s QL__UNUSED, const ql__walk *w QL__UNUSED,
+                                   const ql__tri *t QL__UNUSED)
 {
     QL__LROWS_ASM("");
 }
-__attribute__((naked, noipa)) static void ql__lrows_m0s(ql__lrow *s QL__UNUSED, const ql__walk *w QL__UNUSED,
-                                                        const ql__tri *t QL__UNUSED)
+QL__NAKED static void ql__lrows_m0s(ql__lrow *s QL__UNUSED, const ql__walk *w QL__UNUSED,
+                                    const ql__tri *t QL__UNUSED)
 {
     QL__LROWS_ASM("rev16 r1, r1\n\t");
 }
 
 /* The same for the flat walk, RGB565 and RGB565_BE (little-endian CPU). */
-__attribute__((naked, noipa)) static void ql__lrowsf_m0(ql__lrow *s QL__UNUSED, const ql__walk *w QL__UNUSED,
-                                                        const ql__tri *t QL__UNUSED)
+QL__NAKED static void ql__lrowsf_m0(ql__lrow *s QL__UNUSED, const ql__walk *w QL__UNUSED,
+                                    const ql__tri *t QL__UNUSED)
 {
     QL__LROWSF_ASM("");
 }
-__attribute__((naked, noipa)) static void ql__lrowsf_m0s(ql__lrow *s QL__UNUSED, const ql__walk *w QL__UNUSED,
-                                                         const ql__tri *t QL__UNUSED)
+QL__NAKED static void ql__lrowsf_m0s(ql__lrow *s QL__UNUSED, const ql__walk *w QL__UNUSED,
+                                     const ql__tri *t QL__UNUSED)
 {
     QL__LROWSF_ASM("rev16 r4, r4\n\t");
 }
