@@ -1175,9 +1175,12 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
 
 static QL__NOINLINE uint32_t ql__rows_flat(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_FLAT); }
 static QL__NOINLINE uint32_t ql__rows_g565(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_G565); }
+#if !QL__ASM_M0
+/* (armv6-m: ql__rows_g565m0 and ql__rows_flatm0 below) */
 static QL__NOINLINE uint32_t ql__rows_flatz(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_FLATZ); }
 static QL__NOINLINE uint32_t ql__rows_g565z(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_G565Z); }
 static QL__NOINLINE uint32_t ql__rows_g565zs(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_G565ZS); }
+#endif
 static QL__NOINLINE uint32_t ql__rows_g888(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_G888); }
 static QL__NOINLINE uint32_t ql__rows_gany(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_GANY); }
 static QL__NOINLINE uint32_t ql__rows_phong(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_PHONG); }
@@ -1921,11 +1924,13 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
     case QL_SHADE_GOURAUD:
         if (t.safe && !v->dither && !v->gamma && v->bpp == 2) {
 #if QL__ASM_M0
+            /* (another stride: the general walk, the same pixels) */
             if (lean && v->stride == 2u * (size_t)v->w)
                 return ql__rows_g565m0(&t, &w);
-#endif
+#else
             if (lean)
                 return t.swap ? ql__rows_g565zs(&t, &w) : ql__rows_g565z(&t, &w);
+#endif
             return ql__rows_g565(&t, &w);
         }
         if (t.safe && !v->gamma && v->fmt == QL_FMT_RGB888)
@@ -1946,9 +1951,10 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
 #if QL__ASM_M0
         if (lean && !v->dither && v->bpp == 2 && v->stride == 2u * (size_t)v->w)
             return ql__rows_flatm0(&t, &w);
-#endif
+#else
         if (lean && !v->dither && v->bpp == 2)
             return ql__rows_flatz(&t, &w);
+#endif
         return ql__rows_flat(&t, &w);
     }
 }
