@@ -1195,7 +1195,7 @@ static QL__NOINLINE uint32_t ql__rows_pinc4(ql__tri *t, ql__walk *w) { return ql
  * ql__walk_rows spent about 112 instructions a row around the pixel loop
  * (it reloads t, steps the edges and the row values in memory, recomputes
  * r, g, b, z at xl with four multiplies); this one about 45 (make
- * profile-mcu, sphere Gouraud frame), for about 140 more a run of rows in
+ * profile-mcu, sphere Gouraud frame), for about 130 more a triangle in
  * set-up (the walk pays for itself from two rows a triangle):
  *
  * - the row values are kept at the span's first pixel (xl, row) with the
@@ -1459,8 +1459,9 @@ typedef char ql__lrow_chk[offsetof(ql__edge, f) == 0 && offsetof(ql__edge, d) ==
         "b     30b\n\t")
 
 /* The flat walk (QL__K_FLATZ): the same rows with Z alone, the pixel loop of
- * ql__span_flat16z two pixels an iteration (9 instructions for a drawn
- * pixel, 7 behind, were 10 and 8).  SWAP byte-swaps the colour (r4). */
+ * ql__span_flat16z two pixels an iteration (8.5 instructions for a drawn
+ * pixel, 6.5 behind; GCC's loop takes 10 and 8).  SWAP byte-swaps the
+ * colour (r4). */
 #define QL__LROWSF_PIXEL(OFS, D, SKIP)                                         \
         "ldrh  r3, [r0, #" OFS "]\n\t"                                         \
         "lsrs  r1, r5, #8\n\t"                                                 \
