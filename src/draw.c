@@ -13,6 +13,11 @@
 
 #define QL__GUARD_FIX ((ql_fix)QL_DRAW_GUARD * QL_FIX_ONE)
 
+/* Shortest sub-run of kept triangles (2^QL__SUB_MIN) the vertex pass makes. */
+#ifndef QL__SUB_MIN
+#define QL__SUB_MIN 2
+#endif
+
 /* The 32-bit-only rows (ql__xform_t) where 64-bit products are library
  * calls (armv6-m); with a 64-bit multiply instruction the fast ql__row4
  * path is shorter.  The same bits either way. */
@@ -191,16 +196,16 @@ static void ql__vattr(const ql_draw_ctx *c, uint32_t vi, ql_draw_vertex *out)
 /* The fields of a raster vertex the shading mode reads; r's other fields
  * must already be zero (the callers zero their vertices once, not per
  * triangle: a raster vertex is 48 bytes). */
-static void ql__to_raster(const ql_draw_ctx *c, const ql_draw_vertex *d, ql_raster_vertex *r)
+static inline void ql__to_raster(ql_shading sh, const ql_draw_vertex *d, ql_raster_vertex *r)
 {
     r->x = d->x;
     r->y = d->y;
     r->z = d->z;
-    if (c->p.shading == QL_SHADE_GOURAUD) {
+    if (sh == QL_SHADE_GOURAUD) {
         r->color.r = d->a.x;
         r->color.g = d->a.y;
         r->color.b = d->a.z;
-    } else if (c->p.shading == QL_SHADE_PHONG) {
+    } else if (sh == QL_SHADE_PHONG) {
         r->pos = d->a;
         r->normal = d->n;
     }
@@ -326,7 +331,7 @@ static void ql__clip_vertex(const ql_draw_ctx *c, const ql_clip_vertex *cv,
     t.n.x = ql__bary(cv->b, d[0].n.x, d[1].n.x, d[2].n.x);
     t.n.y = ql__bary(cv->b, d[0].n.y, d[1].n.y, d[2].n.y);
     t.n.z = ql__bary(cv->b, d[0].n.z, d[1].n.z, d[2].n.z);
-    ql__to_raster(c, &t, r);
+    ql__to_raster(c->p.shading, &t, r);
 }
 
 /* A triangle with a vertex outside a clip plane: recompute its vertices
@@ -414,12 +419,11 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
                   ql_draw_vertex *verts, uint32_t vert_cap, ql_draw_tri *tris, uint32_t tri_cap)
 {
     ql_mat4 vp;
-    ql_raster_vertex rv[3];
     const ql_mesh *mesh;
     ql_vec3 bc;
     ql_fix br;
     int rc = QL_DRAW_OK;
-    uint32_t i, t;
+    uint32_t i, t, nvx;
     if (!ctx)
         return QL_DRAW_ERR_PARAM;
     ctx->ready = false;
@@ -434,6 +438,7 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
     ctx->cache_tags = 0;
     ctx->cache_mask = 0;
     ctx->block_tris = 0;
+    ctx->tri_sub = 0;
     if (!p || !p->mesh || width < 1 || height < 1 || width > QL_SCREEN_MAX || height > QL_SCREEN_MAX ||
         (p->shading != QL_SHADE_FLAT && p->shading != QL_SHADE_GOURAUD && p->shading != QL_SHADE_PHONG))
         return QL_DRAW_ERR_PARAM;
@@ -489,55 +494,102 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
     /* The per-frame vertex pass: positions, then triangles (winding and
      * screen rows, which read y only), then the attributes of the vertices
      * that visible triangles use. */
-    {
-        ql_raster_vertex zero = { 0 };
-        rv[0] = rv[1] = rv[2] = zero;
-    }
-    for (i = 0; i < mesh->vertex_count; i++) {
+    nvx = mesh->vertex_count;
+    for (i = 0; i < nvx; i++) {
         ql__vpos(ctx, i, 0, &verts[i]);
         verts[i].used = 0;
     }
-    for (t = 0; t < mesh->triangle_count; t++) {
-        const ql_index *ix = mesh->indices + 3u * t;
-        uint32_t a = ix[0], b = ix[1], d = ix[2];
-        int32_t r0 = 0, r1 = height;
-        if (a >= mesh->vertex_count || b >= mesh->vertex_count || d >= mesh->vertex_count)
-            continue;
-        if (verts[a].clip | verts[b].clip | verts[d].clip) {
-            if (verts[a].clip & verts[b].clip & verts[d].clip)
+    {
+        const ql_index *ix = mesh->indices;
+        uint32_t ntri = mesh->triangle_count, kept = 0, clipped = 0;
+        for (t = 0; t < ntri; t++, ix += 3) {
+            uint32_t a = ix[0], b = ix[1], d = ix[2];
+            ql_draw_vertex *pa, *pb, *pd;
+            int32_t r0 = 0, r1 = height;
+            if (a >= nvx || b >= nvx || d >= nvx)
                 continue;
-            ctx->tris_clipped++;        /* clipped later, on every band (full rows) */
-        } else {
-            if (!ql__keep(ctx, &verts[a], &verts[b], &verts[d]))
-                continue;
-            rv[0].y = verts[a].y;
-            rv[1].y = verts[b].y;
-            rv[2].y = verts[d].y;
-            ql_raster_rows(&rv[0], &rv[1], &rv[2], height, &r0, &r1);
-            if (r0 >= r1)
-                continue;
-            verts[a].used = verts[b].used = verts[d].used = 1;
+            pa = verts + a; pb = verts + b; pd = verts + d;
+            if (pa->clip | pb->clip | pd->clip) {
+                if (pa->clip & pb->clip & pd->clip)
+                    continue;
+                clipped++;              /* clipped later, on every band (full rows) */
+            } else {
+                int32_t lo, hi;
+                if (!ql__keep(ctx, pa, pb, pd))
+                    continue;
+                /* ql_raster_rows' rows (those whose centre 16 r + 8 lies
+                 * in [lo, hi), clipped to [0, height]), in 32 bits: inside
+                 * the guard band |y| < 2^25, so floor((y + 7) / 16) is a
+                 * shift of y + 7 + 2^30 > 0. */
+                lo = pa->y < pb->y ? pa->y : pb->y;
+                hi = pa->y ^ pb->y ^ lo;
+                if (pd->y < lo) lo = pd->y;
+                if (pd->y > hi) hi = pd->y;
+                r0 = (int32_t)(((uint32_t)(lo + 7) + 0x40000000u) >> 4) - 0x04000000;
+                r1 = (int32_t)(((uint32_t)(hi + 7) + 0x40000000u) >> 4) - 0x04000000;
+                if (r0 < 0) r0 = 0;
+                if (r1 > height) r1 = height;
+                if (r0 >= r1)
+                    continue;
+                pa->used = pb->used = pd->used = 1;
+            }
+            tris[kept].tri = t;
+            tris[kept].row0 = (int16_t)r0;
+            tris[kept].row1 = (int16_t)r1;
+            kept++;
         }
-        tris[ctx->tris_visible].tri = t;
-        tris[ctx->tris_visible].row0 = (int16_t)r0;
-        tris[ctx->tris_visible].row1 = (int16_t)r1;
-        ctx->tris_visible++;
+        ctx->tris_visible = kept;
+        ctx->tris_clipped = clipped;
     }
-    for (i = 0; i < mesh->vertex_count; i++)
+    for (i = 0; i < nvx; i++)
         if (verts[i].used)
             ql__vattr(ctx, i, &verts[i]);
     /* Row bounds of runs of consecutive kept triangles: a band skips the
      * runs it cannot touch instead of testing each triangle (meshes come
-     * in rows or patches, so a band meets few runs). */
+     * in rows or patches, so a band meets few runs).  When the rest of the
+     * triangle buffer has room (culling keeps about half), the runs are cut
+     * into sub-runs of 2^sub triangles whose rows are stored there, one
+     * entry each, so a band tests the sub-runs of the runs it meets and the
+     * triangles of the sub-runs it meets. */
     {
-        uint32_t bt = (ctx->tris_visible + QL_DRAW_BLOCKS - 1u) / QL_DRAW_BLOCKS, b;
-        ctx->block_tris = bt;
-        for (b = 0; bt && b * bt < ctx->tris_visible; b++) {
-            uint32_t k = b * bt, end = k + bt < ctx->tris_visible ? k + bt : ctx->tris_visible;
+        uint32_t n = ctx->tris_visible, room = tri_cap - n;
+        uint32_t bt = (n + QL_DRAW_BLOCKS - 1u) / QL_DRAW_BLOCKS, b, j, ns;
+        unsigned sub;
+        for (sub = QL__SUB_MIN; ((uint32_t)1 << sub) < bt; sub++)
+            if (((n - 1u) >> sub) + 1u <= room)
+                break;
+        if (((uint32_t)1 << sub) >= bt)
+            sub = 0;                    /* runs too short, or no room */
+        ns = sub ? ((n - 1u) >> sub) + 1u : 0u;
+        for (j = 0; j < ns; j++) {
+            uint32_t k = j << sub, end = n - k > ((uint32_t)1 << sub) ? k + ((uint32_t)1 << sub) : n;
             int16_t lo = tris[k].row0, hi = tris[k].row1;
             for (k++; k < end; k++) {
                 if (tris[k].row0 < lo) lo = tris[k].row0;
                 if (tris[k].row1 > hi) hi = tris[k].row1;
+            }
+            tris[n + j].tri = j << sub;
+            tris[n + j].row0 = lo;
+            tris[n + j].row1 = hi;
+        }
+        if (sub)
+            bt = ((bt - 1u) | (((uint32_t)1 << sub) - 1u)) + 1u;   /* whole sub-runs */
+        ctx->tri_sub = (uint8_t)sub;
+        ctx->block_tris = bt;
+        for (b = 0; bt && b * bt < n; b++) {
+            /* from the sub-runs' rows when there are some */
+            const ql_draw_tri *e = sub ? tris + n : tris;
+            uint32_t k = b * bt, end = k + bt < n ? k + bt : n;
+            int16_t lo, hi;
+            if (sub) {
+                k >>= sub;
+                end = ((end - 1u) >> sub) + 1u;
+            }
+            lo = e[k].row0;
+            hi = e[k].row1;
+            for (k++; k < end; k++) {
+                if (e[k].row0 < lo) lo = e[k].row0;
+                if (e[k].row1 > hi) hi = e[k].row1;
             }
             ctx->block_row0[b] = lo;
             ctx->block_row1[b] = hi;
@@ -595,17 +647,30 @@ static unsigned ql__band_side(const ql_draw_ctx *c, ql_vec3 p, int32_t y0, int32
     return 0;
 }
 
-/* rv: the band's three raster vertices, zeroed once per band. */
-static uint32_t ql__draw_tri(const ql_draw_ctx *c, const ql__bandv *bv, ql_raster_state *st,
-                             ql_raster_vertex rv[3], const ql_draw_vertex *a,
-                             const ql_draw_vertex *b, const ql_draw_vertex *d)
+/* One band's drawing state, set up once per band: what the triangle loops
+ * read, in one place (few live registers on Thumb-1). */
+typedef struct {
+    ql_raster_vertex      rv[3];    /* zeroed once per band; first: short offsets */
+    const ql_draw_ctx    *c;
+    const ql_draw_vertex *v;        /* the vertex buffer (NULL: per-band work) */
+    const ql_index       *idx;      /* the mesh's indices */
+    uint32_t              nt, nv;   /* triangles, vertices that may be read */
+    uint32_t              u0, u1;   /* the band's screen rows [u0, u1) */
+    ql__bandv             bv;
+    ql_raster_state       st;
+} ql__band_job;
+
+/* A triangle whose vertices are all inside the clip planes. */
+static uint32_t ql__draw_tri(ql__band_job *j, const ql_draw_vertex *a, const ql_draw_vertex *b,
+                             const ql_draw_vertex *d)
 {
-    if (c->p.shading == QL_SHADE_FLAT)
-        st->flat_color = ql__flat_color(c, a->a, b->a, d->a);
-    ql__to_raster(c, a, &rv[0]);
-    ql__to_raster(c, b, &rv[1]);
-    ql__to_raster(c, d, &rv[2]);
-    return ql__raster_tri_view(bv, st, &rv[0], &rv[1], &rv[2]);
+    ql_shading sh = j->st.shading;
+    if (sh == QL_SHADE_FLAT)
+        j->st.flat_color = ql__flat_color(j->c, a->a, b->a, d->a);
+    ql__to_raster(sh, a, &j->rv[0]);
+    ql__to_raster(sh, b, &j->rv[1]);
+    ql__to_raster(sh, d, &j->rv[2]);
+    return ql__raster_tri_view(&j->bv, &j->st, &j->rv[0], &j->rv[1], &j->rv[2]);
 }
 
 /* Vertex vi through the per-band cache (attributes too when attr). */
@@ -627,44 +692,119 @@ static const ql_draw_vertex *ql__cached(const ql_draw_ctx *c, uint32_t vi, bool 
     return e;
 }
 
-/* A band from the per-frame vertex buffer: the runs of kept triangles
- * whose rows meet [y0, y1), in order, each triangle tested on its own rows. */
-static uint32_t ql__band_buffered(const ql_draw_ctx *ctx, const ql__bandv *bv, ql_raster_state *st,
-                                  ql_raster_vertex rv[3], int32_t y0, int32_t y1, uint32_t nv)
+/* Kept triangle ix of the vertex pass.  Its indices are checked again
+ * (the mesh may have changed since the vertex pass; nothing is read
+ * outside the arrays).  A vertex is marked used only by a kept triangle
+ * with all three inside the clip planes, so three used vertices are drawn
+ * directly, without a look at their outcodes. */
+static uint32_t ql__draw_kept(ql__band_job *j, const ql_index *ix)
 {
-    const ql_mesh *mesh = ctx->p.mesh;
-    const ql_draw_vertex *v = ctx->verts;
-    const ql_draw_tri *tl = ctx->tris;
-    uint32_t n = ctx->tris_visible, nt = mesh->triangle_count, px = 0, blk, k0;
-    uint32_t bt = ctx->block_tris ? ctx->block_tris : n;   /* no runs: one */
-    for (blk = 0, k0 = 0; k0 < n && blk < QL_DRAW_BLOCKS; blk++, k0 += bt) {
-        uint32_t k, kend = n - k0 < bt ? n : k0 + bt;
-        if (ctx->block_tris && (ctx->block_row1[blk] <= y0 || ctx->block_row0[blk] >= y1))
+    uint32_t nv = j->nv, a = ix[0], b = ix[1], d = ix[2];
+    const ql_draw_vertex *pa, *pb, *pd;
+    if (a >= nv || b >= nv || d >= nv)
+        return 0;
+    pa = j->v + a; pb = j->v + b; pd = j->v + d;
+    if (pa->used & pb->used & pd->used)
+        return ql__draw_tri(j, pa, pb, pd);
+    if (pa->clip | pb->clip | pd->clip) {
+        uint32_t vi[3];
+        vi[0] = a; vi[1] = b; vi[2] = d;
+        return ql__draw_clipped(j->c, &j->bv, &j->st, vi);
+    }
+    return 0;
+}
+
+/* The kept triangles [t, te) whose rows meet the band's, in order. */
+static uint32_t ql__band_tris(ql__band_job *j, const ql_draw_tri *t, const ql_draw_tri *te)
+{
+    uint32_t px = 0, u0 = j->u0, u1 = j->u1;
+    for (; t < te; t++) {
+        /* stored rows lie in [0, height]: compared as unsigned, they load
+         * with short loads on Thumb-1 */
+        if ((uint16_t)t->row1 <= u0 || (uint16_t)t->row0 >= u1 || t->tri >= j->nt)
             continue;
-        for (k = k0; k < kend; k++) {
-            const ql_index *ix;
-            uint32_t vi[3], ti = tl[k].tri;
-            if (tl[k].row1 <= y0 || tl[k].row0 >= y1 || ti >= nt)
+        px += ql__draw_kept(j, j->idx + 3u * t->tri);
+    }
+    return px;
+}
+
+/* A band from the per-frame vertex buffer: the runs of kept triangles
+ * whose rows meet the band's, in order; inside them the sub-runs (when the
+ * vertex pass had room for them) whose rows meet the band's; then each of
+ * their triangles on its own rows. */
+static uint32_t ql__band_buffered(ql__band_job *j)
+{
+    const ql_draw_ctx *ctx = j->c;
+    const ql_draw_tri *tl = ctx->tris, *tn = tl + ctx->tris_visible;
+    uint32_t n = ctx->tris_visible, px = 0, blk;
+    uint32_t bt = ctx->block_tris ? ctx->block_tris : n;   /* no runs: one */
+    uint32_t u0 = j->u0, u1 = j->u1;
+    unsigned sub = ctx->tri_sub;
+    if (!sub) {
+        uint32_t k0;
+        for (blk = 0, k0 = 0; k0 < n && blk < QL_DRAW_BLOCKS; blk++, k0 += bt) {
+            if (ctx->block_tris && (ctx->block_row1[blk] <= (int32_t)u0 || ctx->block_row0[blk] >= (int32_t)u1))
                 continue;
-            ix = mesh->indices + 3u * ti;
-            vi[0] = ix[0]; vi[1] = ix[1]; vi[2] = ix[2];
-            if (vi[0] >= nv || vi[1] >= nv || vi[2] >= nv)
+            px += ql__band_tris(j, tl + k0, n - k0 < bt ? tn : tl + k0 + bt);
+        }
+    } else {
+        /* the sub-runs' rows follow the kept triangles, one entry each; a
+         * run holds bt >> sub whole sub-runs */
+        const ql_draw_tri *sb = tn, *sr = sb, *se = sb + ((n - 1u) >> sub) + 1u;
+        uint32_t per = bt >> sub, len = (uint32_t)1 << sub;
+        for (blk = 0; sr < se && blk < QL_DRAW_BLOCKS; blk++) {
+            const ql_draw_tri *srn = (uint32_t)(se - sr) < per ? se : sr + per;
+            if (ctx->block_row1[blk] <= (int32_t)u0 || ctx->block_row0[blk] >= (int32_t)u1) {
+                sr = srn;
                 continue;
-            if (v[vi[0]].clip | v[vi[1]].clip | v[vi[2]].clip)
-                px += ql__draw_clipped(ctx, bv, st, vi);
-            else if (v[vi[0]].used & v[vi[1]].used & v[vi[2]].used)
-                px += ql__draw_tri(ctx, bv, st, rv, &v[vi[0]], &v[vi[1]], &v[vi[2]]);
+            }
+            for (; sr < srn; sr++) {
+                const ql_draw_tri *t;
+                if ((uint16_t)sr->row1 <= u0 || (uint16_t)sr->row0 >= u1)
+                    continue;
+                t = tl + ((uint32_t)(sr - sb) << sub);
+                px += ql__band_tris(j, t, (uint32_t)(tn - t) < len ? tn : t + len);
+            }
         }
     }
     return px;
 }
 
+/* Per-band vertex work through the cache: positions first (clip, winding),
+ * then the attributes; each vertex copied out before the next fetch (two
+ * of them may share a slot). */
+static uint32_t ql__draw_cached(ql__band_job *j, const uint32_t vi[3])
+{
+    const ql_draw_ctx *ctx = j->c;
+    ql_shading sh = j->st.shading;
+    ql_draw_vertex d[3];
+    ql_vec3 wa[3];
+    unsigned k;
+    for (k = 0; k < 3; k++) {
+        const ql_draw_vertex *e = ql__cached(ctx, vi[k], false);
+        d[k].x = e->x;
+        d[k].y = e->y;
+        d[k].clip = e->clip;
+    }
+    if (d[0].clip | d[1].clip | d[2].clip)
+        return ql__draw_clipped(ctx, &j->bv, &j->st, vi);
+    if (!ql__keep(ctx, &d[0], &d[1], &d[2]))
+        return 0;
+    for (k = 0; k < 3; k++) {
+        const ql_draw_vertex *e = ql__cached(ctx, vi[k], true);
+        ql__to_raster(sh, e, &j->rv[k]);
+        if (sh == QL_SHADE_FLAT)
+            wa[k] = e->a;
+    }
+    if (sh == QL_SHADE_FLAT)
+        j->st.flat_color = ql__flat_color(ctx, wa[0], wa[1], wa[2]);
+    return ql__raster_tri_view(&j->bv, &j->st, &j->rv[0], &j->rv[1], &j->rv[2]);
+}
+
 uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
 {
     const ql_mesh *mesh;
-    ql_raster_state st;
-    ql__bandv bv;
-    ql_raster_vertex rv[3];
+    ql__band_job j;
     uint32_t t, px = 0, nv;
     int32_t y0, y1;
     if (!ql__band_ok(ctx, band) || !ctx->visible || band->rows < 1)
@@ -677,16 +817,24 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
     y1 = ql__adds(band->y0, band->rows);
     if (y1 <= 0 || y0 >= ctx->vp.height)
         return 0;
-    st = ql__state(ctx);
+    j.st = ql__state(ctx);
     /* The band is validated once here, not per triangle. */
-    if (!ql__band_view(band, &bv))
+    if (!ql__band_view(band, &j.bv))
         return 0;
     {
         ql_raster_vertex zero = { 0 };
-        rv[0] = rv[1] = rv[2] = zero;
+        j.rv[0] = j.rv[1] = j.rv[2] = zero;
     }
+    j.c = ctx;
+    j.v = ctx->verts;
+    j.idx = mesh->indices;
+    j.nt = mesh->triangle_count;
+    j.nv = nv;
+    /* y0 below 0 meets the same stored rows as 0 */
+    j.u0 = y0 > 0 ? (uint32_t)y0 : 0u;
+    j.u1 = (uint32_t)y1;
     if (ctx->verts)
-        return ql__band_buffered(ctx, &bv, &st, rv, y0, y1, nv);
+        return ql__band_buffered(&j);
     /* Per-band vertex work. */
     if (ctx->memo) {
         uint32_t b;
@@ -718,32 +866,20 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
         if (side)
             continue;                   /* wholly above or below the band */
         if (ctx->cache) {
-            /* copy each vertex out before the next fetch: two of them may
-             * share a slot */
-            for (k = 0; k < 3; k++)
-                d[k] = *ql__cached(ctx, vi[k], false);
-            if (d[0].clip | d[1].clip | d[2].clip) {
-                px += ql__draw_clipped(ctx, &bv, &st, vi);
-                continue;
-            }
-            if (!ql__keep(ctx, &d[0], &d[1], &d[2]))
-                continue;
-            for (k = 0; k < 3; k++)
-                d[k] = *ql__cached(ctx, vi[k], true);
-            px += ql__draw_tri(ctx, &bv, &st, rv, &d[0], &d[1], &d[2]);
+            px += ql__draw_cached(&j, vi);
             continue;
         }
         for (k = 0; k < 3; k++)
             ql__vpos(ctx, vi[k], 0, &d[k]);
         if (d[0].clip | d[1].clip | d[2].clip) {
-            px += ql__draw_clipped(ctx, &bv, &st, vi);
+            px += ql__draw_clipped(ctx, &j.bv, &j.st, vi);
             continue;
         }
         if (!ql__keep(ctx, &d[0], &d[1], &d[2]))
             continue;
         for (k = 0; k < 3; k++)
             ql__vattr(ctx, vi[k], &d[k]);
-        px += ql__draw_tri(ctx, &bv, &st, rv, &d[0], &d[1], &d[2]);
+        px += ql__draw_tri(&j, &d[0], &d[1], &d[2]);
     }
     return px;
 }

@@ -140,8 +140,11 @@ typedef struct {
     bool            gouraud_fast; /* internal: Gouraud vertices lit by ql_shade_fast */
     bool            normal_tiny;  /* internal: normal elements below 2^22 (fast rows) */
     ql_split16      normal_split[12];   /* internal: rows of normal, 4 a row (4th zero) */
+    uint8_t         tri_sub;      /* internal: sub-runs of 2^tri_sub kept triangles (0: none) */
     /* internal: the vertex pass's kept triangles in QL_DRAW_BLOCKS runs of
-     * block_tris (0: none), with each run's screen rows [row0, row1) */
+     * block_tris (0: none, else a multiple of 2^tri_sub), with each run's
+     * screen rows [row0, row1); the sub-runs' rows are stored in tris after
+     * the kept triangles */
     uint32_t        block_tris;
     int16_t         block_row0[QL_DRAW_BLOCKS], block_row1[QL_DRAW_BLOCKS];
 } ql_draw_ctx;
