@@ -424,6 +424,7 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
     ql_fix br;
     int rc = QL_DRAW_OK;
     uint32_t i, t, nvx;
+    int32_t xmin = INT32_MAX, xmax = INT32_MIN, ymin = INT32_MAX, ymax = INT32_MIN;
     if (!ctx)
         return QL_DRAW_ERR_PARAM;
     ctx->ready = false;
@@ -496,12 +497,25 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
      * that visible triangles use. */
     nvx = mesh->vertex_count;
     for (i = 0; i < nvx; i++) {
-        ql__vpos(ctx, i, 0, &verts[i]);
-        verts[i].used = 0;
+        ql_draw_vertex *e = &verts[i];
+        ql__vpos(ctx, i, 0, e);
+        e->used = 0;
+        if (e->clip == 0) {
+            if (e->x < xmin) xmin = e->x;
+            if (e->x > xmax) xmax = e->x;
+            if (e->y < ymin) ymin = e->y;
+            if (e->y > ymax) ymax = e->y;
+        }
     }
     {
         const ql_index *ix = mesh->indices;
         uint32_t ntri = mesh->triangle_count, kept = 0, clipped = 0;
+        /* Vertices inside the guard band have |x|, |y| < 2^25.  When the
+         * unclipped ones span less than 2^15 (2048 px) both ways, every
+         * edge difference does too and the winding products fit int32
+         * (ql__keep's test without its range checks). */
+        bool small = xmin > xmax || ((uint32_t)(xmax - xmin) < 0x8000u && (uint32_t)(ymax - ymin) < 0x8000u);
+        bool cull = !(p->flags & QL_DRAW_NO_CULL);
         for (t = 0; t < ntri; t++, ix += 3) {
             uint32_t a = ix[0], b = ix[1], d = ix[2];
             ql_draw_vertex *pa, *pb, *pd;
@@ -515,8 +529,13 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
                 clipped++;              /* clipped later, on every band (full rows) */
             } else {
                 int32_t lo, hi;
-                if (!ql__keep(ctx, pa, pb, pd))
+                if (small) {
+                    int32_t ar = (pb->x - pa->x) * (pd->y - pa->y) - (pd->x - pa->x) * (pb->y - pa->y);
+                    if (ar >= 0 && (ar == 0 || cull))
+                        continue;
+                } else if (!ql__keep(ctx, pa, pb, pd)) {
                     continue;
+                }
                 /* ql_raster_rows' rows (those whose centre 16 r + 8 lies
                  * in [lo, hi), clipped to [0, height]), in 32 bits: inside
                  * the guard band |y| < 2^25, so floor((y + 7) / 16) is a
@@ -770,37 +789,6 @@ static uint32_t ql__band_buffered(ql__band_job *j)
     return px;
 }
 
-/* Per-band vertex work through the cache: positions first (clip, winding),
- * then the attributes; each vertex copied out before the next fetch (two
- * of them may share a slot). */
-static uint32_t ql__draw_cached(ql__band_job *j, const uint32_t vi[3])
-{
-    const ql_draw_ctx *ctx = j->c;
-    ql_shading sh = j->st.shading;
-    ql_draw_vertex d[3];
-    ql_vec3 wa[3];
-    unsigned k;
-    for (k = 0; k < 3; k++) {
-        const ql_draw_vertex *e = ql__cached(ctx, vi[k], false);
-        d[k].x = e->x;
-        d[k].y = e->y;
-        d[k].clip = e->clip;
-    }
-    if (d[0].clip | d[1].clip | d[2].clip)
-        return ql__draw_clipped(ctx, &j->bv, &j->st, vi);
-    if (!ql__keep(ctx, &d[0], &d[1], &d[2]))
-        return 0;
-    for (k = 0; k < 3; k++) {
-        const ql_draw_vertex *e = ql__cached(ctx, vi[k], true);
-        ql__to_raster(sh, e, &j->rv[k]);
-        if (sh == QL_SHADE_FLAT)
-            wa[k] = e->a;
-    }
-    if (sh == QL_SHADE_FLAT)
-        j->st.flat_color = ql__flat_color(ctx, wa[0], wa[1], wa[2]);
-    return ql__raster_tri_view(&j->bv, &j->st, &j->rv[0], &j->rv[1], &j->rv[2]);
-}
-
 uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
 {
     const ql_mesh *mesh;
@@ -866,7 +854,19 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
         if (side)
             continue;                   /* wholly above or below the band */
         if (ctx->cache) {
-            px += ql__draw_cached(&j, vi);
+            /* copy each vertex out before the next fetch: two of them may
+             * share a slot */
+            for (k = 0; k < 3; k++)
+                d[k] = *ql__cached(ctx, vi[k], false);
+            if (d[0].clip | d[1].clip | d[2].clip) {
+                px += ql__draw_clipped(ctx, &j.bv, &j.st, vi);
+                continue;
+            }
+            if (!ql__keep(ctx, &d[0], &d[1], &d[2]))
+                continue;
+            for (k = 0; k < 3; k++)
+                d[k] = *ql__cached(ctx, vi[k], true);
+            px += ql__draw_tri(&j, &d[0], &d[1], &d[2]);
             continue;
         }
         for (k = 0; k < 3; k++)
