@@ -58,19 +58,22 @@ static bool ql__p_small(ql_vec3 p)
 }
 
 /*
- * `rows` rows of a split matrix (4 entries a row) applied to p, into out:
- * ql__row_small's values (ql_geom.h: m[0] x + m[1] y + m[2] z (+ m[3]) in
+ * `rows` rows of a split matrix (4 entries a row) applied to *pp, into out:
+ * ql__row_small's values (ql_geom.h: m[0] x + m[1] y + m[2] z + m[3] in
  * Q16, exact, rounded once), from three 32-bit products a term instead of
  * four: with m = mh 2^16 + ml and p = ph 2^16 + pl,
  * m p / 2^16 = mh p + ml ph + ml pl / 2^16, where |mh p| < 2^28 and
  * |ml ph| < 2^22 for |m|, |p| < 2^22, and the three ml pl < 2^32 are
  * summed with their carries.  The same bits.  false (out untouched) when a
  * coordinate of p is not below 2^22 in magnitude.  One call a vertex: the
- * split of p is shared by the rows.
+ * split of p is shared by the rows.  The translation is always added (the
+ * 3 x 3 normal matrix's split has zero fourth entries): four arguments,
+ * all in registers.
  */
-static bool ql__xform_t(const ql__split *m, unsigned rows, ql_vec3 p, bool translate, int32_t *out)
+static bool ql__xform_t(const ql__split *m, unsigned rows, const ql_vec3 *pp, int32_t *out)
 {
     ql__split s0, s1, s2;
+    ql_vec3 p = *pp;
     unsigned i;
     if (!(ql__small22(p.x) && ql__small22(p.y) && ql__small22(p.z)))
         return false;
@@ -87,8 +90,7 @@ static bool ql__xform_t(const ql__split *m, unsigned rows, ql_vec3 p, bool trans
         uint32_t cy = (c01 < c0 ? 1u : 0u) + (cs < c01 ? 1u : 0u);
         int32_t q;
         uint32_t r;
-        if (translate)
-            a += m[3].h * 65536 + (int32_t)m[3].l;
+        a += m[3].h * 65536 + (int32_t)m[3].l;   /* zero in normal_split */
         q = a + (int32_t)(cy << 16) + (int32_t)(cs >> 16);
         r = cs & 0xFFFFu;
         out[i] = q + (r > 0x8000u || (r == 0x8000u && q >= 0) ? 1 : 0);
@@ -98,15 +100,16 @@ static bool ql__xform_t(const ql__split *m, unsigned rows, ql_vec3 p, bool trans
 
 static void ql__vpos(const ql_draw_ctx *c, uint32_t vi, ql_vec4 *clip, ql_draw_vertex *out)
 {
-    ql_vec3 p = c->p.mesh->positions[vi];
+    const ql_vec3 *pp = &c->p.mesh->positions[vi];
     int32_t t[4];
     ql_vec4 q;
-    if (QL__TINY_ROWS && c->mvp_tiny && ql__xform_t(c->mvp_split, 4, p, true, t)) {
+    if (QL__TINY_ROWS && c->mvp_tiny && ql__xform_t(c->mvp_split, 4, pp, t)) {
         q.x = t[0];
         q.y = t[1];
         q.z = t[2];
         q.w = t[3];
     } else {
+        ql_vec3 p = *pp;
         bool fast = c->mvp_small && ql__p_small(p);
         q.x = ql__row4(c->mvp.m[0], p.x, p.y, p.z, fast);
         q.y = ql__row4(c->mvp.m[1], p.x, p.y, p.z, fast);
@@ -138,7 +141,7 @@ static ql_vec3 ql__vnormal(const ql_draw_ctx *c, uint32_t vi)
     /* The normal matrix is scaled to elements of at most 2^16 (always
      * tiny) and mesh normals are about unit length: 32-bit rows, the same
      * bits as ql_mat3_transform. */
-    if (QL__TINY_ROWS && c->normal_tiny && ql__xform_t(c->normal_split, 3, n, false, t)) {
+    if (QL__TINY_ROWS && c->normal_tiny && ql__xform_t(c->normal_split, 3, &c->p.mesh->normals[vi], t)) {
         ql_vec3 o;
         o.x = t[0];
         o.y = t[1];
@@ -162,7 +165,7 @@ static void ql__vattr(const ql_draw_ctx *c, uint32_t vi, ql_draw_vertex *out)
 {
     ql_vec3 p = c->p.mesh->positions[vi], world;
     int32_t t[3];
-    if (QL__TINY_ROWS && c->model_tiny && ql__xform_t(c->model_split, 3, p, true, t)) {
+    if (QL__TINY_ROWS && c->model_tiny && ql__xform_t(c->model_split, 3, &c->p.mesh->positions[vi], t)) {
         world.x = t[0];
         world.y = t[1];
         world.z = t[2];
@@ -627,9 +630,9 @@ static unsigned ql__band_side(const ql_draw_ctx *c, ql_vec3 p, int32_t y0, int32
     int32_t t[1];
     ql_fix yc, w;
     int32_t H = c->vp.height;
-    if (QL__TINY_ROWS && c->mvp_tiny && ql__xform_t(c->mvp_split + 4, 1, p, true, t)) {
+    if (QL__TINY_ROWS && c->mvp_tiny && ql__xform_t(c->mvp_split + 4, 1, &p, t)) {
         yc = t[0];
-        (void)ql__xform_t(c->mvp_split + 12, 1, p, true, t);
+        (void)ql__xform_t(c->mvp_split + 12, 1, &p, t);
         w = t[0];
     } else {
         bool fast = c->mvp_small && ql__p_small(p);
