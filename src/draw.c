@@ -70,7 +70,8 @@ static bool ql__p_small(ql_vec3 p)
  * 3 x 3 normal matrix's split has zero fourth entries): four arguments,
  * all in registers.
  */
-static bool ql__xform_t(const ql__split *m, unsigned rows, const ql_vec3 *pp, int32_t *out)
+static inline bool ql__xform_rows(const ql__split *m, unsigned rows, unsigned step, const ql_vec3 *pp,
+                                  int32_t *out)
 {
     ql__split s0, s1, s2;
     ql_vec3 p = *pp;
@@ -80,7 +81,7 @@ static bool ql__xform_t(const ql__split *m, unsigned rows, const ql_vec3 *pp, in
     s0 = ql__split16(p.x);
     s1 = ql__split16(p.y);
     s2 = ql__split16(p.z);
-    for (i = 0; i < rows; i++, m += 4) {
+    for (i = 0; i < rows; i++, m += step) {
         uint32_t l0 = m[0].l, l1 = m[1].l, l2 = m[2].l;
         uint32_t c0 = l0 * s0.l, c1 = l1 * s1.l, c2 = l2 * s2.l;
         int32_t a = m[0].h * p.x + m[1].h * p.y + m[2].h * p.z +
@@ -96,6 +97,12 @@ static bool ql__xform_t(const ql__split *m, unsigned rows, const ql_vec3 *pp, in
         out[i] = q + (r > 0x8000u || (r == 0x8000u && q >= 0) ? 1 : 0);
     }
     return true;
+}
+
+/* Consecutive rows (4 entries apart). */
+static bool ql__xform_t(const ql__split *m, unsigned rows, const ql_vec3 *pp, int32_t *out)
+{
+    return ql__xform_rows(m, rows, 4, pp, out);
 }
 
 static void ql__vpos(const ql_draw_ctx *c, uint32_t vi, ql_vec4 *clip, ql_draw_vertex *out)
@@ -627,13 +634,13 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
 static unsigned ql__band_side(const ql_draw_ctx *c, ql_vec3 p, int32_t y0, int32_t y1)
 {
     const ql_mat4 *m = &c->mvp;
-    int32_t t[1];
+    int32_t t[2];
     ql_fix yc, w;
     int32_t H = c->vp.height;
-    if (QL__TINY_ROWS && c->mvp_tiny && ql__xform_t(c->mvp_split + 4, 1, &p, t)) {
+    /* rows 1 and 3 (y and w), the split of p shared */
+    if (QL__TINY_ROWS && c->mvp_tiny && ql__xform_rows(c->mvp_split + 4, 2, 8, &p, t)) {
         yc = t[0];
-        (void)ql__xform_t(c->mvp_split + 12, 1, &p, t);
-        w = t[0];
+        w = t[1];
     } else {
         bool fast = c->mvp_small && ql__p_small(p);
         yc = ql__row4(m->m[1], p.x, p.y, p.z, fast);
@@ -644,13 +651,16 @@ static unsigned ql__band_side(const ql_draw_ctx *c, ql_vec3 p, int32_t y0, int32
     /* screen row sy = (1 - yc/w) H / 2:  sy < K  <=>  (w - yc) H - 2 K w < 0. */
     {
         int k;
+        bool small = ql__small30(w) && ql__small30(yc);
+        /* |w - yc| < 2^31: (w - yc) H once for both tests */
+        uint64_t base = small ? ql__smul_mod(w - yc, H) : 0u;
         for (k = 0; k < 2; k++) {
             int32_t k2 = k == 0 ? 2 * (y0 - 2) : 2 * (y1 + 2);
             bool neg;
             uint64_t mag;
-            if (ql__small30(w) && ql__small30(yc)) {
+            if (small) {
                 /* products below 2^46: exact in modular 64 bits */
-                uint64_t sum = ql__smul_mod(w, H) + ql__smul_mod(yc, -H) + ql__smul_mod(w, -k2);
+                uint64_t sum = base + ql__smul_mod(w, -k2);
                 neg = (sum >> 63) != 0;
                 mag = sum;
             } else {
