@@ -631,14 +631,15 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
 
 /* Division-free test: 1 when the vertex projects at least 2 rows above
  * band row y0, 2 when at least 2 rows below row y1, 0 otherwise (or w <= 0). */
-static unsigned ql__band_side(const ql_draw_ctx *c, ql_vec3 p, int32_t y0, int32_t y1)
+static unsigned ql__band_side(const ql_draw_ctx *c, const ql_vec3 *pp, int32_t y0, int32_t y1)
 {
+    ql_vec3 p = *pp;
     const ql_mat4 *m = &c->mvp;
     int32_t t[2];
     ql_fix yc, w;
     int32_t H = c->vp.height;
     /* rows 1 and 3 (y and w), the split of p shared */
-    if (QL__TINY_ROWS && c->mvp_tiny && ql__xform_rows(c->mvp_split + 4, 2, 8, &p, t)) {
+    if (QL__TINY_ROWS && c->mvp_tiny && ql__xform_rows(c->mvp_split + 4, 2, 8, pp, t)) {
         yc = t[0];
         w = t[1];
     } else {
@@ -802,10 +803,24 @@ static uint32_t ql__band_buffered(ql__band_job *j)
     return px;
 }
 
+/* ql__band_side of vertex v through the band's memo (2 bits a vertex: 0
+ * unknown, else band_side + 1). */
+static inline unsigned ql__memo_side(const ql_draw_ctx *c, uint8_t *memo, uint32_t v, int32_t y0, int32_t y1)
+{
+    uint8_t *cell = &memo[v >> 2];
+    unsigned shift = (v & 3u) * 2u, code = (*cell >> shift) & 3u;
+    if (code == 0) {
+        code = ql__band_side(c, &c->p.mesh->positions[v], y0, y1) + 1u;
+        *cell = (uint8_t)(*cell | (code << shift));
+    }
+    return code - 1u;
+}
+
 uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
 {
     const ql_mesh *mesh;
     ql__band_job j;
+    uint8_t *memo;
     uint32_t t, px = 0, nv;
     int32_t y0, y1;
     if (!ql__band_ok(ctx, band) || !ctx->visible || band->rows < 1)
@@ -837,10 +852,11 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
     if (ctx->verts)
         return ql__band_buffered(&j);
     /* Per-band vertex work. */
-    if (ctx->memo) {
+    memo = ctx->memo;
+    if (memo) {
         uint32_t b;
         for (b = 0; b < ctx->memo_bytes; b++)
-            ctx->memo[b] = 0;
+            memo[b] = 0;
     }
     for (t = 0; t < ctx->triangle_count && t < mesh->triangle_count; t++) {
         const ql_index *ix = mesh->indices + 3u * t;
@@ -850,19 +866,15 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
         vi[0] = ix[0]; vi[1] = ix[1]; vi[2] = ix[2];
         if (vi[0] >= nv || vi[1] >= nv || vi[2] >= nv)
             continue;
-        for (k = 0; k < 3 && side; k++) {
-            if (ctx->memo) {
-                /* 2 bits a vertex: 0 unknown, else band_side + 1 */
-                uint8_t *cell = &ctx->memo[vi[k] >> 2];
-                unsigned shift = (vi[k] & 3u) * 2u, code = (*cell >> shift) & 3u;
-                if (code == 0) {
-                    code = ql__band_side(ctx, mesh->positions[vi[k]], y0, y1) + 1u;
-                    *cell = (uint8_t)(*cell | (code << shift));
-                }
-                side &= code - 1u;
-            } else {
-                side &= ql__band_side(ctx, mesh->positions[vi[k]], y0, y1);
-            }
+        if (memo) {
+            side = ql__memo_side(ctx, memo, vi[0], y0, y1);
+            if (side)
+                side &= ql__memo_side(ctx, memo, vi[1], y0, y1);
+            if (side)
+                side &= ql__memo_side(ctx, memo, vi[2], y0, y1);
+        } else {
+            for (k = 0; k < 3 && side; k++)
+                side &= ql__band_side(ctx, &mesh->positions[vi[k]], y0, y1);
         }
         if (side)
             continue;                   /* wholly above or below the band */
