@@ -15,7 +15,7 @@
 
 /* Shortest sub-run of kept triangles (2^QL__SUB_MIN) the vertex pass makes. */
 #ifndef QL__SUB_MIN
-#define QL__SUB_MIN 2
+#define QL__SUB_MIN 3
 #endif
 
 /* The 32-bit-only rows (ql__xform_t) where 64-bit products are library
@@ -803,16 +803,22 @@ static uint32_t ql__band_buffered(ql__band_job *j)
     return px;
 }
 
-/* ql__band_side of vertex v through the band's memo (2 bits a vertex: 0
- * unknown, else band_side + 1). */
-static inline unsigned ql__memo_side(const ql_draw_ctx *c, uint8_t *memo, uint32_t v, int32_t y0, int32_t y1)
+/* The band's memo entry of vertex v (2 bits a vertex: 0 unknown, else
+ * band_side + 1), filled on a miss (out of line: the hit stays short). */
+static QL_NOINLINE unsigned ql__memo_fill(const ql_draw_ctx *c, uint8_t *memo, uint32_t v, int32_t y0, int32_t y1)
 {
     uint8_t *cell = &memo[v >> 2];
-    unsigned shift = (v & 3u) * 2u, code = (*cell >> shift) & 3u;
-    if (code == 0) {
-        code = ql__band_side(c, &c->p.mesh->positions[v], y0, y1) + 1u;
-        *cell = (uint8_t)(*cell | (code << shift));
-    }
+    unsigned shift = (v & 3u) * 2u, code = ql__band_side(c, &c->p.mesh->positions[v], y0, y1) + 1u;
+    *cell = (uint8_t)(*cell | (code << shift));
+    return code;
+}
+
+/* ql__band_side of vertex v through the band's memo. */
+static inline unsigned ql__memo_side(const ql_draw_ctx *c, uint8_t *memo, uint32_t v, int32_t y0, int32_t y1)
+{
+    unsigned code = ((unsigned)memo[v >> 2] >> ((v & 3u) * 2u)) & 3u;
+    if (code == 0)
+        code = ql__memo_fill(c, memo, v, y0, y1);
     return code - 1u;
 }
 
