@@ -827,7 +827,7 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
     const ql_mesh *mesh;
     ql__band_job j;
     uint8_t *memo;
-    uint32_t t, px = 0, nv;
+    uint32_t t, px = 0, nv, ntri;
     int32_t y0, y1;
     if (!ql__band_ok(ctx, band) || !ctx->visible || band->rows < 1)
         return 0;
@@ -864,7 +864,8 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
         for (b = 0; b < ctx->memo_bytes; b++)
             memo[b] = 0;
     }
-    for (t = 0; t < ctx->triangle_count && t < mesh->triangle_count; t++) {
+    ntri = ctx->triangle_count < mesh->triangle_count ? ctx->triangle_count : mesh->triangle_count;
+    for (t = 0; t < ntri; t++) {
         const ql_index *ix = mesh->indices + 3u * t;
         uint32_t vi[3];
         ql_draw_vertex d[3];
