@@ -164,7 +164,10 @@ typedef struct {
  * @param width, height  the screen, 1 .. QL_SCREEN_MAX
  * @param verts   vertex buffer of vert_cap entries, or NULL for per-band work
  * @param vert_cap  entries in verts (>= mesh vertex_count)
- * @param tris    triangle buffer of tri_cap entries (>= triangle_count), or NULL
+ * @param tris    triangle buffer of tri_cap entries (>= triangle_count), or NULL;
+ *                all tri_cap entries are the context's until the frame ends
+ *                (the kept triangles first, then, where room is left, the
+ *                row bounds of runs of them)
  * @return QL_DRAW_OK; QL_DRAW_ERR_SMALL (ctx usable, per-band work);
  *         QL_DRAW_ERR_PARAM / QL_DRAW_ERR_MESH (ctx draws nothing)
  */
