@@ -1591,13 +1591,15 @@ QL__ALWAYS_INLINE uint32_t ql__rows_m0(ql__tri *t, ql__walk *w, ql__lrows_fn run
 {
     ql__lrow s;
     int32_t ra = w->ra, rm = w->rm, rb = w->rb;
-    bool split = rm > ra && rm < rb;
-    if (t->swap)
-        run = runs;
+    bool split = rm > ra && rm < rb, swap = t->swap;
+    /* (direct calls once inlined: the static stack check sees them) */
     s.nacc = 0;
     s.row = (uint32_t)ra;
     s.count = (uint32_t)((split ? rm : rb) - ra);
-    run(&s, w, t);
+    if (swap)
+        runs(&s, w, t);
+    else
+        run(&s, w, t);
     if (split) {
         /* Row rm: the long edge one step on from where the walk left it
          * (row rm - 1), the short one restarted as v1-v2. */
@@ -1608,7 +1610,10 @@ QL__ALWAYS_INLINE uint32_t ql__rows_m0(ql__tri *t, ql__walk *w, ql__lrows_fn run
         ql__edge_init(&w->es, w->xm, w->ym, w->xb, w->yb, rm);
         s.row = (uint32_t)rm;
         s.count = (uint32_t)(rb - rm);
-        run(&s, w, t);
+        if (swap)
+            runs(&s, w, t);
+        else
+            run(&s, w, t);
     }
     return (0u - s.nacc) >> 1;
 }
