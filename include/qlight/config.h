@@ -36,9 +36,12 @@
 
 /*
  * QL_CONFIG_RASTER_ASM: 1 = on armv6-m with GCC at -O1..-O3 (not -Os), the
- * depth-tested RGB565 Gouraud span runs as Thumb-1 assembly (20 instructions
- * a pixel instead of about 31; the same pixels); 0 = the C loop everywhere.
- * Set 0 when building with -fno-omit-frame-pointer (the loop needs r7).
+ * depth-tested RGB565 Gouraud and flat row walks run as Thumb-1 assembly
+ * (a Gouraud pixel 19.5 instructions instead of about 31, about 44 a row
+ * instead of 112; the same pixels); 0 = the C walks everywhere.  Set 0 when
+ * building with -fno-omit-frame-pointer (the loops need r7) or with a
+ * reserved r9 (-ffixed-r9, -msingle-pic-base: the walks use r8-r12 and lr,
+ * saved and restored).
  */
 #ifndef QL_CONFIG_RASTER_ASM
 #define QL_CONFIG_RASTER_ASM 1
