@@ -1347,6 +1347,56 @@ typedef char ql__lrow_chk[offsetof(ql__edge, f) == 0 && offsetof(ql__edge, d) ==
         "mov   r11, r7\n\t"                                                    \
         "pop   {r4, r5, r6, r7, pc}\n"
 
+/* A span of the row (r3 = XL - XR; none: on to label SKIP): ze (r8) =
+ * zrow + 2 XR, zq (r0) = -2 n, nacc (r7 the block) += -2 n. */
+#define QL__LROWS_SPAN(XL, XR, SKIP)                                            \
+        "subs  r3, " XL ", " XR "\n\t"                                         \
+        "bge   " SKIP "f\n\t"                                                  \
+        "lsls  " XR ", #1\n\t"                                                 \
+        "mov   r1, lr\n\t"                                                     \
+        "adds  r1, " XR "\n\t"                                                 \
+        "mov   r8, r1\n\t"                       /* ze = zrow + 2 xr */        \
+        "lsls  r0, r3, #1\n\t"                   /* zq = off = -2 n */         \
+        "ldr   r1, [r7, #64]\n\t"                                              \
+        "adds  r1, r0\n\t"                                                     \
+        "str   r1, [r7, #64]\n\t"                /* nacc */
+/* The two-pixel loop's entry (an odd count enters at the second pixel, 3)
+ * and, after it, the next row (label 30) or the return. */
+#define QL__LROWS_LOOP_ENTER                                                    \
+        "lsls  r1, r0, #31\n\t"                                                \
+        "add   r0, r8\n\t"                                                     \
+        "bcc   1f\n\t"                                                         \
+        "subs  r0, #2\n\t"                                                     \
+        "b     3f\n"                                                           \
+        "1:\n\t"
+#define QL__LROWS_LOOP_LEAVE                                                    \
+        "adds  r0, #4\n\t"                                                     \
+        "cmp   r0, r8\n\t"                                                     \
+        "bne   1b\n"                                                           \
+        "30:\n\t"                                                              \
+        "mov   r7, r12\n\t"                                                    \
+        "ldr   r1, [r7, #92]\n\t"                                              \
+        "add   lr, r1\n\t"                       /* zrow += 2 w */             \
+        "ldr   r1, [r7, #100]\n\t"                                             \
+        "subs  r1, #1\n\t"                                                     \
+        "str   r1, [r7, #100]\n\t"                                             \
+        "bne   10b\n\t"                                                        \
+        QL__LROWS_LEAVE
+
+/* The row values (R B GW Z, from r7 = val) plus the row step at offset r6
+ * of dv, stored back; r7 back at val + 16. */
+#define QL__LROWS_ADD_STEP                                                      \
+        "adds  r6, r7\n\t"                                                     \
+        "ldr   r1, [r6, #0]\n\t"                                               \
+        "adds  r2, r1\n\t"                                                     \
+        "ldr   r1, [r6, #4]\n\t"                                               \
+        "adds  r3, r1\n\t"                                                     \
+        "ldr   r1, [r6, #8]\n\t"                                               \
+        "adds  r4, r1\n\t"                                                     \
+        "ldr   r1, [r6, #12]\n\t"                                              \
+        "adds  r5, r1\n\t"                                                     \
+        "subs  r7, #16\n\t"                                                    \
+        "stm   r7!, {r2, r3, r4, r5}\n\t"
 #define QL__LROWS_ASM(SWAP)                                                    \
     __asm__ volatile(                                                          \
         QL__LROWS_ENTER                                                        \
@@ -1374,43 +1424,15 @@ typedef char ql__lrow_chk[offsetof(ql__edge, f) == 0 && offsetof(ql__edge, d) ==
         "mov   lr, r4\n\t"                       /* zrow */                    \
         /* the first row: the values as they are (r1 = xl, r2 = xr) */        \
         "mov   r7, r0\n\t"                                                     \
-        "subs  r3, r1, r2\n\t"                                                 \
-        "bge   30f\n\t"                                                        \
-        "lsls  r2, #1\n\t"                                                     \
-        "mov   r1, lr\n\t"                                                     \
-        "adds  r1, r2\n\t"                                                     \
-        "mov   r8, r1\n\t"                       /* ze */                      \
-        "lsls  r0, r3, #1\n\t"                   /* zq */                      \
-        "ldr   r1, [r7, #64]\n\t"                                              \
-        "adds  r1, r0\n\t"                                                     \
-        "str   r1, [r7, #64]\n\t"                /* nacc */                    \
+        QL__LROWS_SPAN("r1", "r2", "30")                                       \
         "ldm   r7!, {r2, r3, r4, r5}\n\t"                                      \
         "b     21f\n"                                                          \
         QL__LROWS_STEP                                                         \
         /* r3 = xl, r4 = xr, r6 = the row step's offset in dv, r7 = val */     \
         "20:\n\t"                                                              \
-        "subs  r3, r4\n\t"                                                     \
-        "bge   40f\n\t"                                                        \
-        "lsls  r4, #1\n\t"                                                     \
-        "mov   r1, lr\n\t"                                                     \
-        "adds  r1, r4\n\t"                                                     \
-        "mov   r8, r1\n\t"                       /* ze = zrow + 2 xr */        \
-        "lsls  r0, r3, #1\n\t"                   /* zq = off = -2 n */         \
-        "ldr   r1, [r7, #64]\n\t"                                              \
-        "adds  r1, r0\n\t"                                                     \
-        "str   r1, [r7, #64]\n\t"                /* nacc */                    \
+        QL__LROWS_SPAN("r3", "r4", "40")                                       \
         "ldm   r7!, {r2, r3, r4, r5}\n\t"        /* R B GW Z */                \
-        "adds  r6, r7\n\t"                                                     \
-        "ldr   r1, [r6, #0]\n\t"                                               \
-        "adds  r2, r1\n\t"                                                     \
-        "ldr   r1, [r6, #4]\n\t"                                               \
-        "adds  r3, r1\n\t"                                                     \
-        "ldr   r1, [r6, #8]\n\t"                                               \
-        "adds  r4, r1\n\t"                                                     \
-        "ldr   r1, [r6, #12]\n\t"                                              \
-        "adds  r5, r1\n\t"                                                     \
-        "subs  r7, #16\n\t"                                                    \
-        "stm   r7!, {r2, r3, r4, r5}\n"                                         \
+        QL__LROWS_ADD_STEP                                                     \
         "21:\n\t"                                                              \
         "lsrs  r2, #5\n\t"                                                     \
         "lsls  r2, #16\n\t"                                                    \
@@ -1419,43 +1441,17 @@ typedef char ql__lrow_chk[offsetof(ql__edge, f) == 0 && offsetof(ql__edge, d) ==
         "ldr   r6, [r7, #40]\n\t"                /* d1 */                      \
         "adds  r7, r6, #2\n\t"                   /* d2 */                      \
         /* the pixel loop of QL__G565_ASM */                                   \
-        "lsls  r1, r0, #31\n\t"                                                \
-        "add   r0, r8\n\t"                                                     \
-        "bcc   1f\n\t"                                                         \
-        "subs  r0, #2\n\t"                                                     \
-        "b     3f\n"                                                           \
-        "1:\n\t"                                                               \
+        QL__LROWS_LOOP_ENTER                                                   \
         QL__G565_PIXEL_R("0", "r6", "2", SWAP, "r0", "r5", "r2", "r4", "r1", "r3", \
                          "r11", "r9", "r10")                                   \
         "3:\n\t"                                                               \
         QL__G565_PIXEL_R("2", "r7", "4", SWAP, "r0", "r5", "r2", "r4", "r1", "r3", \
                          "r11", "r9", "r10")                                   \
-        "adds  r0, #4\n\t"                                                     \
-        "cmp   r0, r8\n\t"                                                     \
-        "bne   1b\n"                                                           \
-        "30:\n\t"                                                              \
-        "mov   r7, r12\n\t"                                                    \
-        "ldr   r1, [r7, #92]\n\t"                                              \
-        "add   lr, r1\n\t"                       /* zrow += 2 w */             \
-        "ldr   r1, [r7, #100]\n\t"                                             \
-        "subs  r1, #1\n\t"                                                     \
-        "str   r1, [r7, #100]\n\t"                                             \
-        "bne   10b\n\t"                                                        \
-        QL__LROWS_LEAVE                                                        \
+        QL__LROWS_LOOP_LEAVE                                                   \
         /* an empty row: the row values only */                                \
         "40:\n\t"                                                              \
         "ldm   r7!, {r2, r3, r4, r5}\n\t"                                      \
-        "adds  r6, r7\n\t"                                                     \
-        "ldr   r1, [r6, #0]\n\t"                                               \
-        "adds  r2, r1\n\t"                                                     \
-        "ldr   r1, [r6, #4]\n\t"                                               \
-        "adds  r3, r1\n\t"                                                     \
-        "ldr   r1, [r6, #8]\n\t"                                               \
-        "adds  r4, r1\n\t"                                                     \
-        "ldr   r1, [r6, #12]\n\t"                                              \
-        "adds  r5, r1\n\t"                                                     \
-        "subs  r7, #16\n\t"                                                    \
-        "stm   r7!, {r2, r3, r4, r5}\n\t"                                      \
+        QL__LROWS_ADD_STEP                                                     \
         "b     30b\n\t")
 
 /* The flat walk (QL__K_FLATZ): the same rows with Z alone, the pixel loop of
@@ -1487,30 +1483,12 @@ typedef char ql__lrow_chk[offsetof(ql__edge, f) == 0 && offsetof(ql__edge, d) ==
         "ldr   r4, [r0, #48]\n\t"                                              \
         "mov   lr, r4\n\t"                       /* zrow */                    \
         "mov   r7, r0\n\t"                                                     \
-        "subs  r3, r1, r2\n\t"                                                 \
-        "bge   30f\n\t"                                                        \
-        "lsls  r2, #1\n\t"                                                     \
-        "mov   r1, lr\n\t"                                                     \
-        "adds  r1, r2\n\t"                                                     \
-        "mov   r8, r1\n\t"                       /* ze */                      \
-        "lsls  r0, r3, #1\n\t"                   /* zq */                      \
-        "ldr   r1, [r7, #64]\n\t"                                              \
-        "adds  r1, r0\n\t"                                                     \
-        "str   r1, [r7, #64]\n\t"                /* nacc */                    \
+        QL__LROWS_SPAN("r1", "r2", "30")                                       \
         "ldr   r5, [r7, #12]\n\t"                /* Z */                       \
         "b     21f\n"                                                          \
         QL__LROWS_STEP                                                         \
         "20:\n\t"                                                              \
-        "subs  r3, r4\n\t"                                                     \
-        "bge   40f\n\t"                                                        \
-        "lsls  r4, #1\n\t"                                                     \
-        "mov   r1, lr\n\t"                                                     \
-        "adds  r1, r4\n\t"                                                     \
-        "mov   r8, r1\n\t"                       /* ze = zrow + 2 xr */        \
-        "lsls  r0, r3, #1\n\t"                   /* zq = off = -2 n */         \
-        "ldr   r1, [r7, #64]\n\t"                                              \
-        "adds  r1, r0\n\t"                                                     \
-        "str   r1, [r7, #64]\n\t"                /* nacc */                    \
+        QL__LROWS_SPAN("r3", "r4", "40")                                       \
         "ldr   r5, [r7, #12]\n\t"                                              \
         "adds  r6, r7\n\t"                                                     \
         "ldr   r1, [r6, #28]\n\t"                /* dv[c][3] */                \
@@ -1520,27 +1498,11 @@ typedef char ql__lrow_chk[offsetof(ql__edge, f) == 0 && offsetof(ql__edge, d) ==
         "mov   r4, r10\n\t"                      /* the colour */              \
         "ldr   r6, [r7, #56]\n\t"                /* d1 */                      \
         "adds  r7, r6, #2\n\t"                   /* d2 */                      \
-        "lsls  r1, r0, #31\n\t"                                                \
-        "add   r0, r8\n\t"                                                     \
-        "bcc   1f\n\t"                                                         \
-        "subs  r0, #2\n\t"                                                     \
-        "b     3f\n"                                                           \
-        "1:\n\t"                                                               \
+        QL__LROWS_LOOP_ENTER                                                   \
         QL__LROWSF_PIXEL("0", "r6", "2")                                       \
         "3:\n\t"                                                               \
         QL__LROWSF_PIXEL("2", "r7", "4")                                       \
-        "adds  r0, #4\n\t"                                                     \
-        "cmp   r0, r8\n\t"                                                     \
-        "bne   1b\n"                                                           \
-        "30:\n\t"                                                              \
-        "mov   r7, r12\n\t"                                                    \
-        "ldr   r1, [r7, #92]\n\t"                                              \
-        "add   lr, r1\n\t"                       /* zrow += 2 w */             \
-        "ldr   r1, [r7, #100]\n\t"                                             \
-        "subs  r1, #1\n\t"                                                     \
-        "str   r1, [r7, #100]\n\t"                                             \
-        "bne   10b\n\t"                                                        \
-        QL__LROWS_LEAVE                                                        \
+        QL__LROWS_LOOP_LEAVE                                                   \
         "40:\n\t"                                                              \
         "ldr   r5, [r7, #12]\n\t"                                              \
         "adds  r6, r7\n\t"                                                     \
@@ -1560,28 +1522,18 @@ typedef char ql__lrow_chk[offsetof(ql__edge, f) == 0 && offsetof(ql__edge, d) ==
 #else
 #define QL__NAKED __attribute__((naked, noinline, noclone))
 #endif
-QL__NAKED static void ql__lrows_m0(ql__lrow *s QL__UNUSED, const ql__walk *w QL__UNUSED,
-                                   const ql__tri *t QL__UNUSED)
-{
-    QL__LROWS_ASM("");
-}
-QL__NAKED static void ql__lrows_m0s(ql__lrow *s QL__UNUSED, const ql__walk *w QL__UNUSED,
-                                    const ql__tri *t QL__UNUSED)
-{
-    QL__LROWS_ASM("rev16 r1, r1\n\t");
-}
-
+/* One walk: the asm body ASM with the byte swap SWAP (or none). */
+#define QL__LROWS_FN(NAME, ASM, SWAP)                                            \
+    QL__NAKED static void NAME(ql__lrow *s QL__UNUSED, const ql__walk *w QL__UNUSED, \
+                               const ql__tri *t QL__UNUSED)                     \
+    {                                                                          \
+        ASM(SWAP);                                                             \
+    }
+QL__LROWS_FN(ql__lrows_m0, QL__LROWS_ASM, "")
+QL__LROWS_FN(ql__lrows_m0s, QL__LROWS_ASM, "rev16 r1, r1\n\t")
 /* The same for the flat walk, RGB565 and RGB565_BE (little-endian CPU). */
-QL__NAKED static void ql__lrowsf_m0(ql__lrow *s QL__UNUSED, const ql__walk *w QL__UNUSED,
-                                    const ql__tri *t QL__UNUSED)
-{
-    QL__LROWSF_ASM("");
-}
-QL__NAKED static void ql__lrowsf_m0s(ql__lrow *s QL__UNUSED, const ql__walk *w QL__UNUSED,
-                                     const ql__tri *t QL__UNUSED)
-{
-    QL__LROWSF_ASM("rev16 r4, r4\n\t");
-}
+QL__LROWS_FN(ql__lrowsf_m0, QL__LROWSF_ASM, "")
+QL__LROWS_FN(ql__lrowsf_m0s, QL__LROWSF_ASM, "rev16 r4, r4\n\t")
 
 typedef void (*ql__lrows_fn)(ql__lrow *, const ql__walk *, const ql__tri *);
 
