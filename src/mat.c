@@ -361,33 +361,61 @@ unsigned ql_clip_triangle(const ql_vec4 v[3], unsigned planes, ql_fix g,
 
 /*
  * floor((2^31 - 1) 2^32 / wn) for wn in [2^31, 2^32): the same bits as the
- * 32-step restoring division ql__divfrac(0x7FFFFFFF, wn, 32), from 32x32
- * products only.  Seed 2^15 floor((2^32 - 1) / (wn >> 16)) (ql__recip16:
- * relative error below 2^-14), one Newton step r += r (N - wn r) / 2^63
- * with the error term truncated to 32 bits (leaves r within a few units),
- * then the exact 64-bit remainder N - wn r moves r to the floor (each step
- * a 64-bit add and compare, inline on armv6-m).
+ * 32-step restoring division ql__divfrac(0x7FFFFFFF, wn, 32), from 32-bit
+ * products only.
+ *  1. u ~ 2^47 / wn from d = wn >> 16 in [2^15, 2^16): ql__recip16's linear
+ *     seed and its two truncated Newton steps, without its exact correction
+ *     (u in [2^15, 2^16) for every wn by an exhaustive host run; the clamp to
+ *     2^16 - 1 only keeps u 2^16 in 32 bits by construction).
+ *  2. r0 = u 2^16.  h = floor(wn r0 / 2^32) exactly, in two 32-bit products:
+ *     wn u = d u 2^16 + wl u (wl = wn & 0xFFFF; d u < 2^32 and wl u < 2^32
+ *     as u < 2^16), so h = d u + floor(wl u / 2^16).  With N = (2^31 - 1)
+ *     2^32, m = |2^31 - 1 - h| is |N - wn r0| / 2^32 to within one unit;
+ *     the seed leaves m < 2^17 (every wn, exhaustive host run: m < 96354).
+ *  3. With x = N / wn and eps = (N - wn r0) / N, x = r0 / (1 - eps) = r0 (1 +
+ *     eps + eps^2 + ...).  q = floor(u m / 2^15) ~ r0 |eps| (u m < 2^33 is
+ *     split as u (m >> 8) 2^8 + u (m & 255), products below 2^25 and 2^24;
+ *     the floor of the sum is exact; q < 2^16 96354 / 2^15 < 2^18), and the
+ *     second-order term q^2 / r0 is taken as ((q >> 2)^2) >> 28 ((q >> 2)^2
+ *     < 2^32).  The third order is below 2^32 |eps|^3 < 2^-10.  r = r0 +- q
+ *     + that lies in [floor - 3, floor + 3] for every wn (exhaustive host
+ *     run; the error left is the truncations and the 2^32 for r0 above).
+ *  4. The exact remainder N - wn r (one ql__umulhi and one muls, 64-bit add
+ *     and compare inline on armv6-m) moves r to the floor: at most 3 steps.
+ *  The result equals floor(N / wn) for every wn in [2^31, 2^32) (exhaustive
+ *  host run of this function against the 64-bit division).
  */
 static uint32_t ql__recip_w(uint32_t wn)
 {
     const uint64_t N = ((uint64_t)0x7FFFFFFFu) << 32;
-    uint32_t r = ql__recip16(wn >> 16) << 15;   /* (2^31 - 2^15, 2^32) */
-    uint64_t p = ql__umul64(wn, r);
-    if (p <= N) {
-        uint64_t d = N - p;                     /* < 2^50 */
-        r += ql__umulhi(r, (uint32_t)(d >> 18)) >> 13;
-    } else {
-        uint64_t d = p - N;
-        r -= ql__umulhi(r, (uint32_t)(d >> 18)) >> 13;
+    uint32_t d = wn >> 16, wl = wn & 0xFFFFu;
+    uint32_t u = 92521u - ((d * 61681u) >> 16), p, h, m, q, r;
+    uint64_t pp;
+    int i;
+    for (i = 0; i < 2; i++) {
+        p = d * u;
+        if (p <= 0x80000000u)
+            u += (u * ((0x80000000u - p) >> 12)) >> 19;
+        else
+            u -= (u * ((p - 0x80000000u) >> 12)) >> 19;
     }
-    p = ql__umul64(wn, r);
-    while (p > N) {                             /* r too big */
+    if (u > 0xFFFFu)
+        u = 0xFFFFu;
+    h = d * u + ((wl * u) >> 16);               /* floor(wn u 2^16 / 2^32) */
+    m = h <= 0x7FFFFFFFu ? 0x7FFFFFFFu - h : h - 0x7FFFFFFFu;
+    q = (u * (m >> 8) + ((u * (m & 255u)) >> 8)) >> 7;
+    if (h <= 0x7FFFFFFFu)                       /* r0 below x */
+        r = (u << 16) + q + (((q >> 2) * (q >> 2)) >> 28);
+    else
+        r = (u << 16) - q + (((q >> 2) * (q >> 2)) >> 28);
+    pp = ((uint64_t)ql__umulhi(wn, r) << 32) | (uint32_t)(wn * r);
+    while (pp > N) {                            /* r too big */
         r--;
-        p -= wn;
+        pp -= wn;
     }
-    while (N - p >= wn) {                       /* r too small */
+    while (N - pp >= wn) {                      /* r too small */
         r++;
-        p += wn;
+        pp += wn;
     }
     return r;
 }
@@ -411,14 +439,27 @@ static ql_fix ql__ndc(ql_fix c, uint32_t r, unsigned s)
  */
 static inline ql_fix ql__ndc_small(ql_fix c, uint32_t r, unsigned e)
 {
-    uint32_t q = ((ql__umulhi(ql__uabs(c) << (e - 6u), r) >> 8) + 1u) >> 1;
+    /* floor(cn r / 2^32) >> 8 without the low partial product first: with
+     * cn = ch 2^16 + cl and r = rh 2^16 + rl, cn r = ch rh 2^32 + (cl rh +
+     * ch rl) 2^16 + cl rl, so hi = ch rh + (cl rh >> 16) + (ch rl >> 16)
+     * falls short of floor(cn r / 2^32) by k in {0, 1, 2} (the dropped low
+     * halves sum below 3 2^16 before the shift).  When hi and hi + 2 share
+     * bits 8 and up, hi >> 8 is exact; else (1 case in 128) the exact high
+     * product decides (hi + 2 may wrap only for hi >= 2^32 - 2: that takes
+     * the exact path too). */
+    uint32_t cn = ql__uabs(c) << (e - 6u), ch = cn >> 16, cl = cn & 0xFFFFu;
+    uint32_t hi = ch * (r >> 16) + ((cl * (r >> 16)) >> 16) + ((ch * (r & 0xFFFFu)) >> 16), q;
+    if (((hi + 2u) ^ hi) >> 8)
+        hi = ql__umulhi(cn, r);
+    q = ((hi >> 8) + 1u) >> 1;
     return c < 0 ? -(ql_fix)q : (ql_fix)q;
 }
 
-/* Whether |c| < 2^(38 - e) (so ql__ndc_small applies), e in [7, 31]. */
-static bool ql__ndc_fits(ql_fix c, unsigned e)
+/* Whether |x|, |y| and |z| < 2^(38 - e) (so ql__ndc_small applies), e in
+ * [7, 31]: one shift of the three magnitudes or'ed. */
+static bool ql__ndc_fits3(ql_vec4 c, unsigned e)
 {
-    return (ql__uabs(c) >> (38u - e)) == 0;
+    return ((ql__uabs(c.x) | ql__uabs(c.y) | ql__uabs(c.z)) >> (38u - e)) == 0;
 }
 
 /* round((a + b) * k / 2^13), a and b Q16, k a pixel count, saturating. */
@@ -455,7 +496,7 @@ ql_screen_pos ql_viewport_map(const ql_viewport *vp, ql_vec4 clip)
     uint32_t r = ql__recip_w(wn);
     ql_fix nx, ny, nz;
     bool mapped = false;
-    if (e >= 7u && ql__ndc_fits(clip.x, e) && ql__ndc_fits(clip.y, e) && ql__ndc_fits(clip.z, e)) {
+    if (e >= 7u && ql__ndc_fits3(clip, e)) {
         nx = ql__ndc_small(clip.x, r, e);
         ny = ql__ndc_small(clip.y, r, e);
         nz = ql__ndc_small(clip.z, r, e);
