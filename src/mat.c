@@ -387,18 +387,18 @@ unsigned ql_clip_triangle(const ql_vec4 v[3], unsigned planes, ql_fix g,
  */
 static uint32_t ql__recip_w(uint32_t wn)
 {
-    const uint64_t N = ((uint64_t)0x7FFFFFFFu) << 32;
     uint32_t d = wn >> 16, wl = wn & 0xFFFFu;
-    uint32_t u = 92521u - ((d * 61681u) >> 16), p, h, m, q, r;
-    uint64_t pp;
-    int i;
-    for (i = 0; i < 2; i++) {
-        p = d * u;
-        if (p <= 0x80000000u)
-            u += (u * ((0x80000000u - p) >> 12)) >> 19;
-        else
-            u -= (u * ((p - 0x80000000u) >> 12)) >> 19;
-    }
+    uint32_t u = 92521u - ((d * 61681u) >> 16), p, h, m, q, r, t;
+    p = d * u;                                  /* the two steps, unrolled */
+    if (p <= 0x80000000u)
+        u += (u * ((0x80000000u - p) >> 12)) >> 19;
+    else
+        u -= (u * ((p - 0x80000000u) >> 12)) >> 19;
+    p = d * u;
+    if (p <= 0x80000000u)
+        u += (u * ((0x80000000u - p) >> 12)) >> 19;
+    else
+        u -= (u * ((p - 0x80000000u) >> 12)) >> 19;
     if (u > 0xFFFFu)
         u = 0xFFFFu;
     h = d * u + ((wl * u) >> 16);               /* floor(wn u 2^16 / 2^32) */
@@ -408,14 +408,21 @@ static uint32_t ql__recip_w(uint32_t wn)
         r = (u << 16) + q + (((q >> 2) * (q >> 2)) >> 28);
     else
         r = (u << 16) - q + (((q >> 2) * (q >> 2)) >> 28);
-    pp = ((uint64_t)ql__umulhi(wn, r) << 32) | (uint32_t)(wn * r);
-    while (pp > N) {                            /* r too big */
+    /* R = N - wn r = t 2^32 + L in two words: L = -(wn r) mod 2^32 and t =
+     * 2^31 - 1 - floor(wn r / 2^32) - [L != 0], read as signed (|R| < 4 wn,
+     * so t lies in [-4, 3]; every step below keeps it exact). */
+    m = wn * r;
+    t = 0x7FFFFFFFu - ql__umulhi(wn, r) - (m != 0u ? 1u : 0u);
+    m = 0u - m;
+    while (t >> 31) {                           /* R < 0: r too big */
         r--;
-        pp -= wn;
+        m += wn;
+        t += m < wn ? 1u : 0u;                  /* the carry of L + wn */
     }
-    while (N - pp >= wn) {                      /* r too small */
+    while (t != 0u || m >= wn) {                /* R >= wn: r too small */
         r++;
-        pp += wn;
+        t -= m < wn ? 1u : 0u;                  /* the borrow of L - wn */
+        m -= wn;
     }
     return r;
 }
