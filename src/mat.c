@@ -9,7 +9,6 @@
  */
 #include <qlight/mat.h>
 #include "ql_geom.h"
-#include "ql_raster.h"    /* ql__recip16 */
 
 void ql_mat4_identity(ql_mat4 *out)
 {
