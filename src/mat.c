@@ -9,6 +9,7 @@
  */
 #include <qlight/mat.h>
 #include "ql_geom.h"
+#include "ql_raster.h"    /* ql__recip16 (the reciprocal seed with a 64-bit multiply) */
 
 void ql_mat4_identity(ql_mat4 *out)
 {
@@ -360,8 +361,8 @@ unsigned ql_clip_triangle(const ql_vec4 v[3], unsigned planes, ql_fix g,
 
 /*
  * floor((2^31 - 1) 2^32 / wn) for wn in [2^31, 2^32): the same bits as the
- * 32-step restoring division ql__divfrac(0x7FFFFFFF, wn, 32), from 32-bit
- * products only.
+ * 32-step restoring division ql__divfrac(0x7FFFFFFF, wn, 32).  Without a
+ * 64-bit multiply (armv6-m), from 32-bit products only:
  *  1. u ~ 2^47 / wn from d = wn >> 16 in [2^15, 2^16): ql__recip16's linear
  *     seed and its two truncated Newton steps, without its exact correction
  *     (u in [2^15, 2^16) for every wn by an exhaustive host run; the clamp to
@@ -386,6 +387,30 @@ unsigned ql_clip_triangle(const ql_vec4 v[3], unsigned planes, ql_fix g,
  */
 static uint32_t ql__recip_w(uint32_t wn)
 {
+#if QL_CONFIG_WIDE_MUL
+    /* With a 64-bit multiply instruction (Cortex-M3/M4, RV32M, x86-64) the
+     * shorter way to the same bits: seed 2^15 floor((2^32 - 1) / (wn >> 16))
+     * (ql__recip16: relative error below 2^-14), one Newton step r += r (N -
+     * wn r) / 2^63 with the error term truncated to 32 bits (r within a few
+     * units), then the exact 64-bit remainder moves r to the floor. */
+    const uint64_t N = ((uint64_t)0x7FFFFFFFu) << 32;
+    uint32_t r = ql__recip16(wn >> 16) << 15;   /* (2^31 - 2^15, 2^32) */
+    uint64_t p = ql__umul64(wn, r);
+    if (p <= N)
+        r += ql__umulhi(r, (uint32_t)((N - p) >> 18)) >> 13;
+    else
+        r -= ql__umulhi(r, (uint32_t)((p - N) >> 18)) >> 13;
+    p = ql__umul64(wn, r);
+    while (p > N) {                             /* r too big */
+        r--;
+        p -= wn;
+    }
+    while (N - p >= wn) {                       /* r too small */
+        r++;
+        p += wn;
+    }
+    return r;
+#else
     uint32_t d = wn >> 16, wl = wn & 0xFFFFu;
     uint32_t u = 92521u - ((d * 61681u) >> 16), p, h, m, q, r, t;
     p = d * u;                                  /* the two steps, unrolled */
@@ -424,6 +449,7 @@ static uint32_t ql__recip_w(uint32_t wn)
         m -= wn;
     }
     return r;
+#endif
 }
 
 /* round(v * 2^16 / w)-style NDC: round(|c| * r / 2^s), saturating, signed. */
@@ -453,10 +479,15 @@ static inline ql_fix ql__ndc_small(ql_fix c, uint32_t r, unsigned e)
      * bits 8 and up, hi >> 8 is exact; else (1 case in 128) the exact high
      * product decides (hi + 2 may wrap only for hi >= 2^32 - 2: that takes
      * the exact path too). */
-    uint32_t cn = ql__uabs(c) << (e - 6u), ch = cn >> 16, cl = cn & 0xFFFFu;
-    uint32_t hi = ch * (r >> 16) + ((cl * (r >> 16)) >> 16) + ((ch * (r & 0xFFFFu)) >> 16), q;
+    uint32_t cn = ql__uabs(c) << (e - 6u), q;
+#if QL_CONFIG_WIDE_MUL
+    uint32_t hi = ql__umulhi(cn, r);            /* one instruction there */
+#else
+    uint32_t ch = cn >> 16, cl = cn & 0xFFFFu;
+    uint32_t hi = ch * (r >> 16) + ((cl * (r >> 16)) >> 16) + ((ch * (r & 0xFFFFu)) >> 16);
     if (((hi + 2u) ^ hi) >> 8)
         hi = ql__umulhi(cn, r);
+#endif
     q = ((hi >> 8) + 1u) >> 1;
     return c < 0 ? -(ql_fix)q : (ql_fix)q;
 }
