@@ -237,25 +237,23 @@ static QL_NOINLINE int ql__area_sign_wide(int32_t x1, int32_t y1, int32_t x2, in
 /* Whether the raster would draw the triangle at all: the exact sign of its
  * screen-space signed area (raster.h: < 0 is front), zero never, back
  * faces only with QL_DRAW_NO_CULL. */
-static inline bool ql__keep(const ql_draw_ctx *c, const ql_draw_vertex *a, const ql_draw_vertex *b,
-                            const ql_draw_vertex *d)
+static inline bool ql__keep(const ql_draw_vertex *a, const ql_draw_vertex *b, const ql_draw_vertex *d,
+                            bool small, bool nocull)
 {
     /* Vertices inside the guard band (outcode 0) have |x|, |y| < 2^25: the
      * differences cannot overflow. */
     int32_t x1 = b->x - a->x, y1 = b->y - a->y;
     int32_t x2 = d->x - a->x, y2 = d->y - a->y;
-    int s;
-    /* Differences below 2^15 (2048 px): both products below 2^30, exact in int32. */
-    if ((uint32_t)x1 + 0x7FFFu < 0xFFFFu && (uint32_t)y1 + 0x7FFFu < 0xFFFFu &&
-        (uint32_t)x2 + 0x7FFFu < 0xFFFFu && (uint32_t)y2 + 0x7FFFu < 0xFFFFu) {
-        int32_t ar = x1 * y2 - x2 * y1;
-        s = ar == 0 ? 0 : ar < 0 ? -1 : 1;
-    } else {
-        s = ql__area_sign_wide(x1, y1, x2, y2);
-    }
-    if (s == 0)
-        return false;
-    return s < 0 || (c->p.flags & QL_DRAW_NO_CULL);
+    int32_t ar;
+    /* Differences below 2^15 (2048 px; small: the caller knows they are):
+     * both products below 2^30, exact in int32. */
+    if (small || ((uint32_t)x1 + 0x7FFFu < 0xFFFFu && (uint32_t)y1 + 0x7FFFu < 0xFFFFu &&
+        (uint32_t)x2 + 0x7FFFu < 0xFFFFu && (uint32_t)y2 + 0x7FFFu < 0xFFFFu))
+        ar = x1 * y2 - x2 * y1;
+    else
+        ar = ql__area_sign_wide(x1, y1, x2, y2);
+    /* front (negative) always; back only without culling; degenerate never */
+    return ar < 0 || (ar != 0 && nocull);
 }
 
 /* Flat colour: centroid and geometric normal of the world triangle. */
@@ -525,7 +523,7 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
          * edge difference does too and the winding products fit int32
          * (ql__keep's test without its range checks). */
         bool small = xmin > xmax || ((uint32_t)(xmax - xmin) < 0x8000u && (uint32_t)(ymax - ymin) < 0x8000u);
-        bool cull = !(p->flags & QL_DRAW_NO_CULL);
+        bool nocull = (p->flags & QL_DRAW_NO_CULL) != 0;
         for (t = 0; t < ntri; t++, ix += 3) {
             uint32_t a = ix[0], b = ix[1], d = ix[2];
             ql_draw_vertex *pa, *pb, *pd;
@@ -539,13 +537,8 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
                 clipped++;              /* clipped later, on every band (full rows) */
             } else {
                 int32_t lo, hi;
-                if (small) {
-                    int32_t ar = (pb->x - pa->x) * (pd->y - pa->y) - (pd->x - pa->x) * (pb->y - pa->y);
-                    if (ar >= 0 && (ar == 0 || cull))
-                        continue;
-                } else if (!ql__keep(ctx, pa, pb, pd)) {
+                if (!ql__keep(pa, pb, pd, small, nocull))
                     continue;
-                }
                 /* ql_raster_rows' rows (those whose centre 16 r + 8 lies
                  * in [lo, hi), clipped to [0, height]), in 32 bits: inside
                  * the guard band |y| < 2^25, so floor((y + 7) / 16) is a
@@ -894,7 +887,7 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
                 px += ql__draw_clipped(ctx, &j.bv, &j.st, vi);
                 continue;
             }
-            if (!ql__keep(ctx, &d[0], &d[1], &d[2]))
+            if (!ql__keep(&d[0], &d[1], &d[2], false, (ctx->p.flags & QL_DRAW_NO_CULL) != 0))
                 continue;
             for (k = 0; k < 3; k++)
                 d[k] = *ql__cached(ctx, vi[k], true);
@@ -907,7 +900,7 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
             px += ql__draw_clipped(ctx, &j.bv, &j.st, vi);
             continue;
         }
-        if (!ql__keep(ctx, &d[0], &d[1], &d[2]))
+        if (!ql__keep(&d[0], &d[1], &d[2], false, (ctx->p.flags & QL_DRAW_NO_CULL) != 0))
             continue;
         for (k = 0; k < 3; k++)
             ql__vattr(ctx, vi[k], &d[k]);

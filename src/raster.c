@@ -726,7 +726,8 @@ QL__SPAN ql__span_g565(const ql__tri *t, int32_t y, int32_t xl, int32_t xr,
  * The same loop for the usual triangle (ql__tri_exact's "lean" case: depth
  * test on, every span inside the screen's columns and shorter than
  * QL__CHUNK), the byte swap a constant: no clamping, chunking or tests
- * left in the row walk.  The same pixels as ql__span_g565.
+ * left in the row walk.  The same pixels as ql__span_g565.  (armv6-m builds
+ * with QL__ASM_M0 walk these triangles in ql__lrows_m0 instead.)
  */
 QL__ALWAYS_INLINE void ql__span_g565z(const ql__tri *t, int32_t xl, int32_t xr, uint8_t *rowp,
                                       uint16_t *zp, bool swap)
@@ -739,9 +740,6 @@ QL__ALWAYS_INLINE void ql__span_g565z(const ql__tri *t, int32_t xl, int32_t xr, 
     uint32_t rb = ((r >> 5) << 16) + (b >> 5), gw = g << 10;
     uint8_t *pe = rowp + 2 * xr, *ze = (uint8_t *)(zp + xr);
     int32_t off = -2 * (xr - xl);
-#if QL__ASM_M0
-    QL__G565_ASM_RUN(swap);
-#else
     do {
         uint32_t zz = z >> 8;
         if (zz < QL__AT16(ze, off)) {
@@ -754,7 +752,6 @@ QL__ALWAYS_INLINE void ql__span_g565z(const ql__tri *t, int32_t xl, int32_t xr, 
         gw += ggw;
         off += 2;
     } while (off);
-#endif
 }
 
 /* Gouraud, RGB888, no gamma, safe triangle. */
