@@ -51,6 +51,8 @@ LIB := $(BUILD)/libqlight.a
 # The host port (ports/host): its own library; parts add to HOST_SRCS.
 HOST_SRCS := ports/host/ref/ref.c
 HOST_LIB := $(BUILD)/libqlight-host.a
+# The generated meshes (teapot), built by mk/scene.mk.
+ASSETS_LIB := $(BUILD)/libqlight-assets.a
 
 # Test binaries: TEST_CORE_BINS run in every variant of the suite (including
 # the 16x16-partial-product build), TEST_BINS in the main and sanitizer runs.

@@ -14,10 +14,9 @@
 LINUX_PORT_SRCS := ports/linux/spidev.c ports/linux/panel_bus.c ports/linux/errmsg.c ports/linux/gpio_common.c
 PANEL_DEMO_SRCS := examples/linux/qlight-panel.c examples/linux/scene_teapot.c
 GPIOD2_DIR := $(BUILD)/gpiod2
-# The demo shows the named scenes, so it links the teapot (mk/scene.mk's
-# ASSETS_LIB; named here because that file is read after this one and
-# prerequisites are expanded when a rule is read).
-QLL_ASSETS := $(BUILD)/libqlight-assets.a
+# The demo shows the named scenes, so it links the teapot (ASSETS_LIB, set
+# in the Makefile before mk/*.mk are read).
+QLL_ASSETS := $(ASSETS_LIB)
 
 # One variant of the port and demo.
 #   $(1) name (objects in $(BUILD)/linux/$(1))   $(2) PKG_CONFIG_PATH for libgpiod ('' = system)

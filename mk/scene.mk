@@ -13,7 +13,8 @@ TEAPOT_GEN := $(BUILD)/tools/teapot_gen
 TEAPOT_INC := $(BUILD)/gen
 TEAPOT_C := $(TEAPOT_INC)/teapot.c
 TEAPOT_H := $(TEAPOT_INC)/teapot.h
-ASSETS_LIB := $(BUILD)/libqlight-assets.a
+# ASSETS_LIB (the generated meshes' library) is set in the Makefile, before
+# mk/*.mk, so parts included earlier (bench-raster.mk) see it.
 
 $(TEAPOT_GEN): tools/teapot_gen.c tools/teapot_patches.h
 	@mkdir -p $(dir $@)
