@@ -448,6 +448,7 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
     ctx->cache_mask = 0;
     ctx->block_tris = 0;
     ctx->tri_sub = 0;
+    ctx->carry = 0;
     if (!p || !p->mesh || width < 1 || height < 1 || width > QL_SCREEN_MAX || height > QL_SCREEN_MAX ||
         (p->shading != QL_SHADE_FLAT && p->shading != QL_SHADE_GOURAUD && p->shading != QL_SHADE_PHONG))
         return QL_DRAW_ERR_PARAM;
@@ -723,15 +724,25 @@ static const ql_draw_vertex *ql__cached(const ql_draw_ctx *c, uint32_t vi, bool 
  * outside the arrays).  A vertex is marked used only by a kept triangle
  * with all three inside the clip planes, so three used vertices are drawn
  * directly, without a look at their outcodes. */
-static uint32_t ql__draw_kept(ql__band_job *j, const ql_index *ix)
+static uint32_t ql__draw_kept(ql__band_job *j, const ql_index *ix, uint32_t k)
 {
     uint32_t nv = j->nv, a = ix[0], b = ix[1], d = ix[2];
     const ql_draw_vertex *pa, *pb, *pd;
     if (a >= nv || b >= nv || d >= nv)
         return 0;
     pa = j->v + a; pb = j->v + b; pd = j->v + d;
-    if (pa->used & pb->used & pd->used)
-        return ql__draw_tri(j, pa, pb, pd);
+    if (pa->used & pb->used & pd->used) {
+        uint32_t px;
+        if (!j->bv.cy)
+            return ql__draw_tri(j, pa, pb, pd);
+        /* set up by the band above, or set up here (and maybe kept) */
+        if (ql__carry_maybe(j->bv.cy, k) && ql__carry_draw(&j->bv, &j->st, k, &px))
+            return px;
+        j->bv.cid = k;
+        px = ql__draw_tri(j, pa, pb, pd);
+        j->bv.cid = QL__NOCARRY;
+        return px;
+    }
     if (pa->clip | pb->clip | pd->clip) {
         uint32_t vi[3];
         vi[0] = a; vi[1] = b; vi[2] = d;
@@ -749,7 +760,7 @@ static uint32_t ql__band_tris(ql__band_job *j, const ql_draw_tri *t, const ql_dr
          * with short loads on Thumb-1 */
         if ((uint16_t)t->row1 <= u0 || (uint16_t)t->row0 >= u1 || t->tri >= j->nt)
             continue;
-        px += ql__draw_kept(j, j->idx + 3u * t->tri);
+        px += ql__draw_kept(j, j->idx + 3u * t->tri, (uint32_t)(t - j->c->tris));
     }
     return px;
 }
@@ -848,8 +859,11 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
     /* y0 below 0 meets the same stored rows as 0 */
     j.u0 = y0 > 0 ? (uint32_t)y0 : 0u;
     j.u1 = (uint32_t)y1;
-    if (ctx->verts)
+    if (ctx->verts) {
+        if (ctx->carry)
+            j.bv.cy = ql__carry_band(ctx->carry, ctx, &j.bv, (unsigned)j.st.shading);
         return ql__band_buffered(&j);
+    }
     /* Per-band vertex work. */
     memo = ctx->memo;
     if (memo) {
@@ -907,6 +921,26 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
         px += ql__draw_tri(&j, &d[0], &d[1], &d[2]);
     }
     return px;
+}
+
+void ql_draw_set_carry(ql_draw_ctx *ctx, uint32_t *words, uint32_t count)
+{
+    if (!ctx)
+        return;
+    ctx->carry = 0;
+    if (words && count >= QL_DRAW_CARRY_MIN && ql__carry_init(words, count, ctx))
+        ctx->carry = words;
+}
+
+void ql_draw_get_carry_figures(const ql_draw_ctx *ctx, ql_draw_carry_figures *out)
+{
+    uint32_t f[3];
+    if (!out)
+        return;
+    ql__carry_figures(ctx ? ctx->carry : 0, f);
+    out->reused = f[0];
+    out->stored = f[1];
+    out->dropped = f[2];
 }
 
 void ql_draw_set_memo(ql_draw_ctx *ctx, uint8_t *memo, uint32_t bytes)

@@ -20,7 +20,14 @@ typedef struct {
     unsigned  bpp;
     bool      dither;
     const uint16_t *gamma;
+    /* Set-ups carried between bands (draw.c with ql_draw_set_carry): the
+     * buffer this band reads and writes, or NULL; cid the number of the
+     * triangle being drawn whose set-up may be kept (QL__NOCARRY: none). */
+    uint32_t *cy;
+    uint32_t  cid;
 } ql__bandv;
+
+#define QL__NOCARRY 0xFFFFFFFFu
 
 /* False for an invalid band (then r0 == r1); a valid band may still have
  * no on-screen rows (r0 == r1). */
@@ -36,6 +43,37 @@ bool ql__band_view(const ql_band *b, ql__bandv *v);
 uint32_t ql__raster_tri_view(const ql__bandv *v, const ql_raster_state *st,
                              const ql_raster_vertex *v0, const ql_raster_vertex *v1,
                              const ql_raster_vertex *v2);
+
+/*
+ * Carried set-ups (raster.c).  A carry buffer is uint32_t words: a header,
+ * then two halves; each band reads the set-ups the band above it stored
+ * in one half (in triangle order) and stores, in the other, those of its
+ * triangles that go on below it.  ql__carry_init: a new frame (false when
+ * the buffer is too small to be worth it).  ql__carry_band: at the start
+ * of a band with view v, from the owner (the draw context); returns the
+ * buffer to put in v->cy, or NULL.  ql__carry_draw: triangle id from its
+ * carried set-up when the band above stored it (*px its pixels, as
+ * ql__raster_tri_view would count them); false: draw it afresh.
+ */
+#define QL__CARRY_HDR 16u
+/* header words */
+enum {
+    QL__H_MAGIC, QL__H_OWNER, QL__H_NEXT, QL__H_KEY, QL__H_W, QL__H_GAMMA, QL__H_HALF,
+    QL__H_RDH, QL__H_RD, QL__H_RDEND, QL__H_WR, QL__H_CONT, QL__H_REUSED, QL__H_STORED,
+    QL__H_DROPPED
+};
+bool ql__carry_init(uint32_t *words, uint32_t count, const void *owner);
+uint32_t *ql__carry_band(uint32_t *words, const void *owner, const ql__bandv *v, unsigned shading);
+bool ql__carry_draw(const ql__bandv *v, const ql_raster_state *st, uint32_t id, uint32_t *px);
+void ql__carry_figures(const uint32_t *words, uint32_t out[3]);
+
+/* Whether ql__carry_draw may find triangle id: the next stored set-up is
+ * that of id or of one before it (entries come in triangle order). */
+QL_INLINE bool ql__carry_maybe(const uint32_t *h, uint32_t id)
+{
+    uint32_t rd = h[QL__H_RD];
+    return rd < h[QL__H_RDEND] && h[QL__CARRY_HDR + h[QL__H_RDH] * h[QL__H_HALF] + rd] <= id;
+}
 
 /*
  * floor((2^32 - 1) / d) for d in [2^15, 2^16), exact, with 32-bit products

@@ -426,6 +426,14 @@ typedef struct {
 } ql__pvec;
 
 typedef struct {
+    ql__pvec pv[QL__PV];
+    int32_t pcl[QL_PREP_MAX_LIGHTS][3], pcv[3];
+    int8_t pli[QL_PREP_MAX_LIGHTS]; /* light i: its pv index, or -1: constant pcl[i] */
+    int8_t pvi;               /* V: pv index, or -1: constant pcv */
+    uint8_t pnv;              /* vectors in pv */
+} ql__pinc;
+
+typedef struct {
     /* What the row walks touch first: small offsets (one Thumb-1 load). */
     const ql__bandv *v;
     const ql_raster_state *st;
@@ -445,13 +453,7 @@ typedef struct {
     union {
         ql__plane ch[3];      /* Gouraud: levels << 16 (or I << 8 with gamma) */
         ql__plane ph[6];      /* Phong, ql_shade per pixel: normal, position, << fb */
-        struct {              /* Phong, incremental spans */
-            ql__pvec pv[QL__PV];
-            int32_t pcl[QL_PREP_MAX_LIGHTS][3], pcv[3];
-            int8_t pli[QL_PREP_MAX_LIGHTS]; /* light i: its pv index, or -1: constant pcl[i] */
-            int8_t pvi;       /* V: pv index, or -1: constant pcv */
-            uint8_t pnv;      /* vectors in pv */
-        } pi;
+        ql__pinc pi;          /* Phong, incremental spans */
     } u;
     ql__geom g;
     uint32_t lev[3];
@@ -1672,6 +1674,212 @@ QL_INLINE int32_t ql__pclamp(ql_fix a, unsigned fb)
     return (a > lim ? lim : a < -lim ? -lim : a) * (1 << fb);
 }
 
+/* ------------------------------------------------------ carried set-ups */
+
+/*
+ * A triangle that goes on below its band has its set-up (sorted vertices,
+ * planes, flags: everything but the edges, which depend on the band's first
+ * row) stored as words in the carry buffer for the band below, which then
+ * starts its walk there instead of setting it up again.  The set-up does
+ * not depend on the band (only on the triangle, the raster state and the
+ * band's format, width, depth buffer, gamma and dither, which the buffer's
+ * header keys), so the pixels are the same bits either way.
+ */
+enum { QL__E_ID, QL__E_META, QL__E_X, QL__E_Y = QL__E_X + 3, QL__E_Z = QL__E_Y + 3, QL__E_U = QL__E_Z + 4 };
+#define QL__CARRY_MAGIC 0x716C6379u     /* "qlcy" */
+/* entry flags (QL__E_META bits 24..31) */
+#define QL__CF_LONGLEFT 1u
+#define QL__CF_LEAN     2u
+#define QL__CF_ZTEST    4u
+#define QL__CF_SAFE     8u
+#define QL__CF_FAST     16u
+#define QL__CF_PINC     32u
+
+static uint32_t ql__ptr_hash(const void *p)
+{
+    uintptr_t u = (uintptr_t)p;
+    return (uint32_t)u ^ (uint32_t)(u >> 16 >> 16);
+}
+
+static uint32_t *ql__cput_plane(uint32_t *w, const ql__plane *p)
+{
+    w[0] = p->a;
+    w[1] = p->gx;
+    w[2] = p->gy;
+    w[3] = p->gx5;
+    return w + 4;
+}
+
+static const uint32_t *ql__cget_plane(const uint32_t *w, ql__plane *p)
+{
+    p->a = w[0];
+    p->gx = w[1];
+    p->gy = w[2];
+    p->gx5 = w[3];
+    return w + 4;
+}
+
+/* n int8 values, four a word, and back (no implementation-defined casts). */
+#define QL__I8_WORDS(n) (((n) + 3u) / 4u)
+static uint32_t *ql__cput_i8s(uint32_t *w, const int8_t *b, unsigned n)
+{
+    unsigned i, j;
+    for (i = 0; i < n; i += 4) {
+        uint32_t x = 0;
+        for (j = 0; j < 4 && i + j < n; j++)
+            x |= (uint32_t)(uint8_t)b[i + j] << (8 * j);
+        *w++ = x;
+    }
+    return w;
+}
+
+static const uint32_t *ql__cget_i8s(const uint32_t *w, int8_t *b, unsigned n)
+{
+    unsigned i, j;
+    for (i = 0; i < n; i += 4, w++)
+        for (j = 0; j < 4 && i + j < n; j++) {
+            int x = (int)((*w >> (8 * j)) & 0xFFu);
+            b[i + j] = (int8_t)(x >= 128 ? x - 256 : x);
+        }
+    return w;
+}
+
+/* The words of t's stored shading part. */
+#define QL__CW_PINC (3u * QL_PREP_MAX_LIGHTS + 3u + QL__I8_WORDS(QL_PREP_MAX_LIGHTS) + 1u)
+#define QL__CW_STRI QL__I8_WORDS(2u + QL_PREP_MAX_LIGHTS)
+
+/* Words of t's shading part. */
+static uint32_t ql__carry_words(const ql__tri *t, unsigned shading)
+{
+    switch (shading) {
+    case QL_SHADE_GOURAUD: return 12u + 5u;
+    case QL_SHADE_PHONG:
+        return t->pinc ? QL__CW_PINC + 13u * (uint32_t)t->u.pi.pnv : 24u + 2u + QL__CW_STRI;
+    default: return 4u;
+    }
+}
+
+/* Store t (set up, not yet walked) for the band below, when there is room. */
+static void ql__carry_put(const ql__bandv *v, uint32_t id, const ql__tri *t, const int32_t sx[3],
+                          const int32_t sy[3], bool longleft, bool lean, unsigned shading)
+{
+    uint32_t *h = v->cy, *e, *w, n = QL__E_U + ql__carry_words(t, shading), k;
+    unsigned fl = (longleft ? QL__CF_LONGLEFT : 0u) | (lean ? QL__CF_LEAN : 0u) |
+                  (t->ztest ? QL__CF_ZTEST : 0u) | (t->safe ? QL__CF_SAFE : 0u) |
+                  (t->fast ? QL__CF_FAST : 0u) | (t->pinc ? QL__CF_PINC : 0u);
+    if (n > h[QL__H_HALF] - h[QL__H_WR]) {
+        h[QL__H_DROPPED]++;
+        return;
+    }
+    e = h + QL__CARRY_HDR + (h[QL__H_RDH] ^ 1u) * h[QL__H_HALF] + h[QL__H_WR];
+    e[QL__E_ID] = id;
+    e[QL__E_META] = n | (uint32_t)shading << 16 | (uint32_t)fl << 24;
+    for (k = 0; k < 3; k++) {
+        e[QL__E_X + k] = (uint32_t)sx[k];
+        e[QL__E_Y + k] = (uint32_t)sy[k];
+    }
+    w = ql__cput_plane(e + QL__E_Z, &t->z);
+    switch (shading) {
+    case QL_SHADE_GOURAUD:
+        for (k = 0; k < 3; k++)
+            w = ql__cput_plane(w, &t->u.ch[k]);
+        w[0] = t->grb;
+        w[1] = t->ggw;
+        w[2] = t->lev[0];
+        w[3] = t->lev[1];
+        w[4] = t->lev[2];
+        break;
+    case QL_SHADE_PHONG:
+        if (t->pinc) {
+            const ql__pinc *pi = &t->u.pi;
+            for (k = 0; k < 3u * QL_PREP_MAX_LIGHTS; k++)
+                *w++ = (uint32_t)pi->pcl[k / 3u][k % 3u];
+            for (k = 0; k < 3; k++)
+                *w++ = (uint32_t)pi->pcv[k];
+            w = ql__cput_i8s(w, pi->pli, QL_PREP_MAX_LIGHTS);
+            *w++ = (uint32_t)(uint8_t)pi->pvi | (uint32_t)pi->pnv << 8;
+            for (k = 0; k < pi->pnv; k++) {
+                unsigned j;
+                for (j = 0; j < 3; j++)
+                    w = ql__cput_plane(w, &pi->pv[k].pl[j]);
+                *w++ = pi->pv[k].sh0;
+            }
+        } else {
+            int8_t b[2 + QL_PREP_MAX_LIGHTS];
+            for (k = 0; k < 6; k++)
+                w = ql__cput_plane(w, &t->u.ph[k]);
+            *w++ = t->fbn;
+            *w++ = t->fbp;
+            b[0] = t->stri.sh_n;
+            b[1] = t->stri.sh_v;
+            for (k = 0; k < QL_PREP_MAX_LIGHTS; k++)
+                b[2 + k] = t->stri.sh_l[k];
+            (void)ql__cput_i8s(w, b, 2u + QL_PREP_MAX_LIGHTS);
+        }
+        break;
+    default:
+        for (k = 0; k < 4; k++)
+            w[k] = t->flat[k];
+        break;
+    }
+    h[QL__H_WR] += n;
+    h[QL__H_STORED]++;
+}
+
+/* The row walk of a set-up triangle over the band's rows [ra, rb) (rm:
+ * the middle vertex's row): its edges at row ra, then the walker of its
+ * kind. */
+QL__ALWAYS_INLINE uint32_t ql__tri_run(ql__tri *t, ql__walk *w, const ql_raster_state *st, int32_t x0,
+                                        int32_t ytop, int32_t ra, int32_t rm, int32_t rb, bool lean)
+{
+    const ql__bandv *v = t->v;
+    w->ra = ra;
+    w->rm = rm;
+    w->rb = rb;
+    ql__edge_init(&w->el, x0, ytop, w->xb, w->yb, ra);
+    if (ra < rm)
+        ql__edge_init(&w->es, x0, ytop, w->xm, w->ym, ra);
+    else
+        ql__edge_init(&w->es, w->xm, w->ym, w->xb, w->yb, ra);
+    switch (st->shading) {
+    case QL_SHADE_GOURAUD:
+        if (t->safe && !v->dither && !v->gamma && v->bpp == 2) {
+#if QL__ASM_M0
+            /* (another stride: the general walk, the same pixels) */
+            if (lean && v->stride == 2u * (size_t)v->w)
+                return ql__rows_g565m0(t, w);
+#else
+            if (lean)
+                return t->swap ? ql__rows_g565zs(t, w) : ql__rows_g565z(t, w);
+#endif
+            return ql__rows_g565(t, w);
+        }
+        if (t->safe && !v->gamma && v->fmt == QL_FMT_RGB888)
+            return ql__rows_g888(t, w);
+        return ql__rows_gany(t, w);
+    case QL_SHADE_PHONG:
+        if (t->pinc) {
+            /* the layout N, V, L1 [, L2]: a local viewer and point lights only */
+            bool pl = QL__SPECIALISE && t->u.pi.pvi == 1 && t->u.pi.pnv == 2u + st->prep->light_count;
+            if (pl && t->u.pi.pnv == 3)
+                return ql__rows_pinc3(t, w);
+            if (pl && t->u.pi.pnv == 4)
+                return ql__rows_pinc4(t, w);
+            return ql__rows_pinc(t, w);
+        }
+        return ql__rows_phong(t, w);
+    default:
+#if QL__ASM_M0
+        if (lean && !v->dither && v->bpp == 2 && v->stride == 2u * (size_t)v->w)
+            return ql__rows_flatm0(t, w);
+#else
+        if (lean && !v->dither && v->bpp == 2)
+            return ql__rows_flatz(t, w);
+#endif
+        return ql__rows_flat(t, w);
+    }
+}
+
 /*
  * The exact path: every coordinate below QL__EXACT in magnitude.
  * want: 0 = any winding, -1 / +1: draw only if the orientation
@@ -1726,6 +1934,7 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
     t.st = st;
     t.ztest = st->depth_test && v->depth;
     t.pinc = false;
+    t.fast = false;
     {
         const uint16_t probe = 1;
         t.little = *(const uint8_t *)&probe == 1;
@@ -1861,57 +2070,184 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
         break;
     }
 
-    /* Walk the rows: the long edge v0-v2 on one side, v0-v1 then v1-v2. */
     w.longleft = o > 0;
-    w.ra = ra;
-    w.rm = rm;
-    w.rb = rb;
     w.xm = s[1]->x;
     w.ym = ymid;
     w.xb = s[2]->x;
     w.yb = ybot;
-    ql__edge_init(&w.el, x0, ytop, s[2]->x, ybot, ra);
-    if (ra < rm)
-        ql__edge_init(&w.es, x0, ytop, s[1]->x, ymid, ra);
-    else
-        ql__edge_init(&w.es, s[1]->x, ymid, s[2]->x, ybot, ra);
-    switch (st->shading) {
-    case QL_SHADE_GOURAUD:
-        if (t.safe && !v->dither && !v->gamma && v->bpp == 2) {
-#if QL__ASM_M0
-            /* (another stride: the general walk, the same pixels) */
-            if (lean && v->stride == 2u * (size_t)v->w)
-                return ql__rows_g565m0(&t, &w);
-#else
-            if (lean)
-                return t.swap ? ql__rows_g565zs(&t, &w) : ql__rows_g565z(&t, &w);
-#endif
-            return ql__rows_g565(&t, &w);
+    if (v->cy && v->cid != QL__NOCARRY && rb < ql__rowc(ybot) && rb < v->h &&
+        (st->shading != QL_SHADE_FLAT || !v->dither)) {
+        int32_t sx[3], sy[3];
+        for (k = 0; k < 3; k++) {
+            sx[k] = s[k]->x;
+            sy[k] = s[k]->y;
         }
-        if (t.safe && !v->gamma && v->fmt == QL_FMT_RGB888)
-            return ql__rows_g888(&t, &w);
-        return ql__rows_gany(&t, &w);
+        ql__carry_put(v, v->cid, &t, sx, sy, w.longleft, lean, st->shading);
+    }
+    return ql__tri_run(&t, &w, st, x0, ytop, ra, rm, rb, lean);
+}
+
+/* ----------------------------------------------- carried set-ups: bands */
+
+bool ql__carry_init(uint32_t *h, uint32_t count, const void *owner)
+{
+    uint32_t k;
+    if (!h || count < QL__CARRY_HDR + 2u)
+        return false;
+    for (k = 0; k < QL__CARRY_HDR; k++)
+        h[k] = 0;
+    h[QL__H_MAGIC] = QL__CARRY_MAGIC;
+    h[QL__H_OWNER] = ql__ptr_hash(owner);
+    h[QL__H_HALF] = (count - QL__CARRY_HDR) / 2u;
+    return true;
+}
+
+uint32_t *ql__carry_band(uint32_t *h, const void *owner, const ql__bandv *v, unsigned shading)
+{
+    uint32_t key = (uint32_t)v->fmt | (v->dither ? 0x100u : 0u) | (v->depth ? 0x200u : 0u) |
+                   (uint32_t)shading << 12;
+    uint32_t gh = ql__ptr_hash(v->gamma);
+    if (!h || h[QL__H_MAGIC] != QL__CARRY_MAGIC || h[QL__H_OWNER] != ql__ptr_hash(owner))
+        return 0;
+    if (h[QL__H_CONT] && h[QL__H_NEXT] == (uint32_t)v->y0 && h[QL__H_KEY] == key &&
+        h[QL__H_W] == (uint32_t)v->w && h[QL__H_GAMMA] == gh) {
+        /* the band below the last one: read what it stored */
+        h[QL__H_RDH] ^= 1u;
+        h[QL__H_RDEND] = h[QL__H_WR];
+    } else {
+        h[QL__H_RDEND] = 0;
+    }
+    h[QL__H_RD] = 0;
+    h[QL__H_WR] = 0;
+    h[QL__H_CONT] = 1;
+    h[QL__H_NEXT] = (uint32_t)v->r1;
+    h[QL__H_KEY] = key;
+    h[QL__H_W] = (uint32_t)v->w;
+    h[QL__H_GAMMA] = gh;
+    return h;
+}
+
+bool ql__carry_draw(const ql__bandv *v, const ql_raster_state *st, uint32_t id, uint32_t *px)
+{
+    uint32_t *h = v->cy;
+    const uint32_t *base, *e, *w;
+    uint32_t rd, end, meta, k;
+    unsigned fl, shading;
+    int32_t sx[3], sy[3], ra, rm, rb;
+    ql__tri t;
+    ql__walk wk;
+    if (!h)
+        return false;
+    base = h + QL__CARRY_HDR + h[QL__H_RDH] * h[QL__H_HALF];
+    rd = h[QL__H_RD];
+    end = h[QL__H_RDEND];
+    /* entries come in triangle order: skip those of triangles passed over */
+    while (rd < end && base[rd + QL__E_ID] < id)
+        rd += base[rd + QL__E_META] & 0xFFFFu;
+    if (rd >= end || base[rd + QL__E_ID] != id) {
+        h[QL__H_RD] = rd;
+        return false;
+    }
+    e = base + rd;
+    meta = e[QL__E_META];
+    h[QL__H_RD] = rd + (meta & 0xFFFFu);
+    shading = (meta >> 16) & 0xFFu;
+    fl = meta >> 24;
+    if (shading != (unsigned)st->shading)
+        return false;
+    for (k = 0; k < 3; k++) {
+        sx[k] = (int32_t)e[QL__E_X + k];
+        sy[k] = (int32_t)e[QL__E_Y + k];
+    }
+    ra = ql__rowc(sy[0]);
+    rm = ql__rowc(sy[1]);
+    rb = ql__rowc(sy[2]);
+    if (ra < v->r0) ra = v->r0;
+    if (rb > v->r1) rb = v->r1;
+    *px = 0;
+    if (ra >= rb)
+        return true;
+    t.v = v;
+    t.st = st;
+    t.ztest = (fl & QL__CF_ZTEST) != 0;
+    t.safe = (fl & QL__CF_SAFE) != 0;
+    t.fast = (fl & QL__CF_FAST) != 0;
+    t.pinc = (fl & QL__CF_PINC) != 0;
+    {
+        const uint16_t probe = 1;
+        t.little = *(const uint8_t *)&probe == 1;
+        t.swap = v->fmt == QL_FMT_RGB565_BE && t.little;
+    }
+    w = ql__cget_plane(e + QL__E_Z, &t.z);
+    switch (shading) {
+    case QL_SHADE_GOURAUD:
+        for (k = 0; k < 3; k++)
+            w = ql__cget_plane(w, &t.u.ch[k]);
+        t.grb = w[0];
+        t.ggw = w[1];
+        t.lev[0] = w[2];
+        t.lev[1] = w[3];
+        t.lev[2] = w[4];
+        break;
     case QL_SHADE_PHONG:
         if (t.pinc) {
-            /* the layout N, V, L1 [, L2]: a local viewer and point lights only */
-            bool pl = QL__SPECIALISE && t.u.pi.pvi == 1 && t.u.pi.pnv == 2u + st->prep->light_count;
-            if (pl && t.u.pi.pnv == 3)
-                return ql__rows_pinc3(&t, &w);
-            if (pl && t.u.pi.pnv == 4)
-                return ql__rows_pinc4(&t, &w);
-            return ql__rows_pinc(&t, &w);
+            ql__pinc *pi = &t.u.pi;
+            for (k = 0; k < 3u * QL_PREP_MAX_LIGHTS; k++)
+                pi->pcl[k / 3u][k % 3u] = (int32_t)*w++;
+            for (k = 0; k < 3; k++)
+                pi->pcv[k] = (int32_t)*w++;
+            w = ql__cget_i8s(w, pi->pli, QL_PREP_MAX_LIGHTS);
+            {
+                int8_t b[1];
+                (void)ql__cget_i8s(w, b, 1);
+                pi->pvi = b[0];
+            }
+            pi->pnv = (uint8_t)((*w++ >> 8) & 0xFFu);
+            if (pi->pnv > QL__PV)
+                return false;
+            for (k = 0; k < pi->pnv; k++) {
+                unsigned j;
+                for (j = 0; j < 3; j++)
+                    w = ql__cget_plane(w, &pi->pv[k].pl[j]);
+                pi->pv[k].sh0 = *w++;
+            }
+        } else {
+            int8_t b[2 + QL_PREP_MAX_LIGHTS];
+            for (k = 0; k < 6; k++)
+                w = ql__cget_plane(w, &t.u.ph[k]);
+            t.fbn = *w++;
+            t.fbp = *w++;
+            (void)ql__cget_i8s(w, b, 2u + QL_PREP_MAX_LIGHTS);
+            t.stri.sh_n = b[0];
+            t.stri.sh_v = b[1];
+            for (k = 0; k < QL_PREP_MAX_LIGHTS; k++)
+                t.stri.sh_l[k] = b[2 + k];
         }
-        return ql__rows_phong(&t, &w);
+        break;
     default:
-#if QL__ASM_M0
-        if (lean && !v->dither && v->bpp == 2 && v->stride == 2u * (size_t)v->w)
-            return ql__rows_flatm0(&t, &w);
-#else
-        if (lean && !v->dither && v->bpp == 2)
-            return ql__rows_flatz(&t, &w);
-#endif
-        return ql__rows_flat(&t, &w);
+        for (k = 0; k < 4; k++)
+            t.flat[k] = w[k];
+        break;
     }
+    wk.longleft = (fl & QL__CF_LONGLEFT) != 0;
+    wk.xm = sx[1];
+    wk.ym = sy[1];
+    wk.xb = sx[2];
+    wk.yb = sy[2];
+    /* on below this band too: keep it for the next */
+    if (rb < ql__rowc(sy[2]) && rb < v->h)
+        ql__carry_put(v, id, &t, sx, sy, wk.longleft, (fl & QL__CF_LEAN) != 0, shading);
+    h[QL__H_REUSED]++;
+    *px = ql__tri_run(&t, &wk, st, sx[0], sy[0], ra, rm, rb, (fl & QL__CF_LEAN) != 0);
+    return true;
+}
+
+void ql__carry_figures(const uint32_t *h, uint32_t out[3])
+{
+    bool ok = h && h[QL__H_MAGIC] == QL__CARRY_MAGIC;
+    out[0] = ok ? h[QL__H_REUSED] : 0u;
+    out[1] = ok ? h[QL__H_STORED] : 0u;
+    out[2] = ok ? h[QL__H_DROPPED] : 0u;
 }
 
 /* --------------------------------------------------- huge coordinates */

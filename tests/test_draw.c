@@ -97,8 +97,15 @@ static void make_params(ql_draw_params *p, const setup *s, const ql_mesh *m, ql_
 
 #define GUARD 0x5AA5C33Cu
 
+/* What the carry buffers of render() did (summed over its calls). */
+static ql_draw_carry_figures g_carry;
+
 /* Render a whole frame band by band; returns the frame bytes (malloc).
- * per_band: no vertex buffer.  Sets *writes to the pixels written. */
+ * per_band: 1 no vertex buffer, 2 the same with memo and cache; 0 vertex
+ * buffer; 3 with a carry buffer that holds every set-up, 4 with the
+ * smallest carry buffer (set-ups dropped), 5 with a carry buffer and the
+ * bands bottom to top, each drawn twice (nothing carried).  Sets *writes
+ * to the pixels written (of one drawing of each band). */
 static uint8_t *render(const ql_draw_params *p, ql_format fmt, int dither, int band_rows,
                        int per_band, int w, int h, uint32_t *writes, int *guard_ok)
 {
@@ -120,6 +127,12 @@ static uint8_t *render(const ql_draw_params *p, ql_format fmt, int dither, int b
     memcpy((uint8_t *)(verts + nv), &(uint32_t){ GUARD }, 4);
     memcpy((uint8_t *)(tris + nt), &(uint32_t){ GUARD }, 4);
     uint8_t *memo = malloc(QL_DRAW_MEMO_BYTES(nv) + 1);
+    int carry = per_band >= 3, reverse = per_band == 5;
+    uint32_t carry_words = per_band == 4 ? QL_DRAW_CARRY_MIN : 65536u;
+    uint32_t *craw = malloc(sizeof *craw * (carry_words + 2));
+    craw[0] = craw[carry_words + 1] = GUARD;
+    if (carry)
+        per_band = 0;
     rc = per_band ? ql_draw_begin(&ctx, p, w, h, NULL, 0, NULL, 0)
                   : ql_draw_begin(&ctx, p, w, h, verts, nv, tris, nt);
     if (rc != QL_DRAW_OK)
@@ -134,15 +147,32 @@ static uint8_t *render(const ql_draw_params *p, ql_format fmt, int dither, int b
         ql_draw_set_memo(&ctx, memo, QL_DRAW_MEMO_BYTES(nv));
         ql_draw_set_cache(&ctx, cache, tags, 16);
     }
-    for (y = 0; y < h; y += band_rows) {
-        int rows = h - y < band_rows ? h - y : band_rows;
-        ql_band b;
-        ql_rgb black = { 0, 0, 0 };
-        ql_band_init(&b, fmt, w, h, y, rows, px, depth);
-        b.dither = dither != 0;
-        ql_band_clear(&b, black, QL_DEPTH_FAR);
-        *writes += ql_draw_band(&ctx, &b);
-        memcpy(frame + (size_t)y * w * bpp, px, (size_t)rows * w * bpp);
+    if (carry)
+        ql_draw_set_carry(&ctx, craw + 1, carry_words);
+    for (k = 0; k * band_rows < h; k++) {
+        int last = (h - 1) / band_rows, rep;
+        int yb = (reverse ? last - k : k) * band_rows;
+        int rows = h - yb < band_rows ? h - yb : band_rows;
+        for (rep = 0; rep < (reverse ? 2 : 1); rep++) {
+            ql_band b;
+            ql_rgb black = { 0, 0, 0 };
+            uint32_t n;
+            ql_band_init(&b, fmt, w, h, yb, rows, px, depth);
+            b.dither = dither != 0;
+            ql_band_clear(&b, black, QL_DEPTH_FAR);
+            n = ql_draw_band(&ctx, &b);
+            if (rep == 0)
+                *writes += n;
+        }
+        memcpy(frame + (size_t)yb * w * bpp, px, (size_t)rows * w * bpp);
+    }
+    (void)y;
+    if (carry) {
+        ql_draw_carry_figures cf;
+        ql_draw_get_carry_figures(&ctx, &cf);
+        g_carry.reused += cf.reused;
+        g_carry.stored += cf.stored;
+        g_carry.dropped += cf.dropped;
     }
     {
         uint32_t g1, g2;
@@ -152,8 +182,10 @@ static uint8_t *render(const ql_draw_params *p, ql_format fmt, int dither, int b
         memset(pat, 0x5A, sizeof pat);
         *guard_ok = vraw[8] == GUARD && traw[0] == GUARD && g1 == GUARD && g2 == GUARD &&
                     memo[QL_DRAW_MEMO_BYTES(nv)] == 0xA5 && tags[16] == GUARD &&
-                    memcmp(&cache[16], pat, sizeof pat) == 0;
+                    memcmp(&cache[16], pat, sizeof pat) == 0 && craw[0] == GUARD &&
+                    craw[carry_words + 1] == GUARD;
     }
+    free(craw);
     free(memo);
     free(cache);
     free(tags);
@@ -168,11 +200,17 @@ static void test_bands(const char *name, const ql_mesh *m, ql_vec3 eye)
 {
     static const ql_format fmts[] = { QL_FMT_RGB565, QL_FMT_RGB565_BE, QL_FMT_RGB888, QL_FMT_GRAY8 };
     static const int heights[] = { 1, 7, 16, 53 };
+    static const char *const pb_name[6] = {
+        "vertex buffer", "per-band work", "per-band work with memo and cache",
+        "vertex buffer, carried set-ups", "vertex buffer, smallest carry buffer",
+        "vertex buffer, carry buffer, bands bottom to top and twice"
+    };
+    ql_draw_carry_figures before = g_carry;
     setup s;
     char title[160];
     int f, sh, d, hi, combos = 0;
     make_setup(&s, eye, 5000, W, H);
-    snprintf(title, sizeof title, "%s: bands (1, 7, 16, 53 rows) == full frame, per-band work == vertex buffer, all formats x dither x shading (+ Phong and Gouraud prepared)", name);
+    snprintf(title, sizeof title, "%s: bands (1, 7, 16, 53 rows) == full frame, per-band work == vertex buffer == carried set-ups, all formats x dither x shading (+ Phong and Gouraud prepared)", name);
     qt_case(title);
     ql_shade_prep prep;
     QT_CHECK(ql_shade_prepare(&prep, &s.scene, &s.mat), "the test scene suits ql_shade_fast");
@@ -193,11 +231,11 @@ static void test_bands(const char *name, const ql_mesh *m, ql_vec3 eye)
                 QT_CHECK(wfull > 500 && covered > 500, "the mesh is drawn (%u writes)", wfull);
                 for (hi = 0; hi < 4; hi++) {
                     int pb;
-                    for (pb = 0; pb < 3; pb++) {
+                    for (pb = 0; pb < 6; pb++) {
                         uint8_t *img = render(&p, fmts[f], d, heights[hi], pb, W, H, &w2, &gok);
                         QT_CHECK(memcmp(img, full, (size_t)W * H * bpp) == 0,
                                  "shading %d format %d dither %d: %d-row bands (%s) differ from the full frame",
-                                 sh, f, d, heights[hi], pb == 2 ? "per-band work with memo and cache" : pb ? "per-band work" : "vertex buffer");
+                                 sh, f, d, heights[hi], pb_name[pb]);
                         QT_CHECK(w2 == wfull, "writes %u vs %u", w2, wfull);
                         QT_CHECK(gok, "guard words");
                         free(img);
@@ -207,6 +245,10 @@ static void test_bands(const char *name, const ql_mesh *m, ql_vec3 eye)
                 free(full);
             }
     printf("  %s: %d band/path combinations equal to the full frame\n", name, combos);
+    printf("  %s: carry buffers: %u set-ups reused, %u stored, %u dropped (full halves)\n", name,
+           g_carry.reused - before.reused, g_carry.stored - before.stored, g_carry.dropped - before.dropped);
+    QT_CHECK(g_carry.reused - before.reused > 1000u, "set-ups were carried across band edges");
+    QT_CHECK(g_carry.dropped - before.dropped > 0u, "the smallest carry buffer dropped some set-ups");
     qt_end();
 }
 
@@ -547,7 +589,7 @@ static void test_wild(void)
     static ql_vec3 pos[64], nrm[64];
     static ql_index idx[3 * 64];
     int n;
-    qt_case("wild input: random int32 matrices, vertices and indices draw without fault");
+    qt_case("wild input: random int32 matrices, vertices and indices draw without fault (carried set-ups = per-band work)");
     for (n = 0; n < (int)qt_scaled(400); n++) {
         ql_mesh m = { pos, nrm, idx, 64, 64 };
         ql_mat4 mm, vv, pp;
@@ -581,7 +623,8 @@ static void test_wild(void)
         p.mesh = &m; p.model = &mm; p.view = &vv; p.proj = &pp; p.scene = &sc; p.material = &mat;
         p.shading = (ql_shading)sh;
         p.flags = n & 8 ? QL_DRAW_NO_CULL : 0;
-        a = render(&p, QL_FMT_RGB565, 1, 5, 0, 48, 40, &w1, &g1);
+        /* the vertex buffer with carried set-ups (a roomy or the smallest buffer) */
+        a = render(&p, QL_FMT_RGB565, 1, 5, 3 + ((n >> 4) & 1), 48, 40, &w1, &g1);
         b = render(&p, QL_FMT_RGB565, 1, 40, 1 + (n & 1), 48, 40, &w2, &g2);
         if (!QT_CHECK(g1 && g2 && w1 == w2 && memcmp(a, b, 48 * 40 * 2) == 0,
                       "case %d: guards %d %d, writes %u %u, images %s", n, g1, g2, w1, w2,
@@ -605,7 +648,24 @@ static void test_api(void)
     QT_CHECK(ql_draw_begin(&c, NULL, W, H, NULL, 0, NULL, 0) == QL_DRAW_ERR_PARAM, "NULL params");
     QT_CHECK(ql_draw_begin(&c, &p, W, H, NULL, 0, NULL, 0) == QL_DRAW_ERR_PARAM && !c.ready, "NULL mesh");
     p.mesh = &m;
+    {
+        static uint32_t words[QL_DRAW_CARRY_MIN];
+        ql_draw_carry_figures f = { 1, 1, 1 };
+        ql_draw_set_carry(NULL, words, QL_DRAW_CARRY_MIN);          /* no ctx: nothing */
+        memset(&c, 0, sizeof c);
+        ql_draw_set_carry(&c, words, QL_DRAW_CARRY_MIN - 1u);
+        QT_CHECK(c.carry == NULL, "a carry buffer below QL_DRAW_CARRY_MIN words is not used");
+        ql_draw_set_carry(&c, NULL, 1u << 20);
+        QT_CHECK(c.carry == NULL, "a NULL carry buffer is not used");
+        ql_draw_get_carry_figures(&c, &f);
+        QT_CHECK(f.reused == 0 && f.stored == 0 && f.dropped == 0, "no carry buffer: zero figures");
+        ql_draw_get_carry_figures(NULL, &f);
+        ql_draw_get_carry_figures(&c, NULL);
+        ql_draw_set_carry(&c, words, QL_DRAW_CARRY_MIN);
+        QT_CHECK(c.carry == words, "a QL_DRAW_CARRY_MIN-word carry buffer is used");
+    }
     QT_CHECK(ql_draw_begin(&c, &p, 0, H, NULL, 0, NULL, 0) == QL_DRAW_ERR_PARAM, "width 0");
+    QT_CHECK(c.carry == NULL, "ql_draw_begin forgets the carry buffer");
     p.shading = (ql_shading)7;
     QT_CHECK(ql_draw_begin(&c, &p, W, H, NULL, 0, NULL, 0) == QL_DRAW_ERR_PARAM, "bad shading");
     p.shading = QL_SHADE_FLAT;

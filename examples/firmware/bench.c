@@ -656,7 +656,8 @@ __attribute__((noinline)) void fw_prof_end(void) { __asm__ volatile("" ::: "memo
 
 #ifdef FW_PROFILE
 /* Regions 5..: a Phong span rectangle; the sphere scene's Gouraud frame
- * (vertex pass, then every 8-row band cleared and drawn, no flush). */
+ * (vertex pass, then every 8-row band cleared and drawn, no flush); the
+ * Phong rectangle again through the prepared spans. */
 static void profile_raster(void)
 {
     ql_raster_state st;
@@ -721,6 +722,17 @@ static void profile_raster(void)
         }
     }
 #endif
+    {
+        /* 8: the same rectangle through the prepared spans (ql_shade_fast) */
+        static ql_shade_prep prep;
+        if (ql_shade_prepare(&prep, &q_scene, &q_mat)) {
+            st.prep = &prep;
+            fw_printf("profile 8: prepared Phong rectangle 224 x 8 (1792 pixels), 1 calls\n");
+            fw_prof_begin();
+            (void)draw_rect(&st, 224, &px);
+            fw_prof_end();
+        }
+    }
 }
 #endif
 

@@ -69,6 +69,14 @@ static ql_frame_band band_state[QL_FRAME_BAND_COUNT(H, FW_BAND_ROWS)];
 #if FW_VERTEX_BUFFER
 static ql_draw_vertex verts[FW_MAX_VERTICES];
 static ql_draw_tri tris[FW_MAX_TRIANGLES];
+/* Set-ups carried from band to band (ql_draw_set_carry); FW_CARRY_WORDS 0:
+ * none (the same pixels, more instructions). */
+#ifndef FW_CARRY_WORDS
+#define FW_CARRY_WORDS 4096u
+#endif
+#if FW_CARRY_WORDS
+static uint32_t carry[FW_CARRY_WORDS];
+#endif
 #else
 /* Per-band vertex work: a 2-bit-a-vertex memo (576 B) and a 64-slot
  * vertex cache (2.5 KB) kept across the bands of a frame. */
@@ -271,6 +279,9 @@ static int frame(const char *name, qls_scene_id id, const ql_mesh *mesh, unsigne
         t0 = now();
 #if FW_VERTEX_BUFFER
         rc = ql_draw_begin(&app.draw, &dp, W, H, verts, FW_MAX_VERTICES, tris, FW_MAX_TRIANGLES);
+#if FW_CARRY_WORDS
+        ql_draw_set_carry(&app.draw, carry, FW_CARRY_WORDS);
+#endif
 #else
         rc = ql_draw_begin(&app.draw, &dp, W, H, 0, 0, 0, 0);
         if (rc == QL_DRAW_ERR_SMALL)

@@ -147,6 +147,7 @@ typedef struct {
      * the kept triangles */
     uint32_t        block_tris;
     int16_t         block_row0[QL_DRAW_BLOCKS], block_row1[QL_DRAW_BLOCKS];
+    uint32_t       *carry;        /* set-ups carried between bands (ql_draw_set_carry), or NULL */
 } ql_draw_ctx;
 
 /* ql_draw_begin results */
@@ -205,6 +206,34 @@ void ql_draw_set_memo(ql_draw_ctx *ctx, uint8_t *memo, uint32_t bytes);
  * pixels either way.  Call after ql_draw_begin (which forgets any cache).
  */
 void ql_draw_set_cache(ql_draw_ctx *ctx, ql_draw_vertex *slots, uint32_t *tags, uint32_t count);
+
+/**
+ * Give the per-frame vertex pass's bands a buffer in which a triangle that
+ * goes on below a band keeps its set-up (sorted vertices, attribute planes:
+ * all but its edges) for the band below, which starts walking it there
+ * instead of setting it up again: about a third of the set-ups of a
+ * 240 x 240 frame in 16-line bands.  Each band reads what the band above
+ * stored and stores its own in the other half, so the bands must come top
+ * to bottom, one after the other (as ql_frame_render gives them); any other
+ * band, or one of another format, simply starts afresh.  A set-up takes 29
+ * words (Gouraud), 16 (flat), 40 (Phong) or 29 + 13 a per-pixel vector
+ * (prepared Phong: 68 for one point light and a local viewer); a full half
+ * stores no more (those left over are set up again below).  2048 words
+ * (8 KB) carry every set-up of the sphere and teapot scenes at 240 x 240
+ * in 16-line bands.  Optional (NULL, or fewer than QL_DRAW_CARRY_MIN words:
+ * none); the same pixels either way.  Call after ql_draw_begin (which
+ * forgets it); one buffer per context; it must stay valid while drawing.
+ */
+#define QL_DRAW_CARRY_MIN 256u
+void ql_draw_set_carry(ql_draw_ctx *ctx, uint32_t *words, uint32_t count);
+
+/* What the carry buffer did since ql_draw_set_carry (for tests and benchmarks). */
+typedef struct {
+    uint32_t reused;   /* triangles walked from a carried set-up */
+    uint32_t stored;   /* set-ups stored for the band below */
+    uint32_t dropped;  /* set-ups not stored: the half was full */
+} ql_draw_carry_figures;
+void ql_draw_get_carry_figures(const ql_draw_ctx *ctx, ql_draw_carry_figures *out);
 
 /**
  * Snapped screen position of vertex i from the vertex pass (for the

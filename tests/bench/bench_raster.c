@@ -9,7 +9,9 @@
  *    the mesh's bounding sphere is computed once, before the timing, and
  *    passed in the draw parameters as the example firmware does),
  *    then ql_frame_render walking 16-line bands (clear colour and depth,
- *    ql_draw_band, a flush callback that only touches the band).  Formats
+ *    ql_draw_band, a flush callback that only touches the band), with a
+ *    carry buffer (ql_draw_set_carry) so triangles crossing a band edge
+ *    are set up once.  Formats
  *    RGB565 big-endian (what SPI panels take) and RGB888; no dither, no
  *    gamma.  Phong twice: lit by ql_shade per pixel (draw params without
  *    prep), and prepared (ql_shade_prepare once per frame, inside the timed
@@ -66,6 +68,10 @@
 #endif
 
 enum { BAND_ROWS = 16 };
+/* Words of the carry buffer (ql_draw_set_carry): 64 KB, room for every
+ * set-up that crosses a band edge in these scenes (the breakdown prints
+ * what was dropped). */
+enum { CARRY_WORDS = 16384 };
 
 static int reps = 7;
 static double sample_ns = 1.5e8;
@@ -112,6 +118,8 @@ typedef struct {
     ql_scene        scene;
     ql_draw_vertex *verts;
     ql_draw_tri    *tris;
+    uint32_t       *carry;      /* CARRY_WORDS for ql_draw_set_carry */
+    int             use_carry;  /* 0: no carried set-ups (the breakdown's comparison) */
     void           *band_px;
     uint16_t       *band_depth;
     ql_draw_ctx     draw;
@@ -162,6 +170,8 @@ static void scene_open(bench_scene *s, const char *name, int w, int h)
     s->scene = qls_light_scene(s->job.def, s->job.specular);
     s->verts = xmalloc(s->job.mesh.vertex_count * sizeof *s->verts);
     s->tris = xmalloc(s->job.mesh.triangle_count * sizeof *s->tris);
+    s->carry = xmalloc(CARRY_WORDS * sizeof *s->carry);
+    s->use_carry = 1;
     s->rows = BAND_ROWS;
     /* A const mesh's bounding sphere is known before the first frame (the
      * example firmware passes it too): not frame work. */
@@ -176,6 +186,7 @@ static void scene_close(bench_scene *s)
 {
     free(s->verts);
     free(s->tris);
+    free(s->carry);
     free(s->band_px);
     free(s->band_depth);
     free(s->color);
@@ -247,6 +258,8 @@ static void fixed_frame(bench_scene *s, ql_frame_render_fn cb)
     }
     if (s->begin_only)
         return;
+    if (s->use_carry)
+        ql_draw_set_carry(&s->draw, s->carry, CARRY_WORDS);
     memset(&cfg, 0, sizeof cfg);
     cfg.format = s->fmt;
     cfg.width = job->width;
@@ -611,7 +624,8 @@ static void breakdown(const char *name, int w, int h)
     static const frame_fn fns[1] = { run_fixed };
     bench_scene s;
     unsigned i;
-    double wall, on, c_begin, c_band, c_full;
+    double wall, on, c_begin, c_band, c_full, c_nocarry;
+    ql_draw_carry_figures cf;
     scene_open(&s, name, w, h);
     s.fmt = QL_FMT_RGB565_BE;
     for (i = 0; i < 4; i++) {
@@ -621,16 +635,21 @@ static void breakdown(const char *name, int w, int h)
         s.begin_only = 0;
         s.rows = BAND_ROWS;
         time_frames_n(&s, fns, 1, &wall, &c_band, &on);
+        s.use_carry = 0;
+        time_frames_n(&s, fns, 1, &wall, &c_nocarry, &on);
+        s.use_carry = 1;
         s.rows = h;
         time_frames_n(&s, fns, 1, &wall, &c_full, &on);
         s.rows = BAND_ROWS;
         s.covered = 0;
         fixed_frame(&s, count_cb);
-        printf("   %-7s %3dx%-3d %-18s %8.3f %8.3f %8.3f %9.3f %6.0f%% %6u %6.1f %6.0f\n", name, w,
-               h, mode_name[s.md], c_begin * 1e3, c_band * 1e3, c_full * 1e3,
-               (c_band - c_full) * 1e3, 100.0 * c_begin / c_band, (unsigned)s.draw.tris_visible,
+        ql_draw_get_carry_figures(&s.draw, &cf);
+        printf("   %-7s %3dx%-3d %-18s %8.3f %8.3f %8.3f %8.3f %9.3f %6.0f%% %6u %6.1f %6.0f %5u/%u\n",
+               name, w, h, mode_name[s.md], c_begin * 1e3, c_band * 1e3, c_nocarry * 1e3,
+               c_full * 1e3, (c_band - c_full) * 1e3, 100.0 * c_begin / c_band,
+               (unsigned)s.draw.tris_visible,
                (double)s.covered / (s.draw.tris_visible ? s.draw.tris_visible : 1),
-               c_band * 1e9 / (double)(s.covered ? s.covered : 1));
+               c_band * 1e9 / (double)(s.covered ? s.covered : 1), cf.reused, cf.dropped);
     }
     scene_close(&s);
 }
@@ -715,7 +734,7 @@ int main(int argc, char **argv)
     printf("\n==== bench_raster: draw call (band by band) vs the double pipeline, host\n");
     machine();
     printf("Fixed: ql_draw_begin (vertex pass) + ql_frame_render of %d-line bands (clear, "
-           "ql_draw_band,\nno-op flush) per frame.  Double: ql_refp_render of the whole frame "
+           "ql_draw_band\nwith set-ups carried across band edges, no-op flush) per frame.  Double: ql_refp_render of the whole frame "
            "(linear colour, not packed).\nMpix/s = covered pixels / median frame time "
            "(median of %d samples, each >= %.0f ms of frames;\nfixed and double samples "
            "interleaved, so both see the same load).\n", BAND_ROWS, reps,
@@ -734,13 +753,16 @@ int main(int argc, char **argv)
     speed_case("teapot", 320, 240);
     speed_case("sphere", 240, 240);
     printf("\n== Breakdown (CPU ms per frame, RGB565 BE): vertex pass = ql_draw_begin alone;\n"
-           "   banded = the %d-line frame above; one band = the same frame as a single %s-tall band;\n"
-           "   band cost = banded - one band (triangles crossing band edges set up again, per-band\n"
-           "   triangle scan); share = vertex pass / banded frame; tris = triangles the vertex pass\n"
-           "   kept (front-facing, on screen); px/tri = covered pixels per such triangle;\n"
-           "   ns/px = banded frame CPU time per covered pixel\n", BAND_ROWS, "screen");
-    printf("   %-7s %-7s %-18s %8s %8s %8s %9s %7s %6s %6s %6s\n", "scene", "size", "shading",
-           "vertex", "banded", "one band", "band cost", "share", "tris", "px/tri", "ns/px");
+           "   banded = the %d-line frame above (set-ups carried across band edges, %d-word carry\n"
+           "   buffer); no carry = the same without the carry buffer; one band = the same frame as a\n"
+           "   single %s-tall band; band cost = banded - one band (per-band clear and triangle scan,\n"
+           "   carried walks restarted); share = vertex pass / banded frame; tris = triangles the\n"
+           "   vertex pass kept (front-facing, on screen); px/tri = covered pixels per such triangle;\n"
+           "   ns/px = banded frame CPU time per covered pixel; carried = set-ups reused / dropped\n"
+           "   (no room) in one frame\n", BAND_ROWS, (int)CARRY_WORDS, "screen");
+    printf("   %-7s %-7s %-18s %8s %8s %8s %8s %9s %7s %6s %6s %6s %s\n", "scene", "size", "shading",
+           "vertex", "banded", "no carry", "one band", "band cost", "share", "tris", "px/tri", "ns/px",
+           "carried");
     breakdown("teapot", 320, 240);
     breakdown("sphere", 240, 240);
     goals();
