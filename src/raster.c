@@ -1719,14 +1719,15 @@ static const uint32_t *ql__cget_plane(const uint32_t *w, ql__plane *p)
     return w + 4;
 }
 
-/* n int8 values, four a word, and back (no implementation-defined casts). */
+/* n int8 values, four a word (the first `valid` of them: the rest are
+ * stored as 0), and back (no implementation-defined casts). */
 #define QL__I8_WORDS(n) (((n) + 3u) / 4u)
-static uint32_t *ql__cput_i8s(uint32_t *w, const int8_t *b, unsigned n)
+static uint32_t *ql__cput_i8s(uint32_t *w, const int8_t *b, unsigned valid, unsigned n)
 {
     unsigned i, j;
     for (i = 0; i < n; i += 4) {
         uint32_t x = 0;
-        for (j = 0; j < 4 && i + j < n; j++)
+        for (j = 0; j < 4 && i + j < valid; j++)
             x |= (uint32_t)(uint8_t)b[i + j] << (8 * j);
         *w++ = x;
     }
@@ -1744,17 +1745,24 @@ static const uint32_t *ql__cget_i8s(const uint32_t *w, int8_t *b, unsigned n)
     return w;
 }
 
-/* The words of t's stored shading part. */
-#define QL__CW_PINC (3u * QL_PREP_MAX_LIGHTS + 3u + QL__I8_WORDS(QL_PREP_MAX_LIGHTS) + 1u)
+/* The words of t's stored shading part.  Prepared Phong: the lights' pv
+ * indices, pvi and pnv, the constant unit vectors in use, then per vector
+ * its three planes (a, gx, gy: its spans never read gx5) and sh0. */
 #define QL__CW_STRI QL__I8_WORDS(2u + QL_PREP_MAX_LIGHTS)
-
-/* Words of t's shading part. */
+#define QL__CW_PV 10u
 static uint32_t ql__carry_words(const ql__tri *t, unsigned shading)
 {
     switch (shading) {
     case QL_SHADE_GOURAUD: return 12u + 5u;
     case QL_SHADE_PHONG:
-        return t->pinc ? QL__CW_PINC + 13u * (uint32_t)t->u.pi.pnv : 24u + 2u + QL__CW_STRI;
+        if (t->pinc) {
+            const ql__pinc *pi = &t->u.pi;
+            uint32_t n = QL__I8_WORDS(QL_PREP_MAX_LIGHTS) + 1u + QL__CW_PV * (uint32_t)pi->pnv, i;
+            for (i = 0; i < t->st->prep->light_count; i++)
+                n += pi->pli[i] < 0 ? 3u : 0u;
+            return n + (pi->pvi < 0 ? 3u : 0u);
+        }
+        return 24u + 2u + QL__CW_STRI;
     default: return 4u;
     }
 }
@@ -1792,16 +1800,23 @@ static void ql__carry_put(const ql__bandv *v, uint32_t id, const ql__tri *t, con
     case QL_SHADE_PHONG:
         if (t->pinc) {
             const ql__pinc *pi = &t->u.pi;
-            for (k = 0; k < 3u * QL_PREP_MAX_LIGHTS; k++)
-                *w++ = (uint32_t)pi->pcl[k / 3u][k % 3u];
-            for (k = 0; k < 3; k++)
-                *w++ = (uint32_t)pi->pcv[k];
-            w = ql__cput_i8s(w, pi->pli, QL_PREP_MAX_LIGHTS);
+            unsigned nl = t->st->prep->light_count, j;
+            w = ql__cput_i8s(w, pi->pli, nl, QL_PREP_MAX_LIGHTS);
             *w++ = (uint32_t)(uint8_t)pi->pvi | (uint32_t)pi->pnv << 8;
-            for (k = 0; k < pi->pnv; k++) {
-                unsigned j;
+            for (k = 0; k < nl; k++)
+                if (pi->pli[k] < 0)
+                    for (j = 0; j < 3; j++)
+                        *w++ = (uint32_t)pi->pcl[k][j];
+            if (pi->pvi < 0)
                 for (j = 0; j < 3; j++)
-                    w = ql__cput_plane(w, &pi->pv[k].pl[j]);
+                    *w++ = (uint32_t)pi->pcv[j];
+            for (k = 0; k < pi->pnv; k++) {
+                for (j = 0; j < 3; j++) {
+                    w[0] = pi->pv[k].pl[j].a;
+                    w[1] = pi->pv[k].pl[j].gx;
+                    w[2] = pi->pv[k].pl[j].gy;
+                    w += 3;
+                }
                 *w++ = pi->pv[k].sh0;
             }
         } else {
@@ -1814,7 +1829,7 @@ static void ql__carry_put(const ql__bandv *v, uint32_t id, const ql__tri *t, con
             b[1] = t->stri.sh_v;
             for (k = 0; k < QL_PREP_MAX_LIGHTS; k++)
                 b[2 + k] = t->stri.sh_l[k];
-            (void)ql__cput_i8s(w, b, 2u + QL_PREP_MAX_LIGHTS);
+            (void)ql__cput_i8s(w, b, 2u + QL_PREP_MAX_LIGHTS, 2u + QL_PREP_MAX_LIGHTS);
         }
         break;
     default:
@@ -2192,10 +2207,10 @@ bool ql__carry_draw(const ql__bandv *v, const ql_raster_state *st, uint32_t id, 
     case QL_SHADE_PHONG:
         if (t.pinc) {
             ql__pinc *pi = &t.u.pi;
-            for (k = 0; k < 3u * QL_PREP_MAX_LIGHTS; k++)
-                pi->pcl[k / 3u][k % 3u] = (int32_t)*w++;
-            for (k = 0; k < 3; k++)
-                pi->pcv[k] = (int32_t)*w++;
+            unsigned nl, j;
+            if (!st->prep || st->prep->light_count > QL_PREP_MAX_LIGHTS)
+                return false;       /* (not the state it was set up with) */
+            nl = st->prep->light_count;
             w = ql__cget_i8s(w, pi->pli, QL_PREP_MAX_LIGHTS);
             {
                 int8_t b[1];
@@ -2205,10 +2220,21 @@ bool ql__carry_draw(const ql__bandv *v, const ql_raster_state *st, uint32_t id, 
             pi->pnv = (uint8_t)((*w++ >> 8) & 0xFFu);
             if (pi->pnv > QL__PV)
                 return false;
-            for (k = 0; k < pi->pnv; k++) {
-                unsigned j;
+            for (k = 0; k < nl; k++)
+                if (pi->pli[k] < 0)
+                    for (j = 0; j < 3; j++)
+                        pi->pcl[k][j] = (int32_t)*w++;
+            if (pi->pvi < 0)
                 for (j = 0; j < 3; j++)
-                    w = ql__cget_plane(w, &pi->pv[k].pl[j]);
+                    pi->pcv[j] = (int32_t)*w++;
+            for (k = 0; k < pi->pnv; k++) {
+                for (j = 0; j < 3; j++) {
+                    pi->pv[k].pl[j].a = w[0];
+                    pi->pv[k].pl[j].gx = w[1];
+                    pi->pv[k].pl[j].gy = w[2];
+                    pi->pv[k].pl[j].gx5 = 0;
+                    w += 3;
+                }
                 pi->pv[k].sh0 = *w++;
             }
         } else {

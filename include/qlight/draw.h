@@ -216,11 +216,12 @@ void ql_draw_set_cache(ql_draw_ctx *ctx, ql_draw_vertex *slots, uint32_t *tags, 
  * stored and stores its own in the other half, so the bands must come top
  * to bottom, one after the other (as ql_frame_render gives them); any other
  * band, or one of another format, simply starts afresh.  A set-up takes 29
- * words (Gouraud), 16 (flat), 40 (Phong) or 29 + 13 a per-pixel vector
- * (prepared Phong: 68 for one point light and a local viewer); a full half
- * stores no more (those left over are set up again below).  2048 words
- * (8 KB) carry every set-up of the sphere and teapot scenes at 240 x 240
- * in 16-line bands.  Optional (NULL, or fewer than QL_DRAW_CARRY_MIN words:
+ * words (Gouraud), 16 (flat), 40 (Phong) or 14 + 10 a per-pixel vector
+ * (prepared Phong: 44 for one point light and a local viewer); a full half
+ * stores no more (those left over are set up again below).  In 16-line
+ * bands 4,096 words (16 KB) carry every Gouraud and flat set-up of the
+ * sphere scene at 240 x 240 and the teapot at 320 x 240, and 8,192 every
+ * Phong one.  Optional (NULL, or fewer than QL_DRAW_CARRY_MIN words:
  * none); the same pixels either way.  Call after ql_draw_begin (which
  * forgets it); one buffer per context; it must stay valid while drawing.
  */
