@@ -1898,11 +1898,13 @@ QL__ALWAYS_INLINE uint32_t ql__tri_run(ql__tri *t, ql__walk *w, const ql_raster_
 /*
  * The exact path: every coordinate below QL__EXACT in magnitude.
  * want: 0 = any winding, -1 / +1: draw only if the orientation
- * (x1-x0)(y2-y0) - (x2-x0)(y1-y0) has that sign.
+ * (x1-x0)(y2-y0) - (x2-x0)(y1-y0) has that sign.  whole: the triangle
+ * itself, not a piece of a clipped one (only a whole triangle's set-up is
+ * carried to the band below: v->cid names one triangle).
  */
 static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
                               const ql_raster_vertex *p0, const ql_raster_vertex *p1,
-                              const ql_raster_vertex *p2, int want)
+                              const ql_raster_vertex *p2, int want, bool whole)
 {
     const ql_raster_vertex *s[3] = { p0, p1, p2 }, *tmp;
     ql__tri t;
@@ -2090,7 +2092,7 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
     w.ym = ymid;
     w.xb = s[2]->x;
     w.yb = ybot;
-    if (v->cy && v->cid != QL__NOCARRY && rb < ql__rowc(ybot) && rb < v->h &&
+    if (whole && v->cy && v->cid != QL__NOCARRY && rb < ql__rowc(ybot) && rb < v->h &&
         (st->shading != QL_SHADE_FLAT || !v->dither)) {
         int32_t sx[3], sy[3];
         for (k = 0; k < 3; k++) {
@@ -2378,7 +2380,7 @@ static uint32_t ql__tri_clip(const ql__bandv *v, const ql_raster_state *st,
     unsigned n = ql__clip_poly(p, q), i;
     uint32_t drawn = 0;
     for (i = 1; i + 1 < n; i++)
-        drawn += ql__tri_exact(v, st, &q[0], &q[i], &q[i + 1], want);
+        drawn += ql__tri_exact(v, st, &q[0], &q[i], &q[i + 1], want, false);
     return drawn;
 }
 
@@ -2405,7 +2407,7 @@ uint32_t ql__raster_tri_view(const ql__bandv *pv, const ql_raster_state *st,
     /* Front = negative orientation (counter-clockwise on a y-down screen). */
     want = st->cull_back ? -1 : 0;
     if (big < (uint32_t)QL__EXACT)
-        return ql__tri_exact(pv, st, v0, v1, v2, want);
+        return ql__tri_exact(pv, st, v0, v1, v2, want, true);
     p[0] = v0;
     p[1] = v1;
     p[2] = v2;
