@@ -1848,6 +1848,7 @@ QL__ALWAYS_INLINE uint32_t ql__tri_run(ql__tri *t, ql__walk *w, const ql_raster_
                                         int32_t ytop, int32_t ra, int32_t rm, int32_t rb, bool lean)
 {
     const ql__bandv *v = t->v;
+    lean = QL__SPECIALISE && lean;   /* (-Os: the lean walks are not built) */
     w->ra = ra;
     w->rm = rm;
     w->rb = rb;
