@@ -527,10 +527,12 @@ static void memory_table(const char *stack_file)
         }
         qlsim_job_free(&job);
     }
-    printf("   stack column: %s; a second band buffer (DMA) adds one more \"band px\".\n"
-           "   Without vertex and triangle buffers (per-band vertex work, for 16 KB parts) the\n"
-           "   vbuf and tribuf columns are 0, at the cost of re-transforming the mesh per band.\n",
-           st_m0 > 0 ? "Cortex-M0+ -O2 figure" : "host figure");
+    printf("   stack column: %s; a second band buffer (DMA) adds one more \"band px\";\n"
+           "   the optional carry buffer (ql_draw_set_carry) %u more (4,096 words, the example\n"
+           "   firmware's: every Gouraud and flat set-up crossing a band edge of these scenes).\n",
+           st_m0 > 0 ? "Cortex-M0+ -O2 figure" : "host figure", (unsigned)(4096u * sizeof(uint32_t)));
+    printf("   Without vertex and triangle buffers (per-band vertex work, for 16 KB parts) the\n"
+           "   vbuf and tribuf columns are 0, at the cost of re-transforming the mesh per band.\n");
     printf("   Stack chains (-fstack-usage + -fcallgraph-info, tests/mcu/size.sh):\n");
     stack_lines(stack_file);
 
