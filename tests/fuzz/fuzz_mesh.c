@@ -15,7 +15,9 @@
  *     and per-band vertex work give identical frames;
  *   "Bands may come in any order and any height: together they give the
  *     full frame's pixels bit for bit" (pixels and depth);
- *   every ql_draw_band returns at most the band's pixel count.
+ *   every ql_draw_band returns at most the band's pixel count;
+ *   with a carry buffer (ql_draw_set_carry, any size from the smallest)
+ *   on the vertex-pass context: the same pixels, nothing outside it.
  */
 #include <qlight/qlight.h>
 #include <qlight/raster.h>
@@ -184,6 +186,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     unsigned bpp = ql_format_bytes(fmt);
     int depth = (h1 & 16u) != 0, dither = (h1 & 32u) != 0;
     int32_t rows = fz_u8(&in) % 20u;
+    /* Carried set-ups (the vertex-pass context): a guarded buffer of
+     * QL_DRAW_CARRY_MIN to about 8 K words, or none. */
+    uint8_t cbits = fz_u8(&in);
+    uint32_t cwords = QL_DRAW_CARRY_MIN + (uint32_t)(cbits >> 1) * 64u;
+    uint32_t *cbuf = (cbits & 1u) ? NULL : fz_guard_alloc(cwords * sizeof(uint32_t), 0);
 
     /* Vertex pass with exact-size guarded buffers (sometimes one too small). */
     uint32_t vcap = V, tcap = T;
@@ -198,6 +205,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     FZ_CHECK(e2 == QL_DRAW_OK || e2 == QL_DRAW_ERR_SMALL || e2 == QL_DRAW_ERR_MESH, "begin (no buffers): %d", e2);
     if (vcap < V && c1.visible)
         FZ_CHECK(e1 == QL_DRAW_ERR_SMALL || e1 == QL_DRAW_ERR_MESH, "too small a vertex buffer accepted: %d", e1);
+    if (cbuf)
+        ql_draw_set_carry(&c1, cbuf, cwords);
 
     frame_buf full1, banded1, banded2;
     fb_alloc(&full1, W, H, bpp, depth);
@@ -218,6 +227,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fb_free(&banded2);
     fz_guard_free(vb, (vcap ? vcap : 1) * sizeof(ql_draw_vertex));
     fz_guard_free(tb, (tcap ? tcap : 1) * sizeof(ql_draw_tri));
+    if (cbuf)
+        fz_guard_free(cbuf, cwords * sizeof(uint32_t));
     fz_guard_free(pos, V * sizeof(ql_vec3));
     if (nrm)
         fz_guard_free(nrm, V * sizeof(ql_vec3));
