@@ -655,8 +655,18 @@ __attribute__((noinline)) void fw_prof_begin(void) { __asm__ volatile("" ::: "me
 __attribute__((noinline)) void fw_prof_end(void) { __asm__ volatile("" ::: "memory"); }
 
 #ifdef FW_PROFILE
+#if FW_BENCH_VERTEX_BUFFER
+/* The profiled frames' band (16 rows, as the example firmware on this
+ * machine) and carry buffer. */
+#define PR_ROWS 16
+#define PR_CARRY_WORDS 4096u
+static uint32_t pr_px[SB_W * PR_ROWS / 2];
+static uint16_t pr_depth[SB_W * PR_ROWS];
+static uint32_t pr_carry[PR_CARRY_WORDS];
+#endif
 /* Regions 5..: a Phong span rectangle; the sphere scene's Gouraud frame
- * (vertex pass, then every 8-row band cleared and drawn, no flush); the
+ * (vertex pass, then every 16-row band cleared and drawn with carried
+ * set-ups, no flush); the
  * Phong rectangle again through the prepared spans. */
 static void profile_raster(void)
 {
@@ -709,12 +719,14 @@ static void profile_raster(void)
                 }
                 dp.prep = &prep;
             }
-            fw_printf("profile %d: sphere scene, Gouraud%s frame 240x240 (vertex pass + 30 bands), 1 calls\n",
+            fw_printf("profile %d: sphere scene, Gouraud%s frame 240x240 (vertex pass + 15 bands of 16 "
+                      "rows, carried set-ups: the example firmware's), 1 calls\n",
                       6 + pr, pr ? " (prepared, ql_shade_fast per vertex)" : "");
             fw_prof_begin();
             (void)ql_draw_begin(&ctx, &dp, 240, 240, bv_verts, 2304, bv_tris, 4096);
-            for (y = 0; y < 240; y += SB_ROWS) {
-                ql_band_init(&band, QL_FMT_RGB565_BE, 240, 240, y, SB_ROWS, sb_px, sb_depth);
+            ql_draw_set_carry(&ctx, pr_carry, PR_CARRY_WORDS);
+            for (y = 0; y < 240; y += PR_ROWS) {
+                ql_band_init(&band, QL_FMT_RGB565_BE, 240, 240, y, PR_ROWS, pr_px, pr_depth);
                 ql_band_clear(&band, black, QL_DEPTH_FAR);
                 (void)ql_draw_band(&ctx, &band);
             }
