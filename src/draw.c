@@ -449,6 +449,7 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
     ctx->block_tris = 0;
     ctx->tri_sub = 0;
     ctx->carry = 0;
+    ctx->carry_words = 0;
     if (!p || !p->mesh || width < 1 || height < 1 || width > QL_SCREEN_MAX || height > QL_SCREEN_MAX ||
         (p->shading != QL_SHADE_FLAT && p->shading != QL_SHADE_GOURAUD && p->shading != QL_SHADE_PHONG))
         return QL_DRAW_ERR_PARAM;
@@ -735,8 +736,11 @@ static uint32_t ql__draw_kept(ql__band_job *j, const ql_index *ix, uint32_t k)
         uint32_t px;
         if (!j->bv.cy)
             return ql__draw_tri(j, pa, pb, pd);
-        /* set up by the band above, or set up here (and maybe kept) */
-        if (ql__carry_maybe(j->bv.cy, k) && ql__carry_draw(&j->bv, &j->st, k, &px))
+        /* set up by the band above (the same slot and vertices), or set up
+         * here (and maybe kept) */
+        j->bv.cvi[0] = a | b << 16;
+        j->bv.cvi[1] = d;
+        if (ql__carry_maybe(j->bv.cy, k) && ql__carry_draw(&j->bv, &j->st, k, j->bv.cvi, &px))
             return px;
         j->bv.cid = k;
         px = ql__draw_tri(j, pa, pb, pd);
@@ -861,7 +865,7 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
     j.u1 = (uint32_t)y1;
     if (ctx->verts) {
         if (ctx->carry)
-            j.bv.cy = ql__carry_band(ctx->carry, ctx, &j.bv, (unsigned)j.st.shading);
+            j.bv.cy = ql__carry_band(ctx->carry, ctx->carry_words, ctx, &j.bv, (unsigned)j.st.shading);
         return ql__band_buffered(&j);
     }
     /* Per-band vertex work. */
@@ -928,8 +932,11 @@ void ql_draw_set_carry(ql_draw_ctx *ctx, uint32_t *words, uint32_t count)
     if (!ctx)
         return;
     ctx->carry = 0;
-    if (words && count >= QL_DRAW_CARRY_MIN && ql__carry_init(words, count, ctx))
+    ctx->carry_words = 0;
+    if (words && count >= QL_DRAW_CARRY_MIN && ql__carry_init(words, count, ctx)) {
         ctx->carry = words;
+        ctx->carry_words = count;
+    }
 }
 
 void ql_draw_get_carry_figures(const ql_draw_ctx *ctx, ql_draw_carry_figures *out)
@@ -937,7 +944,7 @@ void ql_draw_get_carry_figures(const ql_draw_ctx *ctx, ql_draw_carry_figures *ou
     uint32_t f[3];
     if (!out)
         return;
-    ql__carry_figures(ctx ? ctx->carry : 0, f);
+    ql__carry_figures(ctx ? ctx->carry : 0, ctx ? ctx->carry_words : 0u, ctx, f);
     out->reused = f[0];
     out->stored = f[1];
     out->dropped = f[2];

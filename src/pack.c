@@ -60,6 +60,7 @@ bool ql__band_view(const ql_band *b, ql__bandv *v)
     v->r0 = v->r1 = 0;
     v->cy = 0;
     v->cid = QL__NOCARRY;
+    v->cvi[0] = v->cvi[1] = 0;
     if (!b || !b->pixels || b->width < 1 || b->width > QL_SCREEN_MAX ||
         b->height < 1 || b->height > QL_SCREEN_MAX || b->rows < 0)
         return false;

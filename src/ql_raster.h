@@ -25,6 +25,7 @@ typedef struct {
      * triangle being drawn whose set-up may be kept (QL__NOCARRY: none). */
     uint32_t *cy;
     uint32_t  cid;
+    uint32_t  cvi[2];     /* its vertex indices: a | b << 16, d */
 } ql__bandv;
 
 #define QL__NOCARRY 0xFFFFFFFFu
@@ -49,23 +50,26 @@ uint32_t ql__raster_tri_view(const ql__bandv *v, const ql_raster_state *st,
  * then two halves; each band reads the set-ups the band above it stored
  * in one half (in triangle order) and stores, in the other, those of its
  * triangles that go on below it.  ql__carry_init: a new frame (false when
- * the buffer is too small to be worth it).  ql__carry_band: at the start
- * of a band with view v, from the owner (the draw context); returns the
- * buffer to put in v->cy, or NULL.  ql__carry_draw: triangle id from its
- * carried set-up when the band above stored it (*px its pixels, as
- * ql__raster_tri_view would count them); false: draw it afresh.
+ * the buffer is too small).  ql__carry_band: at the start of a band with
+ * view v, from the owner (the draw context) and the buffer's size; returns
+ * the buffer to put in v->cy, or NULL.  ql__carry_draw: triangle id (vertex
+ * indices vi, as ql__bandv.cvi) from its carried set-up when the band
+ * above stored it (*px its pixels, as ql__raster_tri_view would count
+ * them); false: draw it afresh.
  */
-#define QL__CARRY_HDR 16u
-/* header words */
+#define QL__CARRY_HDR 18u
+/* header words (OWNER and GAMMA: two words each, a pointer's halves) */
 enum {
-    QL__H_MAGIC, QL__H_OWNER, QL__H_NEXT, QL__H_KEY, QL__H_W, QL__H_GAMMA, QL__H_HALF,
-    QL__H_RDH, QL__H_RD, QL__H_RDEND, QL__H_WR, QL__H_CONT, QL__H_REUSED, QL__H_STORED,
-    QL__H_DROPPED
+    QL__H_MAGIC, QL__H_OWNER, QL__H_COUNT = QL__H_OWNER + 2, QL__H_NEXT, QL__H_KEY, QL__H_W,
+    QL__H_GAMMA, QL__H_HALF = QL__H_GAMMA + 2, QL__H_RDH, QL__H_RD, QL__H_RDEND, QL__H_WR,
+    QL__H_CONT, QL__H_REUSED, QL__H_STORED, QL__H_DROPPED
 };
 bool ql__carry_init(uint32_t *words, uint32_t count, const void *owner);
-uint32_t *ql__carry_band(uint32_t *words, const void *owner, const ql__bandv *v, unsigned shading);
-bool ql__carry_draw(const ql__bandv *v, const ql_raster_state *st, uint32_t id, uint32_t *px);
-void ql__carry_figures(const uint32_t *words, uint32_t out[3]);
+uint32_t *ql__carry_band(uint32_t *words, uint32_t count, const void *owner, const ql__bandv *v,
+                         unsigned shading);
+bool ql__carry_draw(const ql__bandv *v, const ql_raster_state *st, uint32_t id, const uint32_t vi[2],
+                    uint32_t *px);
+void ql__carry_figures(const uint32_t *words, uint32_t count, const void *owner, uint32_t out[3]);
 
 /* Whether ql__carry_draw may find triangle id: the next stored set-up is
  * that of id or of one before it (entries come in triangle order). */

@@ -1683,9 +1683,19 @@ QL_INLINE int32_t ql__pclamp(ql_fix a, unsigned fb)
  * starts its walk there instead of setting it up again.  The set-up does
  * not depend on the band (only on the triangle, the raster state and the
  * band's format, width, depth buffer, gamma and dither, which the buffer's
- * header keys), so the pixels are the same bits either way.
+ * header keys), so the pixels are the same bits either way.  An entry
+ * names its triangle by its number and its three vertex indices; the
+ * buffer's header and every entry are checked before use, so a buffer the
+ * caller wrote into draws afresh, never out of bounds.
  */
-enum { QL__E_ID, QL__E_META, QL__E_X, QL__E_Y = QL__E_X + 3, QL__E_Z = QL__E_Y + 3, QL__E_U = QL__E_Z + 4 };
+enum {
+    QL__E_ID, QL__E_META, QL__E_VI, QL__E_X = QL__E_VI + 2, QL__E_Y = QL__E_X + 3,
+    QL__E_Z = QL__E_Y + 3, QL__E_U = QL__E_Z + 4
+};
+/* The largest entry: prepared Phong with QL__PV vectors and every constant
+ * unit vector (lights beyond those are never prepared per pixel). */
+#define QL__I8_WORDS(n) (((n) + 3u) / 4u)
+#define QL__E_MAX (QL__E_U + QL__I8_WORDS(QL_PREP_MAX_LIGHTS) + 1u + 3u * QL_PREP_MAX_LIGHTS + 3u + 10u * QL__PV)
 #define QL__CARRY_MAGIC 0x716C6379u     /* "qlcy" */
 /* entry flags (QL__E_META bits 24..31) */
 #define QL__CF_LONGLEFT 1u
@@ -1695,10 +1705,18 @@ enum { QL__E_ID, QL__E_META, QL__E_X, QL__E_Y = QL__E_X + 3, QL__E_Z = QL__E_Y +
 #define QL__CF_FAST     16u
 #define QL__CF_PINC     32u
 
-static uint32_t ql__ptr_hash(const void *p)
+/* A pointer as two words (exact on 32- and 64-bit targets). */
+static void ql__cptr(uint32_t w[2], const void *p)
 {
     uintptr_t u = (uintptr_t)p;
-    return (uint32_t)u ^ (uint32_t)(u >> 16 >> 16);
+    w[0] = (uint32_t)u;
+    w[1] = (uint32_t)(u >> 16 >> 16);
+}
+
+/* uint32 -> int32, two's complement, without an implementation-defined conversion. */
+QL_INLINE int32_t ql__cs32(uint32_t u)
+{
+    return u <= 0x7FFFFFFFu ? (int32_t)u : -(int32_t)(0xFFFFFFFFu - u) - 1;
 }
 
 static uint32_t *ql__cput_plane(uint32_t *w, const ql__plane *p)
@@ -1721,7 +1739,6 @@ static const uint32_t *ql__cget_plane(const uint32_t *w, ql__plane *p)
 
 /* n int8 values, four a word (the first `valid` of them: the rest are
  * stored as 0), and back (no implementation-defined casts). */
-#define QL__I8_WORDS(n) (((n) + 3u) / 4u)
 static uint32_t *ql__cput_i8s(uint32_t *w, const int8_t *b, unsigned valid, unsigned n)
 {
     unsigned i, j;
@@ -1745,43 +1762,30 @@ static const uint32_t *ql__cget_i8s(const uint32_t *w, int8_t *b, unsigned n)
     return w;
 }
 
-/* The words of t's stored shading part.  Prepared Phong: the lights' pv
- * indices, pvi and pnv, the constant unit vectors in use, then per vector
- * its three planes (a, gx, gy: its spans never read gx5) and sh0. */
 #define QL__CW_STRI QL__I8_WORDS(2u + QL_PREP_MAX_LIGHTS)
-#define QL__CW_PV 10u
-static uint32_t ql__carry_words(const ql__tri *t, unsigned shading)
-{
-    switch (shading) {
-    case QL_SHADE_GOURAUD: return 12u + 5u;
-    case QL_SHADE_PHONG:
-        if (t->pinc) {
-            const ql__pinc *pi = &t->u.pi;
-            uint32_t n = QL__I8_WORDS(QL_PREP_MAX_LIGHTS) + 1u + QL__CW_PV * (uint32_t)pi->pnv, i;
-            for (i = 0; i < t->st->prep->light_count; i++)
-                n += pi->pli[i] < 0 ? 3u : 0u;
-            return n + (pi->pvi < 0 ? 3u : 0u);
-        }
-        return 24u + 2u + QL__CW_STRI;
-    default: return 4u;
-    }
-}
 
-/* Store t (set up, not yet walked) for the band below, when there is room. */
+/*
+ * Store t (set up, not yet walked) for the band below when a largest entry
+ * still fits the half; its length is where the writing ended.  Prepared
+ * Phong: the lights' pv indices, pvi and pnv, the constant unit vectors in
+ * use, then per vector its three planes (a, gx, gy: its spans never read
+ * gx5) and sh0.
+ */
 static void ql__carry_put(const ql__bandv *v, uint32_t id, const ql__tri *t, const int32_t sx[3],
                           const int32_t sy[3], bool longleft, bool lean, unsigned shading)
 {
-    uint32_t *h = v->cy, *e, *w, n = QL__E_U + ql__carry_words(t, shading), k;
+    uint32_t *h = v->cy, *e, *w, k;
     unsigned fl = (longleft ? QL__CF_LONGLEFT : 0u) | (lean ? QL__CF_LEAN : 0u) |
                   (t->ztest ? QL__CF_ZTEST : 0u) | (t->safe ? QL__CF_SAFE : 0u) |
                   (t->fast ? QL__CF_FAST : 0u) | (t->pinc ? QL__CF_PINC : 0u);
-    if (n > h[QL__H_HALF] - h[QL__H_WR]) {
+    if (h[QL__H_HALF] - h[QL__H_WR] < QL__E_MAX) {   /* (ql__carry_band: WR <= HALF) */
         h[QL__H_DROPPED]++;
         return;
     }
     e = h + QL__CARRY_HDR + (h[QL__H_RDH] ^ 1u) * h[QL__H_HALF] + h[QL__H_WR];
     e[QL__E_ID] = id;
-    e[QL__E_META] = n | (uint32_t)shading << 16 | (uint32_t)fl << 24;
+    e[QL__E_VI] = v->cvi[0];
+    e[QL__E_VI + 1] = v->cvi[1];
     for (k = 0; k < 3; k++) {
         e[QL__E_X + k] = (uint32_t)sx[k];
         e[QL__E_Y + k] = (uint32_t)sy[k];
@@ -1796,6 +1800,7 @@ static void ql__carry_put(const ql__bandv *v, uint32_t id, const ql__tri *t, con
         w[2] = t->lev[0];
         w[3] = t->lev[1];
         w[4] = t->lev[2];
+        w += 5;
         break;
     case QL_SHADE_PHONG:
         if (t->pinc) {
@@ -1820,24 +1825,29 @@ static void ql__carry_put(const ql__bandv *v, uint32_t id, const ql__tri *t, con
                 *w++ = pi->pv[k].sh0;
             }
         } else {
-            int8_t b[2 + QL_PREP_MAX_LIGHTS];
+            int8_t b[2 + QL_PREP_MAX_LIGHTS] = { 0 };
             for (k = 0; k < 6; k++)
                 w = ql__cput_plane(w, &t->u.ph[k]);
             *w++ = t->fbn;
             *w++ = t->fbp;
-            b[0] = t->stri.sh_n;
-            b[1] = t->stri.sh_v;
-            for (k = 0; k < QL_PREP_MAX_LIGHTS; k++)
-                b[2 + k] = t->stri.sh_l[k];
-            (void)ql__cput_i8s(w, b, 2u + QL_PREP_MAX_LIGHTS, 2u + QL_PREP_MAX_LIGHTS);
+            if (t->fast) {          /* (the scaling is set only then) */
+                b[0] = t->stri.sh_n;
+                b[1] = t->stri.sh_v;
+                for (k = 0; k < QL_PREP_MAX_LIGHTS; k++)
+                    b[2 + k] = t->stri.sh_l[k];
+            }
+            w = ql__cput_i8s(w, b, 2u + QL_PREP_MAX_LIGHTS, 2u + QL_PREP_MAX_LIGHTS);
         }
         break;
     default:
         for (k = 0; k < 4; k++)
             w[k] = t->flat[k];
+        w += 4;
         break;
     }
-    h[QL__H_WR] += n;
+    k = (uint32_t)(w - e);
+    e[QL__E_META] = k | (uint32_t)shading << 16 | (uint32_t)fl << 24;
+    h[QL__H_WR] += k;
     h[QL__H_STORED]++;
 }
 
@@ -2110,25 +2120,41 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
 bool ql__carry_init(uint32_t *h, uint32_t count, const void *owner)
 {
     uint32_t k;
-    if (!h || count < QL__CARRY_HDR + 2u)
+    if (!h || count < QL__CARRY_HDR + 2u * QL__E_MAX)
         return false;
     for (k = 0; k < QL__CARRY_HDR; k++)
         h[k] = 0;
     h[QL__H_MAGIC] = QL__CARRY_MAGIC;
-    h[QL__H_OWNER] = ql__ptr_hash(owner);
+    ql__cptr(&h[QL__H_OWNER], owner);
+    h[QL__H_COUNT] = count;
     h[QL__H_HALF] = (count - QL__CARRY_HDR) / 2u;
     return true;
 }
 
-uint32_t *ql__carry_band(uint32_t *h, const void *owner, const ql__bandv *v, unsigned shading)
+/* Whether h is a header ql__carry_init wrote for this owner and buffer
+ * size, with cursors inside their halves. */
+static bool ql__carry_ok(const uint32_t *h, uint32_t count, const void *owner)
+{
+    uint32_t o[2];
+    ql__cptr(o, owner);
+    return h && h[QL__H_MAGIC] == QL__CARRY_MAGIC && h[QL__H_OWNER] == o[0] &&
+           h[QL__H_OWNER + 1] == o[1] && h[QL__H_COUNT] == count && count >= QL__CARRY_HDR &&
+           h[QL__H_HALF] == (count - QL__CARRY_HDR) / 2u && h[QL__H_RDH] <= 1u &&
+           h[QL__H_WR] <= h[QL__H_HALF] && h[QL__H_RDEND] <= h[QL__H_HALF] &&
+           h[QL__H_RD] <= h[QL__H_RDEND];
+}
+
+uint32_t *ql__carry_band(uint32_t *h, uint32_t count, const void *owner, const ql__bandv *v,
+                         unsigned shading)
 {
     uint32_t key = (uint32_t)v->fmt | (v->dither ? 0x100u : 0u) | (v->depth ? 0x200u : 0u) |
-                   (uint32_t)shading << 12;
-    uint32_t gh = ql__ptr_hash(v->gamma);
-    if (!h || h[QL__H_MAGIC] != QL__CARRY_MAGIC || h[QL__H_OWNER] != ql__ptr_hash(owner))
+                   (v->gamma ? 0x400u : 0u) | (uint32_t)shading << 12;
+    uint32_t g[2];
+    if (!ql__carry_ok(h, count, owner))
         return 0;
-    if (h[QL__H_CONT] && h[QL__H_NEXT] == (uint32_t)v->y0 && h[QL__H_KEY] == key &&
-        h[QL__H_W] == (uint32_t)v->w && h[QL__H_GAMMA] == gh) {
+    ql__cptr(g, v->gamma);
+    if (h[QL__H_CONT] == 1u && h[QL__H_NEXT] == (uint32_t)v->y0 && h[QL__H_KEY] == key &&
+        h[QL__H_W] == (uint32_t)v->w && h[QL__H_GAMMA] == g[0] && h[QL__H_GAMMA + 1] == g[1]) {
         /* the band below the last one: read what it stored */
         h[QL__H_RDH] ^= 1u;
         h[QL__H_RDEND] = h[QL__H_WR];
@@ -2141,15 +2167,17 @@ uint32_t *ql__carry_band(uint32_t *h, const void *owner, const ql__bandv *v, uns
     h[QL__H_NEXT] = (uint32_t)v->r1;
     h[QL__H_KEY] = key;
     h[QL__H_W] = (uint32_t)v->w;
-    h[QL__H_GAMMA] = gh;
+    h[QL__H_GAMMA] = g[0];
+    h[QL__H_GAMMA + 1] = g[1];
     return h;
 }
 
-bool ql__carry_draw(const ql__bandv *v, const ql_raster_state *st, uint32_t id, uint32_t *px)
+bool ql__carry_draw(const ql__bandv *v, const ql_raster_state *st, uint32_t id, const uint32_t vi[2],
+                    uint32_t *px)
 {
     uint32_t *h = v->cy;
     const uint32_t *base, *e, *w;
-    uint32_t rd, end, meta, k;
+    uint32_t rd, end, meta, k, n;
     unsigned fl, shading;
     int32_t sx[3], sy[3], ra, rm, rb;
     ql__tri t;
@@ -2159,32 +2187,37 @@ bool ql__carry_draw(const ql__bandv *v, const ql_raster_state *st, uint32_t id, 
     base = h + QL__CARRY_HDR + h[QL__H_RDH] * h[QL__H_HALF];
     rd = h[QL__H_RD];
     end = h[QL__H_RDEND];
-    /* entries come in triangle order: skip those of triangles passed over */
-    while (rd < end && base[rd + QL__E_ID] < id)
-        rd += base[rd + QL__E_META] & 0xFFFFu;
+    /* entries come in triangle order: skip those of triangles passed over
+     * (an entry's length was checked when it was stored; checked again) */
+    while (rd < end && base[rd + QL__E_ID] < id) {
+        n = base[rd + QL__E_META] & 0xFFFFu;
+        if (n < QL__E_U || n > QL__E_MAX || n > end - rd) {
+            rd = end;
+            break;
+        }
+        rd += n;
+    }
     if (rd >= end || base[rd + QL__E_ID] != id) {
         h[QL__H_RD] = rd;
         return false;
     }
     e = base + rd;
     meta = e[QL__E_META];
-    h[QL__H_RD] = rd + (meta & 0xFFFFu);
+    n = meta & 0xFFFFu;
+    if (n < QL__E_U || n > QL__E_MAX || n > end - rd) {
+        h[QL__H_RD] = end;
+        return false;
+    }
+    h[QL__H_RD] = rd + n;
     shading = (meta >> 16) & 0xFFu;
     fl = meta >> 24;
-    if (shading != (unsigned)st->shading)
+    /* another triangle in this slot (the mesh changed), or another state */
+    if (e[QL__E_VI] != vi[0] || e[QL__E_VI + 1] != vi[1] || shading != (unsigned)st->shading)
         return false;
     for (k = 0; k < 3; k++) {
-        sx[k] = (int32_t)e[QL__E_X + k];
-        sy[k] = (int32_t)e[QL__E_Y + k];
+        sx[k] = ql__cs32(e[QL__E_X + k]);
+        sy[k] = ql__cs32(e[QL__E_Y + k]);
     }
-    ra = ql__rowc(sy[0]);
-    rm = ql__rowc(sy[1]);
-    rb = ql__rowc(sy[2]);
-    if (ra < v->r0) ra = v->r0;
-    if (rb > v->r1) rb = v->r1;
-    *px = 0;
-    if (ra >= rb)
-        return true;
     t.v = v;
     t.st = st;
     t.ztest = (fl & QL__CF_ZTEST) != 0;
@@ -2206,6 +2239,7 @@ bool ql__carry_draw(const ql__bandv *v, const ql_raster_state *st, uint32_t id, 
         t.lev[0] = w[2];
         t.lev[1] = w[3];
         t.lev[2] = w[4];
+        w += 5;
         break;
     case QL_SHADE_PHONG:
         if (t.pinc) {
@@ -2221,15 +2255,19 @@ bool ql__carry_draw(const ql__bandv *v, const ql_raster_state *st, uint32_t id, 
                 pi->pvi = b[0];
             }
             pi->pnv = (uint8_t)((*w++ >> 8) & 0xFFu);
-            if (pi->pnv > QL__PV)
+            /* every vector index inside pv (the spans index their states by them) */
+            if (pi->pnv > QL__PV || pi->pvi >= (int)pi->pnv)
                 return false;
-            for (k = 0; k < nl; k++)
+            for (k = 0; k < nl; k++) {
+                if (pi->pli[k] >= (int)pi->pnv)
+                    return false;
                 if (pi->pli[k] < 0)
                     for (j = 0; j < 3; j++)
-                        pi->pcl[k][j] = (int32_t)*w++;
+                        pi->pcl[k][j] = ql__cs32(*w++);
+            }
             if (pi->pvi < 0)
                 for (j = 0; j < 3; j++)
-                    pi->pcv[j] = (int32_t)*w++;
+                    pi->pcv[j] = ql__cs32(*w++);
             for (k = 0; k < pi->pnv; k++) {
                 for (j = 0; j < 3; j++) {
                     pi->pv[k].pl[j].a = w[0];
@@ -2246,7 +2284,7 @@ bool ql__carry_draw(const ql__bandv *v, const ql_raster_state *st, uint32_t id, 
                 w = ql__cget_plane(w, &t.u.ph[k]);
             t.fbn = *w++;
             t.fbp = *w++;
-            (void)ql__cget_i8s(w, b, 2u + QL_PREP_MAX_LIGHTS);
+            w = ql__cget_i8s(w, b, 2u + QL_PREP_MAX_LIGHTS);
             t.stri.sh_n = b[0];
             t.stri.sh_v = b[1];
             for (k = 0; k < QL_PREP_MAX_LIGHTS; k++)
@@ -2256,8 +2294,19 @@ bool ql__carry_draw(const ql__bandv *v, const ql_raster_state *st, uint32_t id, 
     default:
         for (k = 0; k < 4; k++)
             t.flat[k] = w[k];
+        w += 4;
         break;
     }
+    if ((uint32_t)(w - e) != n)
+        return false;               /* not an entry ql__carry_put wrote */
+    ra = ql__rowc(sy[0]);
+    rm = ql__rowc(sy[1]);
+    rb = ql__rowc(sy[2]);
+    if (ra < v->r0) ra = v->r0;
+    if (rb > v->r1) rb = v->r1;
+    *px = 0;
+    if (ra >= rb)
+        return true;
     wk.longleft = (fl & QL__CF_LONGLEFT) != 0;
     wk.xm = sx[1];
     wk.ym = sy[1];
@@ -2271,9 +2320,9 @@ bool ql__carry_draw(const ql__bandv *v, const ql_raster_state *st, uint32_t id, 
     return true;
 }
 
-void ql__carry_figures(const uint32_t *h, uint32_t out[3])
+void ql__carry_figures(const uint32_t *h, uint32_t count, const void *owner, uint32_t out[3])
 {
-    bool ok = h && h[QL__H_MAGIC] == QL__CARRY_MAGIC;
+    bool ok = ql__carry_ok(h, count, owner);
     out[0] = ok ? h[QL__H_REUSED] : 0u;
     out[1] = ok ? h[QL__H_STORED] : 0u;
     out[2] = ok ? h[QL__H_DROPPED] : 0u;

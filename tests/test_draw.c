@@ -51,7 +51,7 @@ static ql_vec3 V3(double x, double y, double z)
 
 typedef struct {
     ql_mat4 model, view, proj;
-    ql_light lights[2];
+    ql_light lights[4];
     ql_scene scene;
     ql_material mat;
 } setup;
@@ -97,22 +97,27 @@ static void make_params(ql_draw_params *p, const setup *s, const ql_mesh *m, ql_
 
 #define GUARD 0x5AA5C33Cu
 
-/* What the carry buffers of render() did (summed over its calls). */
-static ql_draw_carry_figures g_carry;
+/* What the carry buffers of render() did (summed over its calls), and in
+ * its last call. */
+static ql_draw_carry_figures g_carry, g_carry_last;
+/* The bands' gamma table (NULL: linear), for every render() call. */
+static const uint16_t *g_gamma;
 
 /* Render a whole frame band by band; returns the frame bytes (malloc).
  * per_band: 1 no vertex buffer, 2 the same with memo and cache; 0 vertex
  * buffer; 3 with a carry buffer that holds every set-up, 4 with the
  * smallest carry buffer (set-ups dropped), 5 with a carry buffer and the
- * bands bottom to top, each drawn twice (nothing carried).  Sets *writes
- * to the pixels written (of one drawing of each band). */
+ * bands bottom to top, each drawn twice (nothing carried), 6 with a carry
+ * buffer, top to bottom, each band drawn twice, 7 with a carry buffer and
+ * bands of changing heights (band_rows, 1, band_rows + 5, 3, ...) from
+ * y0 = -3.  Sets *writes to the pixels written (of one drawing of each band). */
 static uint8_t *render(const ql_draw_params *p, ql_format fmt, int dither, int band_rows,
                        int per_band, int w, int h, uint32_t *writes, int *guard_ok)
 {
     unsigned bpp = ql_format_bytes(fmt);
     uint8_t *frame = calloc((size_t)w * h * bpp, 1);
-    uint8_t *px = malloc((size_t)w * band_rows * bpp);
-    uint16_t *depth = malloc(sizeof *depth * (size_t)w * band_rows);
+    uint8_t *px = malloc((size_t)w * (band_rows + 5) * bpp);
+    uint16_t *depth = malloc(sizeof *depth * (size_t)w * (band_rows + 5));
     uint32_t nv = p->mesh->vertex_count, nt = p->mesh->triangle_count;
     /* buffers with guard words on both sides */
     uint32_t *vraw = malloc(sizeof(ql_draw_vertex) * (nv + 2) + 8), *traw = malloc(sizeof(ql_draw_tri) * (nt + 2) + 8);
@@ -127,7 +132,8 @@ static uint8_t *render(const ql_draw_params *p, ql_format fmt, int dither, int b
     memcpy((uint8_t *)(verts + nv), &(uint32_t){ GUARD }, 4);
     memcpy((uint8_t *)(tris + nt), &(uint32_t){ GUARD }, 4);
     uint8_t *memo = malloc(QL_DRAW_MEMO_BYTES(nv) + 1);
-    int carry = per_band >= 3, reverse = per_band == 5;
+    int carry = per_band >= 3, reverse = per_band == 5, twice = per_band == 5 || per_band == 6;
+    int mixed = per_band == 7;
     uint32_t carry_words = per_band == 4 ? QL_DRAW_CARRY_MIN : 65536u;
     uint32_t *craw = malloc(sizeof *craw * (carry_words + 2));
     craw[0] = craw[carry_words + 1] = GUARD;
@@ -149,16 +155,39 @@ static uint8_t *render(const ql_draw_params *p, ql_format fmt, int dither, int b
     }
     if (carry)
         ql_draw_set_carry(&ctx, craw + 1, carry_words);
-    for (k = 0; k * band_rows < h; k++) {
+    if (mixed) {
+        /* bands of changing heights from above the screen (each fits px) */
+        static const int add[4] = { 0, -100, 5, -200 };
+        int yb = -3, i = 0;
+        while (yb < h) {
+            int rows = add[i & 3] < -50 ? (add[i & 3] == -100 ? 1 : 3) : band_rows + add[i & 3];
+            ql_band b;
+            ql_rgb black = { 0, 0, 0 };
+            int r, first = yb < 0 ? -yb : 0;
+            if (rows > band_rows + 5)
+                rows = band_rows + 5;
+            ql_band_init(&b, fmt, w, h, yb, rows, px, depth);
+            b.dither = dither != 0;
+            b.gamma = g_gamma;
+            ql_band_clear(&b, black, QL_DEPTH_FAR);
+            *writes += ql_draw_band(&ctx, &b);
+            for (r = first; r < rows && yb + r < h; r++)
+                memcpy(frame + (size_t)(yb + r) * w * bpp, px + (size_t)r * w * bpp, (size_t)w * bpp);
+            yb += rows;
+            i++;
+        }
+    }
+    for (k = 0; !mixed && k * band_rows < h; k++) {
         int last = (h - 1) / band_rows, rep;
         int yb = (reverse ? last - k : k) * band_rows;
         int rows = h - yb < band_rows ? h - yb : band_rows;
-        for (rep = 0; rep < (reverse ? 2 : 1); rep++) {
+        for (rep = 0; rep < (twice ? 2 : 1); rep++) {
             ql_band b;
             ql_rgb black = { 0, 0, 0 };
             uint32_t n;
             ql_band_init(&b, fmt, w, h, yb, rows, px, depth);
             b.dither = dither != 0;
+            b.gamma = g_gamma;
             ql_band_clear(&b, black, QL_DEPTH_FAR);
             n = ql_draw_band(&ctx, &b);
             if (rep == 0)
@@ -167,12 +196,12 @@ static uint8_t *render(const ql_draw_params *p, ql_format fmt, int dither, int b
         memcpy(frame + (size_t)yb * w * bpp, px, (size_t)rows * w * bpp);
     }
     (void)y;
+    memset(&g_carry_last, 0, sizeof g_carry_last);
     if (carry) {
-        ql_draw_carry_figures cf;
-        ql_draw_get_carry_figures(&ctx, &cf);
-        g_carry.reused += cf.reused;
-        g_carry.stored += cf.stored;
-        g_carry.dropped += cf.dropped;
+        ql_draw_get_carry_figures(&ctx, &g_carry_last);
+        g_carry.reused += g_carry_last.reused;
+        g_carry.stored += g_carry_last.stored;
+        g_carry.dropped += g_carry_last.dropped;
     }
     {
         uint32_t g1, g2;
@@ -206,6 +235,7 @@ static void test_bands(const char *name, const ql_mesh *m, ql_vec3 eye)
         "vertex buffer, carry buffer, bands bottom to top and twice"
     };
     ql_draw_carry_figures before = g_carry;
+    uint32_t reused_sh[5] = { 0, 0, 0, 0, 0 };
     setup s;
     char title[160];
     int f, sh, d, hi, combos = 0;
@@ -238,6 +268,11 @@ static void test_bands(const char *name, const ql_mesh *m, ql_vec3 eye)
                                  sh, f, d, heights[hi], pb_name[pb]);
                         QT_CHECK(w2 == wfull, "writes %u vs %u", w2, wfull);
                         QT_CHECK(gok, "guard words");
+                        if (pb == 3)
+                            reused_sh[sh] += g_carry_last.reused;
+                        if (pb == 5)
+                            QT_CHECK(g_carry_last.reused == 0,
+                                     "bands bottom to top reused %u carried set-ups", g_carry_last.reused);
                         free(img);
                         combos++;
                     }
@@ -248,7 +283,138 @@ static void test_bands(const char *name, const ql_mesh *m, ql_vec3 eye)
     printf("  %s: carry buffers: %u set-ups reused, %u stored, %u dropped (full halves)\n", name,
            g_carry.reused - before.reused, g_carry.stored - before.stored, g_carry.dropped - before.dropped);
     QT_CHECK(g_carry.reused - before.reused > 1000u, "set-ups were carried across band edges");
+    for (sh = 0; sh < 5; sh++)
+        QT_CHECK(reused_sh[sh] > 0u, "shading %d: no set-up was carried", sh);
     QT_CHECK(g_carry.dropped - before.dropped > 0u, "the smallest carry buffer dropped some set-ups");
+    qt_end();
+}
+
+/*
+ * Carried set-ups in every prepared-Phong layout (the one-light and
+ * two-light incremental spans, constant unit vectors for directional lights
+ * and a viewer at infinity, ql_shade_fast per pixel for Blinn and for more
+ * vectors than the spans take), Gouraud and flat with a gamma table, and
+ * band sequences other than plain top to bottom: every one equal to the
+ * full frame, each layout's set-ups actually carried in the roomy buffer.
+ */
+static void test_carry_layouts(const ql_mesh *m, ql_vec3 eye)
+{
+    static const char *const lname[6] = {
+        "1 point light, local viewer", "2 point lights, local viewer",
+        "1 directional light, viewer at infinity", "point + directional, local viewer",
+        "4 point lights (ql_shade_fast per pixel)", "1 point light, Blinn"
+    };
+    static const ql_format fmts[3] = { QL_FMT_RGB565_BE, QL_FMT_RGB888, QL_FMT_GRAY8 };
+    static const int modes[5] = { 3, 4, 5, 6, 7 };
+    int cfg, f, mi, frames = 0;
+    qt_case("carry: prepared Phong in every layout, Gouraud and flat with gamma, bands twice, "
+            "mixed heights from y0 < 0, the smallest buffer: all == the full frame");
+    for (cfg = 0; cfg < 8; cfg++) {
+        setup s;
+        ql_shade_prep prep;
+        ql_draw_params p;
+        int i, lay = cfg < 6 ? cfg : 3;
+        ql_shading sh = cfg < 6 ? QL_SHADE_PHONG : cfg == 6 ? QL_SHADE_GOURAUD : QL_SHADE_FLAT;
+        make_setup(&s, eye, 7000, W, H);
+        for (i = 0; i < 4; i++) {
+            s.lights[i] = s.lights[0];
+            s.lights[i].position = V3(2.0 - 1.3 * i, 2.0 - 0.7 * i, 3.0);
+            s.lights[i].intensity.r = s.lights[i].intensity.g = s.lights[i].intensity.b = V3(0.4, 0, 0).x;
+        }
+        s.scene.light_count = lay == 1 ? 2u : lay == 4 ? 4u : 1u;
+        if (lay == 2) {
+            s.lights[0].type = QL_LIGHT_DIRECTIONAL;
+            s.lights[0].position = V3(-1, 0.5, 0.2);
+            s.scene.local_viewer = 0;
+        }
+        if (lay == 3) {         /* make_setup's own pair: point + directional */
+            make_setup(&s, eye, 7000, W, H);
+        }
+        if (lay == 5)
+            s.scene.specular_model = QL_SPECULAR_BLINN;
+        make_params(&p, &s, m, sh);
+        if (sh == QL_SHADE_PHONG) {
+            if (!QT_CHECK(ql_shade_prepare(&prep, &s.scene, &s.mat), "%s: not prepared", lname[lay]))
+                continue;
+            p.prep = &prep;
+        }
+        g_gamma = sh == QL_SHADE_PHONG ? NULL : ql_gamma_srgb;
+        for (f = 0; f < 3; f++) {
+            uint32_t wf, wb;
+            int gok, d = f == 2 && cfg == 7;   /* dithered flat GRAY8: not carried, still equal */
+            unsigned bpp = ql_format_bytes(fmts[f]);
+            uint8_t *full = render(&p, fmts[f], d, H, 0, W, H, &wf, &gok);
+            for (mi = 0; mi < 5; mi++) {
+                int rows = mi == 4 ? 9 : 16;
+                uint8_t *img = render(&p, fmts[f], d, rows, modes[mi], W, H, &wb, &gok);
+                QT_CHECK(memcmp(img, full, (size_t)W * H * bpp) == 0 && wb == wf && gok,
+                         "%s, shading %d, format %d, carry mode %d: differs from the full frame "
+                         "(writes %u vs %u, guards %d)", cfg < 6 ? lname[lay] : cfg == 6 ? "Gouraud+gamma" : "flat+gamma",
+                         (int)sh, (int)fmts[f], modes[mi], wb, wf, gok);
+                if (modes[mi] == 3 && !d)
+                    QT_CHECK(g_carry_last.reused > 0u, "%s, format %d: nothing carried", 
+                             cfg < 6 ? lname[lay] : cfg == 6 ? "Gouraud+gamma" : "flat+gamma", (int)fmts[f]);
+                if (modes[mi] == 5)
+                    QT_CHECK(g_carry_last.reused == 0u, "bottom to top: %u carried", g_carry_last.reused);
+                free(img);
+                frames++;
+            }
+            free(full);
+        }
+    }
+    g_gamma = NULL;
+    printf("  %d carried frames equal to their full frames (6 Phong layouts, Gouraud and flat with "
+           "sRGB gamma, 3 formats, 5 band sequences)\n", frames);
+    qt_end();
+}
+
+/*
+ * A mesh whose indices change between two bands of a frame: a carried
+ * set-up is only used for the same triangle (its slot and its vertex
+ * indices), so the frame equals that of a context without a carry buffer.
+ */
+static void test_carry_mesh_change(void)
+{
+    static ql_vec3 pos[QL_SPHERE_VERTICES(32, 16)], nrm[QL_SPHERE_VERTICES(32, 16)];
+    static ql_index idx[2][3 * QL_SPHERE_TRIANGLES(32, 16)];
+    static uint32_t words[8192];
+    static ql_draw_vertex vb[2][QL_SPHERE_VERTICES(32, 16)];
+    static ql_draw_tri tb[2][QL_SPHERE_TRIANGLES(32, 16)];
+    ql_mesh m;
+    setup s;
+    ql_draw_params p;
+    ql_draw_ctx c[2];
+    uint8_t px[2][W * 16 * 2];
+    uint16_t dz[2][W * 16];
+    uint32_t nt, t, k;
+    int y, same = 1, i;
+    qt_case("carry: indices changed between bands: the carried frame equals the frame without carry");
+    ql_mesh_sphere(&m, pos, nrm, idx[0], QL_SPHERE_VERTICES(32, 16), QL_SPHERE_TRIANGLES(32, 16), 32, 16,
+                   QL_FIX_ONE);
+    nt = m.triangle_count;
+    for (t = 0; t < nt; t++)        /* the next triangle's indices */
+        for (k = 0; k < 3; k++)
+            idx[1][3 * t + k] = idx[0][3 * ((t + 1) % nt) + k];
+    make_setup(&s, V3(0, 0, 3), 3000, W, H);
+    make_params(&p, &s, &m, QL_SHADE_GOURAUD);
+    for (i = 0; i < 2; i++) {
+        m.indices = idx[0];
+        QT_CHECK(ql_draw_begin(&c[i], &p, W, H, vb[i], QL_SPHERE_VERTICES(32, 16), tb[i],
+                               QL_SPHERE_TRIANGLES(32, 16)) == QL_DRAW_OK, "begin");
+    }
+    ql_draw_set_carry(&c[0], words, 8192);
+    for (y = 0; y < H; y += 16) {
+        ql_rgb black = { 0, 0, 0 };
+        m.indices = y >= 32 ? idx[1] : idx[0];
+        for (i = 0; i < 2; i++) {
+            ql_band b;
+            ql_band_init(&b, QL_FMT_RGB565, W, H, y, 16, px[i], dz[i]);
+            ql_band_clear(&b, black, QL_DEPTH_FAR);
+            (void)ql_draw_band(&c[i], &b);
+        }
+        same &= memcmp(px[0], px[1], sizeof px[0]) == 0;
+    }
+    QT_CHECK(same, "the carried frame differs from the frame without a carry buffer");
     qt_end();
 }
 
@@ -597,7 +763,8 @@ static void test_wild(void)
         ql_scene sc;
         ql_material mat;
         ql_draw_params p;
-        int i, j, sh = n % 3;
+        int i, j, sh = n % 3, dith;
+        ql_format fmt;
         uint32_t w1, w2;
         int g1, g2;
         uint8_t *a, *b;
@@ -624,11 +791,18 @@ static void test_wild(void)
         p.shading = (ql_shading)sh;
         p.flags = n & 8 ? QL_DRAW_NO_CULL : 0;
         /* the vertex buffer with carried set-ups (a roomy or the smallest buffer) */
-        a = render(&p, QL_FMT_RGB565, 1, 5, 3 + ((n >> 4) & 1), 48, 40, &w1, &g1);
-        b = render(&p, QL_FMT_RGB565, 1, 40, 1 + (n & 1), 48, 40, &w2, &g2);
-        if (!QT_CHECK(g1 && g2 && w1 == w2 && memcmp(a, b, 48 * 40 * 2) == 0,
+        {
+            /* formats and dither vary (dithered flat triangles are never carried) */
+            static const ql_format wf[4] = { QL_FMT_RGB565, QL_FMT_RGB565_BE, QL_FMT_RGB888, QL_FMT_GRAY8 };
+            fmt = wf[(n >> 5) & 3];
+            dith = (n >> 7) & 1;
+        }
+        a = render(&p, fmt, dith, 5, 3 + ((n >> 4) & 1), 48, 40, &w1, &g1);
+        b = render(&p, fmt, dith, 40, 1 + (n & 1), 48, 40, &w2, &g2);
+        size_t bytes = (size_t)48 * 40 * ql_format_bytes(fmt);
+        if (!QT_CHECK(g1 && g2 && w1 == w2 && memcmp(a, b, bytes) == 0,
                       "case %d: guards %d %d, writes %u %u, images %s", n, g1, g2, w1, w2,
-                      memcmp(a, b, 48 * 40 * 2) ? "differ" : "equal")) {
+                      memcmp(a, b, bytes) ? "differ" : "equal")) {
             free(a); free(b);
             break;
         }
@@ -697,6 +871,8 @@ int main(void)
     test_api();
     test_bands("sphere 64x32", &sphere, V3(0, 0, 3));
     test_bands("teapot", &ql_teapot, V3(0.5, 2.5, 7));
+    test_carry_layouts(&sphere, V3(0, 0, 3));
+    test_carry_mesh_change();
     test_gouraud_prep("sphere 64x32", &sphere, V3(0, 0, 3));
     test_gouraud_prep("teapot", &ql_teapot, V3(0.5, 2.5, 7));
     test_bad_indices(&ql_teapot);

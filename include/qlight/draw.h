@@ -148,6 +148,7 @@ typedef struct {
     uint32_t        block_tris;
     int16_t         block_row0[QL_DRAW_BLOCKS], block_row1[QL_DRAW_BLOCKS];
     uint32_t       *carry;        /* set-ups carried between bands (ql_draw_set_carry), or NULL */
+    uint32_t        carry_words;
 } ql_draw_ctx;
 
 /* ql_draw_begin results */
@@ -215,15 +216,21 @@ void ql_draw_set_cache(ql_draw_ctx *ctx, ql_draw_vertex *slots, uint32_t *tags, 
  * 240 x 240 frame in 16-line bands.  Each band reads what the band above
  * stored and stores its own in the other half, so the bands must come top
  * to bottom, one after the other (as ql_frame_render gives them); any other
- * band, or one of another format, simply starts afresh.  A set-up takes 29
- * words (Gouraud), 16 (flat), 40 (Phong) or 14 + 10 a per-pixel vector
- * (prepared Phong: 44 for one point light and a local viewer); a full half
- * stores no more (those left over are set up again below).  In 16-line
+ * band, or one of another format, simply starts afresh.  A set-up takes 31
+ * words (Gouraud), 18 (flat), 42 (Phong) or 16 + 10 a per-pixel vector + 3
+ * a directional light + 3 for a viewer at infinity (prepared Phong: 46 for
+ * one point light and a local viewer); a half stores while a largest entry
+ * (71 words) still fits, the rest are set up again below.  In 16-line
  * bands 4,096 words (16 KB) carry every Gouraud and flat set-up of the
  * sphere scene at 240 x 240 and the teapot at 320 x 240, and 8,192 every
  * Phong one.  Optional (NULL, or fewer than QL_DRAW_CARRY_MIN words:
- * none); the same pixels either way.  Call after ql_draw_begin (which
- * forgets it); one buffer per context; it must stay valid while drawing.
+ * none); the same pixels either way, provided the mesh's arrays, the scene,
+ * the material, params.prep and the bands' gamma table do not change
+ * during the frame (a triangle whose indices changed is set up afresh).
+ * Call after ql_draw_begin (which forgets it); one buffer per context; it
+ * must stay valid while drawing.  With a carry buffer, ql_draw_band writes
+ * to it: do not draw bands of one context from two threads or cores at
+ * once (without one, ql_draw_band only reads the context).
  */
 #define QL_DRAW_CARRY_MIN 256u
 void ql_draw_set_carry(ql_draw_ctx *ctx, uint32_t *words, uint32_t count);

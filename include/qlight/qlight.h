@@ -20,7 +20,10 @@
  *   happens outside it: clamping or saturation, never undefined behaviour.
  * Memory.  qlight never allocates and keeps no mutable state: every buffer
  *   and context is the caller's, and its tables are const (flash).
- *   Functions are reentrant; pointer arguments may be NULL where stated.
+ *   Functions are reentrant: two calls may run at once when they write
+ *   different caller memory (a draw context with a carry buffer writes that
+ *   buffer from ql_draw_band: see draw.h); pointer arguments may be NULL
+ *   where stated.
  * Freestanding.  The library includes only <stdint.h>, <stddef.h>,
  *   <stdbool.h> and <limits.h>, uses no float or double and calls nothing
  *   from libc except what the compiler may emit for struct copies (memcpy,

@@ -191,6 +191,25 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     uint8_t cbits = fz_u8(&in);
     uint32_t cwords = QL_DRAW_CARRY_MIN + (uint32_t)(cbits >> 1) * 64u;
     uint32_t *cbuf = (cbits & 1u) ? NULL : fz_guard_alloc(cwords * sizeof(uint32_t), 0);
+    /* Lighting (read last: older inputs keep their meaning): one to four
+     * lights of either type, a viewer at infinity or local, Phong or
+     * Blinn, and params.prep (ql_shade_fast; Phong's incremental spans). */
+    uint8_t lbits = fz_u8(&in);
+    ql_light lts[4];
+    ql_shade_prep prep;
+    if (lbits & 1u) {
+        sc.light_count = 1u + ((lbits >> 1) & 3u);
+        for (unsigned i = 0; i < sc.light_count; i++) {
+            lts[i] = lt;
+            lts[i].type = (lbits >> (3 + i)) & 1u ? QL_LIGHT_DIRECTIONAL : QL_LIGHT_POINT;
+            lts[i].position = fz_vec3(&in, 0, 4);
+        }
+        sc.lights = lts;
+        sc.local_viewer = (lbits & 0x80u) ? 0 : 1;
+        sc.specular_model = (fz_u8(&in) & 1u) ? QL_SPECULAR_BLINN : QL_SPECULAR_PHONG;
+    }
+    if ((lbits & 0x40u) && ql_shade_prepare(&prep, &sc, &mat))
+        p.prep = &prep;
 
     /* Vertex pass with exact-size guarded buffers (sometimes one too small). */
     uint32_t vcap = V, tcap = T;
