@@ -650,6 +650,16 @@ QL__ALWAYS_INLINE void ql__span_flat16z(const ql__tri *t, int32_t xl, int32_t xr
         (void)t1;                                                              \
         (void)t2;                                                              \
     } while (0)
+/* Naked functions (the asm is the whole body) and their unused parameters.
+ * noipa: GCC must not assume from the (opaque) body that the blocks they
+ * are given are left alone (GCC 8 and later; before, noinline and noclone
+ * do the same). */
+#define QL__UNUSED __attribute__((unused))
+#if __GNUC__ >= 8
+#define QL__NAKED __attribute__((naked, noipa))
+#else
+#define QL__NAKED __attribute__((naked, noinline, noclone))
+#endif
 #else
 #define QL__ASM_M0 0
 #endif
@@ -1082,6 +1092,452 @@ QL__ALWAYS_INLINE void ql__span_pinc(ql__tri *t, int32_t y, int32_t xl, int32_t 
     }
 }
 
+#if QL__ASM_M0
+/*
+ * The prepared Phong span of one point light and a local viewer
+ * (QL__K_PINC3: N, V = E - P, L = Lpos - P) in Thumb-1 for armv6-m, for
+ * RGB565 and RGB565_BE with the depth test and without dither or gamma.
+ * GCC's code for ql__span_pinc spends about 540 instructions a pixel (it
+ * rematerializes constants and spills most of the three vectors' states);
+ * this loop keeps the vectors' states in one block (ql__pm0) that a
+ * pointer walks with ldm / stm.  The same arithmetic as the C, step for
+ * step, so the same pixels and depth values:
+ *
+ * - a vector's components are kept as c - 2^31 (ql__pspan's c: then the
+ *   14-bit component is c >> 16 read as signed, one asrs);
+ * - ql__pv_unit: |v|^2 against [lo, 4 lo) as (s - lo) < 3 lo, unsigned;
+ *   outside (or zero) a software clz gives the new even exponent (the
+ *   result depends on |v|^2 alone, so the exponents are simply carried
+ *   from span to span); floor(comp y15 / 2^m) as asrs of the product;
+ * - L and N first (N.L <= 0 or a zero vector: the ambient pixel, packed
+ *   once a triangle), V only at pixels the light faces; S = 0 when V is
+ *   zero;
+ * - ql__spec_lookup: spec_const folded into the first test (xmax =
+ *   INT32_MIN, then the saturated value 65535; else xmax = 0x8000 and the
+ *   table's last entry);
+ * - the ambient terms carry ql__shade_channel_u's 0x400 (sums modulo
+ *   2^32), and the clamp of the channel to 1.0 is done on the packed
+ *   field: (31 v + 2^15) >> 16 is 31 at v = 2^16 and above.
+ *
+ * The block: r12.  r8 = the rsqrt table's address - 128, r9 = 0x10000,
+ * r10 = z, r11 = gz, lr = off (-2 n up to 0: the pixel at pe + off, its
+ * depth at ze + off).  r8-r11 are saved and restored, so a build that
+ * reserves one of them must set QL_CONFIG_RASTER_ASM 0 (as for the walks).
+ */
+typedef struct {
+    uint32_t ze;           /*   0: depth address just past the span */
+    uint32_t l[10];        /*   4: L: g[3], c[3] - 2^31, lo, 3 lo, sh, m */
+    int32_t  ul[3];        /*  44: its unit vector, Q1.15 */
+    uint32_t n[10];        /*  56: N */
+    int32_t  un[3];        /*  96 */
+    uint32_t v[10];        /* 108: V */
+    uint32_t nl15;         /* 148: N.L >> 15 */
+    int32_t  xmax;         /* 152: spec_const ? INT32_MIN : 0x8000 */
+    int32_t  x0;           /* 156: pow_x0 */
+    uint32_t scale;        /* 160: pow_scale */
+    uint32_t pow;          /* 164: &pow_table[0] */
+    uint32_t kd[3];        /* 168: light 0 */
+    uint32_t ks[3];        /* 180 */
+    uint32_t amb[3];       /* 192: ambient + 0x400 (modulo 2^32) */
+    uint32_t pe;           /* 204: pixel address just past the span */
+    uint32_t ssat;         /* 208: spec_const ? 65535 : pow_table[128] */
+    uint32_t ambpx;        /* 212: the pixel of the ambient term alone */
+    uint32_t tabm;         /* 216: (address of ql__rsqrt_table) - 128 */
+    uint32_t z;            /* 220: depth plane at the first pixel */
+    uint32_t gz;           /* 224 */
+    uint32_t off;          /* 228: -2 x the pixels of the span */
+} ql__pm0;
+
+/* The asm below reads the block at these offsets. */
+typedef char ql__pm0_chk[offsetof(ql__pm0, l) == 4 && offsetof(ql__pm0, ul) == 44 &&
+                         offsetof(ql__pm0, n) == 56 && offsetof(ql__pm0, un) == 96 &&
+                         offsetof(ql__pm0, v) == 108 && offsetof(ql__pm0, nl15) == 148 &&
+                         offsetof(ql__pm0, pow) == 164 && offsetof(ql__pm0, kd) == 168 &&
+                         offsetof(ql__pm0, amb) == 192 && offsetof(ql__pm0, pe) == 204 &&
+                         offsetof(ql__pm0, ambpx) == 212 && offsetof(ql__pm0, off) == 228 &&
+                         sizeof(ql__pm0) == 232 ? 1 : -1];
+
+/* One vector's step (r7 = its state: g, c, ...): c += g; r7 then at lo. */
+#define QL__PM0_STEP                                                           \
+        "ldm   r7!, {r0, r1, r2, r3, r4, r5}\n\t"                              \
+        "adds  r0, r3\n\t"                                                     \
+        "adds  r1, r4\n\t"                                                     \
+        "adds  r2, r5\n\t"                                                     \
+        "subs  r7, #12\n\t"                                                    \
+        "stm   r7!, {r0, r1, r2}\n\t"
+/* ql__pv_unit of the vector at r7 (then stepped): the unit vector in r3,
+ * r4, r5, r7 just past the state; the zero vector: to label ZERO (far).
+ * B, S: local label numbers. */
+#define QL__PM0_UNIT(B, S, ZERO)                                               \
+        QL__PM0_STEP                               /* r3-r5: c before */      \
+        "asrs  r3, r3, #16\n\t"                    /* x */                    \
+        "asrs  r4, r4, #16\n\t"                    /* y */                    \
+        "asrs  r5, r5, #16\n\t"                    /* z */                    \
+        "movs  r0, r3\n\t"                                                     \
+        "muls  r0, r0\n\t"                                                     \
+        "movs  r1, r4\n\t"                                                     \
+        "muls  r1, r1\n\t"                                                     \
+        "adds  r0, r1\n\t"                                                     \
+        "movs  r1, r5\n\t"                                                     \
+        "muls  r1, r1\n\t"                                                     \
+        "adds  r0, r1\n\t"                         /* s = |v|^2 */            \
+        "ldm   r7!, {r1, r2, r6}\n\t"              /* lo, 3 lo, sh */         \
+        "subs  r1, r0, r1\n\t"                                                 \
+        "cmp   r1, r2\n\t"                                                     \
+        "blo   " B "f\n\t"                                                     \
+        /* s outside [lo, 4 lo): zero, or sh = clz(s) & ~1, xs = s << sh */    \
+        "cmp   r0, #0\n\t"                                                     \
+        "bne   1f\n\t"                                                         \
+        "b     " ZERO "f\n"                                                    \
+        "1:\n\t"                                                               \
+        "movs  r6, #0\n\t"                                                     \
+        "lsrs  r1, r0, #16\n\t"                                                \
+        "bne   1f\n\t"                                                         \
+        "lsls  r0, #16\n\t"                                                    \
+        "adds  r6, #16\n"                                                      \
+        "1:\n\t"                                                               \
+        "lsrs  r1, r0, #24\n\t"                                                \
+        "bne   1f\n\t"                                                         \
+        "lsls  r0, #8\n\t"                                                     \
+        "adds  r6, #8\n"                                                       \
+        "1:\n\t"                                                               \
+        "lsrs  r1, r0, #28\n\t"                                                \
+        "bne   1f\n\t"                                                         \
+        "lsls  r0, #4\n\t"                                                     \
+        "adds  r6, #4\n"                                                       \
+        "1:\n\t"                                                               \
+        "lsrs  r1, r0, #30\n\t"                                                \
+        "bne   1f\n\t"                                                         \
+        "lsls  r0, #2\n\t"                                                     \
+        "adds  r6, #2\n"                                                       \
+        "1:\n\t"                                                               \
+        "movs  r1, #1\n\t"                                                     \
+        "lsls  r1, #30\n\t"                                                    \
+        "lsrs  r1, r6\n\t"                         /* lo = 2^30 >> sh */      \
+        "lsls  r2, r1, #1\n\t"                                                 \
+        "adds  r2, r1\n\t"                                                     \
+        "subs  r7, #12\n\t"                                                    \
+        "stm   r7!, {r1, r2, r6}\n\t"                                          \
+        "lsrs  r1, r6, #1\n\t"                                                 \
+        "movs  r2, #16\n\t"                                                    \
+        "subs  r2, r1\n\t"                                                     \
+        "str   r2, [r7]\n\t"                       /* m = 16 - sh / 2 */      \
+        "b     " S "f\n"                                                       \
+        B ":\n\t"                                                              \
+        "lsls  r0, r6\n"                           /* xs in [2^30, 2^32) */   \
+        S ":\n\t"                                                              \
+        "lsrs  r1, r0, #24\n\t"                                                \
+        "lsls  r1, #1\n\t"                                                     \
+        "add   r1, r8\n\t"                         /* &table[i], i = xs >> 24 - 64 */ \
+        "ldrh  r2, [r1]\n\t"                       /* t0 */                   \
+        "ldrh  r1, [r1, #2]\n\t"                   /* t1 */                   \
+        "lsls  r0, #8\n\t"                                                     \
+        "lsrs  r0, #16\n\t"                        /* f */                    \
+        "subs  r1, r2, r1\n\t"                                                 \
+        "muls  r1, r0\n\t"                                                     \
+        "lsrs  r1, #16\n\t"                                                    \
+        "subs  r2, r1\n\t"                                                     \
+        "add   r2, r9\n\t"                                                     \
+        "lsrs  r2, #1\n\t"                         /* y15 */                  \
+        "ldm   r7!, {r6}\n\t"                      /* m */                    \
+        "muls  r3, r2\n\t"                                                     \
+        "asrs  r3, r6\n\t"                                                     \
+        "muls  r4, r2\n\t"                                                     \
+        "asrs  r4, r6\n\t"                                                     \
+        "muls  r5, r2\n\t"                                                     \
+        "asrs  r5, r6\n\t"
+
+#define QL__PM0_ASM(SWAP)                                                      \
+    __asm__ volatile(                                                          \
+        ".syntax unified\n\t"                                                  \
+        "push  {r4, r5, r6, r7, lr}\n\t"                                       \
+        "mov   r4, r8\n\t"                                                     \
+        "mov   r5, r9\n\t"                                                     \
+        "mov   r6, r10\n\t"                                                    \
+        "mov   r7, r11\n\t"                                                    \
+        "push  {r4, r5, r6, r7}\n\t"                                           \
+        "mov   r12, r0\n\t"                                                    \
+        "adds  r0, #216\n\t"                                                   \
+        "ldm   r0!, {r2, r3, r4, r5}\n\t"          /* tabm, z, gz, off */     \
+        "mov   r8, r2\n\t"                                                     \
+        "mov   r10, r3\n\t"                                                    \
+        "mov   r11, r4\n\t"                                                    \
+        "mov   lr, r5\n\t"                                                     \
+        "movs  r2, #1\n\t"                                                     \
+        "lsls  r2, #16\n\t"                                                    \
+        "mov   r9, r2\n"                                                       \
+        /* a pixel: the depth test */                                          \
+        "10:\n\t"                                                              \
+        "mov   r7, r12\n\t"                                                    \
+        "ldm   r7!, {r3}\n\t"                      /* ze; r7 = L */           \
+        "mov   r1, lr\n\t"                                                     \
+        "ldrh  r2, [r3, r1]\n\t"                                               \
+        "mov   r0, r10\n\t"                                                    \
+        "lsrs  r0, #8\n\t"                                                     \
+        "cmp   r0, r2\n\t"                                                     \
+        "blo   11f\n\t"                                                        \
+        "b     80f\n"                                                          \
+        "11:\n\t"                                                              \
+        "strh  r0, [r3, r1]\n\t"                                               \
+        /* L and N, N.L */                                                     \
+        QL__PM0_UNIT("21", "22", "81")                                         \
+        "stm   r7!, {r3, r4, r5}\n\t"              /* ul; r7 = N */           \
+        QL__PM0_UNIT("23", "24", "82")                                         \
+        "stm   r7!, {r3, r4, r5}\n\t"              /* un; r7 = V */           \
+        "subs  r7, #64\n\t"                                                    \
+        "ldm   r7!, {r0, r1, r2}\n\t"              /* ul */                   \
+        "muls  r0, r3\n\t"                                                     \
+        "muls  r1, r4\n\t"                                                     \
+        "adds  r0, r1\n\t"                                                     \
+        "muls  r2, r5\n\t"                                                     \
+        "adds  r0, r2\n\t"                         /* N.L, Q2.30 */           \
+        "cmp   r0, #0\n\t"                                                     \
+        "bgt   12f\n\t"                                                        \
+        "b     82f\n"                                                          \
+        "12:\n\t"                                                              \
+        "lsrs  r0, #15\n\t"                                                    \
+        "adds  r7, #52\n\t"                        /* V */                    \
+        "str   r0, [r7, #40]\n\t"                  /* nl15 */                 \
+        /* V, L.V and N.V */                                                   \
+        QL__PM0_UNIT("25", "26", "84")                                         \
+        "subs  r7, #104\n\t"                                                   \
+        "ldm   r7!, {r0, r1, r2}\n\t"              /* ul */                   \
+        "muls  r0, r3\n\t"                                                     \
+        "muls  r1, r4\n\t"                                                     \
+        "adds  r0, r1\n\t"                                                     \
+        "muls  r2, r5\n\t"                                                     \
+        "adds  r0, r2\n\t"                         /* L.V */                  \
+        "adds  r7, #40\n\t"                                                    \
+        "ldm   r7!, {r1, r2, r6}\n\t"              /* un */                   \
+        "muls  r1, r3\n\t"                                                     \
+        "muls  r2, r4\n\t"                                                     \
+        "adds  r1, r2\n\t"                                                     \
+        "muls  r6, r5\n\t"                                                     \
+        "adds  r1, r6\n\t"                         /* N.V */                  \
+        "adds  r7, #40\n\t"                                                    \
+        "ldm   r7!, {r2, r3, r4, r5, r6}\n\t"      /* nl15 xmax x0 scale pow */ \
+        /* ql__spec_lookup of (nl15 (N.V >> 15) - (L.V >> 1)) >> 14 */         \
+        "asrs  r1, #15\n\t"                                                    \
+        "muls  r1, r2\n\t"                                                     \
+        "asrs  r0, #1\n\t"                                                     \
+        "subs  r1, r0\n\t"                                                     \
+        "asrs  r1, #14\n\t"                        /* x15 */                  \
+        "cmp   r1, r3\n\t"                                                     \
+        "blt   13f\n\t"                                                        \
+        "b     86f\n"                                                          \
+        "13:\n\t"                                                              \
+        "subs  r1, r4\n\t"                         /* t = x15 - pow_x0 */     \
+        "bgt   14f\n\t"                                                        \
+        "b     87f\n"                                                          \
+        "14:\n\t"                                                              \
+        "muls  r1, r5\n\t"                                                     \
+        "lsrs  r1, #15\n\t"                        /* pos, Q7.8 */            \
+        "lsrs  r3, r1, #8\n\t"                                                 \
+        "cmp   r3, #127\n\t"                                                   \
+        "bls   15f\n\t"                                                        \
+        "b     86f\n"                                                          \
+        "15:\n\t"                                                              \
+        "uxtb  r1, r1\n\t"                                                     \
+        "lsls  r3, #1\n\t"                                                     \
+        "adds  r3, r6\n\t"                                                     \
+        "ldrh  r4, [r3]\n\t"                                                   \
+        "ldrh  r5, [r3, #2]\n\t"                                               \
+        "subs  r5, r4\n\t"                                                     \
+        "muls  r5, r1\n\t"                                                     \
+        "lsrs  r5, #8\n\t"                                                     \
+        "adds  r6, r4, r5\n"                       /* S */                    \
+        /* the light's terms (r2 = nl15, r6 = S, r7 = kd) and the pixel */     \
+        "16:\n\t"                                                              \
+        "ldm   r7!, {r0, r1, r3}\n\t"              /* kd */                   \
+        "muls  r0, r2\n\t"                                                     \
+        "muls  r1, r2\n\t"                                                     \
+        "muls  r3, r2\n\t"                                                     \
+        "ldm   r7!, {r2, r4, r5}\n\t"              /* ks */                   \
+        "muls  r2, r6\n\t"                                                     \
+        "muls  r4, r6\n\t"                                                     \
+        "muls  r5, r6\n\t"                                                     \
+        "lsrs  r2, #1\n\t"                                                     \
+        "lsrs  r4, #1\n\t"                                                     \
+        "lsrs  r5, #1\n\t"                                                     \
+        "adds  r0, r2\n\t"                                                     \
+        "adds  r1, r4\n\t"                                                     \
+        "adds  r3, r5\n\t"                                                     \
+        "ldm   r7!, {r2, r4, r5, r6}\n\t"          /* ambient + 0x400, pe */  \
+        "adds  r0, r2\n\t"                                                     \
+        "adds  r1, r4\n\t"                                                     \
+        "adds  r3, r5\n\t"                                                     \
+        "lsrs  r0, #11\n\t"                                                    \
+        "lsrs  r1, #11\n\t"                                                    \
+        "lsrs  r3, #11\n\t"                        /* Q16 channels */         \
+        "mov   r2, r9\n\t"                                                     \
+        "lsrs  r2, #1\n\t"                         /* 0x8000 */               \
+        "lsls  r4, r0, #5\n\t"                                                 \
+        "subs  r4, r0\n\t"                                                     \
+        "adds  r4, r2\n\t"                                                     \
+        "lsrs  r4, #16\n\t"                                                    \
+        "cmp   r4, #31\n\t"                                                    \
+        "bls   1f\n\t"                                                         \
+        "movs  r4, #31\n"                                                      \
+        "1:\n\t"                                                               \
+        "lsls  r5, r1, #6\n\t"                                                 \
+        "subs  r5, r1\n\t"                                                     \
+        "adds  r5, r2\n\t"                                                     \
+        "lsrs  r5, #16\n\t"                                                    \
+        "cmp   r5, #63\n\t"                                                    \
+        "bls   1f\n\t"                                                         \
+        "movs  r5, #63\n"                                                      \
+        "1:\n\t"                                                               \
+        "lsls  r0, r3, #5\n\t"                                                 \
+        "subs  r0, r3\n\t"                                                     \
+        "adds  r0, r2\n\t"                                                     \
+        "lsrs  r0, #16\n\t"                                                    \
+        "cmp   r0, #31\n\t"                                                    \
+        "bls   1f\n\t"                                                         \
+        "movs  r0, #31\n"                                                      \
+        "1:\n\t"                                                               \
+        "lsls  r4, #11\n\t"                                                    \
+        "lsls  r5, #5\n\t"                                                     \
+        "orrs  r4, r5\n\t"                                                     \
+        "orrs  r4, r0\n\t"                                                     \
+        SWAP                                                                   \
+        "mov   r1, lr\n\t"                                                     \
+        "strh  r4, [r6, r1]\n"                                                 \
+        /* the next pixel (r1 = off) */                                        \
+        "19:\n\t"                                                              \
+        "add   r10, r11\n\t"                                                   \
+        "adds  r1, #2\n\t"                                                     \
+        "mov   lr, r1\n\t"                                                     \
+        "beq   0f\n\t"                                                         \
+        "b     10b\n"                                                          \
+        "0:\n\t"                                                               \
+        "pop   {r4, r5, r6, r7}\n\t"                                           \
+        "mov   r8, r4\n\t"                                                     \
+        "mov   r9, r5\n\t"                                                     \
+        "mov   r10, r6\n\t"                                                    \
+        "mov   r11, r7\n\t"                                                    \
+        "pop   {r4, r5, r6, r7, pc}\n"                                         \
+        /* behind: the three vectors stepped (r7 = L) */                       \
+        "80:\n\t"                                                              \
+        QL__PM0_STEP                                                           \
+        "adds  r7, #28\n\t"                                                    \
+        QL__PM0_STEP                                                           \
+        "adds  r7, #28\n\t"                                                    \
+        QL__PM0_STEP                                                           \
+        "mov   r1, lr\n\t"                                                     \
+        "b     19b\n"                                                          \
+        /* L zero: N and V stepped, the ambient pixel */                       \
+        "81:\n\t"                                                              \
+        "mov   r7, r12\n\t"                                                    \
+        "adds  r7, #56\n\t"                                                    \
+        QL__PM0_STEP                                                           \
+        "adds  r7, #28\n\t"                                                    \
+        QL__PM0_STEP                                                           \
+        "b     85f\n"                                                          \
+        /* N zero or N.L <= 0: V stepped, the ambient pixel */                 \
+        "82:\n\t"                                                              \
+        "mov   r7, r12\n\t"                                                    \
+        "adds  r7, #108\n\t"                                                   \
+        QL__PM0_STEP                                                           \
+        "85:\n\t"                                                              \
+        "mov   r7, r12\n\t"                                                    \
+        "adds  r7, #204\n\t"                                                   \
+        "ldm   r7!, {r0, r4, r6}\n\t"              /* pe, ssat, ambpx */      \
+        "mov   r1, lr\n\t"                                                     \
+        "strh  r6, [r0, r1]\n\t"                                               \
+        "b     19b\n"                                                          \
+        /* V zero: S = 0 */                                                    \
+        "84:\n\t"                                                              \
+        "mov   r7, r12\n\t"                                                    \
+        "adds  r7, #148\n\t"                                                   \
+        "ldm   r7!, {r2, r3, r4, r5, r6}\n\t"                                  \
+        "87:\n\t"                                                              \
+        "movs  r6, #0\n\t"                                                     \
+        "b     16b\n"                                                          \
+        /* x^n saturated (r7 = kd) */                                          \
+        "86:\n\t"                                                              \
+        "ldr   r6, [r7, #40]\n\t"                  /* ssat */                 \
+        "b     16b\n\t")
+
+/* The span's pixels from the block (RGB565; the _s variant byte-swaps
+ * them for RGB565_BE on a little-endian CPU).  Naked: the asm is the
+ * whole function. */
+QL__NAKED static void ql__pm0_run(ql__pm0 *b QL__UNUSED)
+{
+    QL__PM0_ASM("");
+}
+QL__NAKED static void ql__pm0_run_s(ql__pm0 *b QL__UNUSED)
+{
+    QL__PM0_ASM("rev16 r4, r4\n\t");
+}
+
+/* The vectors of the block in the order the asm takes them: L, N, V. */
+static const uint8_t ql__pm0_pv[3] = { 2, 0, 1 };
+
+/* The triangle's constants in the block (once a triangle; the exponent
+ * states then carry from span to span). */
+static void ql__pm0_init(ql__pm0 *b, const ql__tri *t)
+{
+    const ql_shade_prep *p = t->st->prep;
+    const ql_prep_light *pl = &p->light[0];
+    uint32_t *s[3];
+    uint32_t c[3], px;
+    unsigned k, j;
+    s[0] = b->l;
+    s[1] = b->n;
+    s[2] = b->v;
+    for (k = 0; k < 3; k++) {
+        const ql__pvec *pv = &t->u.pi.pv[ql__pm0_pv[k]];
+        for (j = 0; j < 3; j++)
+            s[k][j] = pv->pl[j].gx << 6;
+        s[k][6] = 0x40000000u >> pv->sh0;
+        s[k][7] = 3u * s[k][6];
+        s[k][8] = pv->sh0;
+        s[k][9] = 16u - pv->sh0 / 2u;
+    }
+    b->xmax = p->spec_const ? INT32_MIN : 0x8000;
+    b->x0 = p->pow_x0;
+    b->scale = p->pow_scale;
+    b->pow = (uint32_t)(uintptr_t)p->pow_table;
+    b->ssat = p->spec_const ? 65535u : p->pow_table[QL_PREP_POW_SIZE - 1];
+    for (k = 0; k < 3; k++) {
+        b->kd[k] = (uint32_t)pl->kd[k];
+        b->ks[k] = (uint32_t)pl->ks[k];
+        b->amb[k] = (uint32_t)p->ambient[k] + 0x400u;
+        c[k] = (uint32_t)ql__shade_channel_u((uint32_t)p->ambient[k]);
+    }
+    px = ((31u * c[0] + 32768u) >> 16) << 11 | ((63u * c[1] + 32768u) >> 16) << 5 |
+         ((31u * c[2] + 32768u) >> 16);
+    b->ambpx = t->swap ? ql__swap16(px) : px;
+    b->tabm = (uint32_t)(uintptr_t)ql__rsqrt_table - 128u;
+    b->gz = t->z.gx;
+}
+
+/* ql__span_pinc(t, y, xl, xr, rowp, zp, 3, true) for the RGB565 formats
+ * with the depth test, no dither or gamma: the same pixels and depth. */
+QL__ALWAYS_INLINE void ql__span_pm0(const ql__tri *t, ql__pm0 *b, int32_t y, int32_t xl,
+                                    int32_t xr, uint8_t *rowp, uint16_t *zp)
+{
+    uint32_t *s[3];
+    unsigned k, j;
+    s[0] = b->l;
+    s[1] = b->n;
+    s[2] = b->v;
+    for (k = 0; k < 3; k++) {
+        const ql__pvec *pv = &t->u.pi.pv[ql__pm0_pv[k]];
+        for (j = 0; j < 3; j++)
+            s[k][3 + j] = pv->row[j] + 0x80000000u + (uint32_t)xl * s[k][j];
+    }
+    b->z = ql__plane_at(&t->z, &t->g, xl, y);
+    b->ze = (uint32_t)(uintptr_t)(zp + xr);
+    b->pe = (uint32_t)(uintptr_t)(rowp + 2 * xr);
+    b->off = (uint32_t)(-2 * (xr - xl));
+    if (t->swap)
+        ql__pm0_run_s(b);
+    else
+        ql__pm0_run(b);
+}
+#endif
+
 /* The row walk of one triangle: two edges, the middle row where the short
  * side changes, and the band's rows [ra, rb). */
 typedef struct {
@@ -1092,7 +1548,7 @@ typedef struct {
 } ql__walk;
 
 enum { QL__K_FLAT, QL__K_G565, QL__K_G888, QL__K_GANY, QL__K_PHONG, QL__K_PINC, QL__K_PINC3, QL__K_PINC4,
-       QL__K_G565Z, QL__K_G565ZS, QL__K_FLATZ };
+       QL__K_G565Z, QL__K_G565ZS, QL__K_FLATZ, QL__K_PINC3M0 };
 
 QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
 {
@@ -1105,9 +1561,16 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
     uint32_t n = 0;
     /* Row values at column 0 (stepped by gy: the same bits as ql__plane_at). */
     const bool lean = kind == QL__K_G565Z || kind == QL__K_G565ZS || kind == QL__K_FLATZ;
+    const bool pinc = kind == QL__K_PINC || kind == QL__K_PINC3 || kind == QL__K_PINC4 ||
+                      kind == QL__K_PINC3M0;
+#if QL__ASM_M0
+    ql__pm0 pm;               /* QL__K_PINC3M0: the asm span's block */
+    if (kind == QL__K_PINC3M0)
+        ql__pm0_init(&pm, t);
+#endif
     if (kind == QL__K_FLAT || kind == QL__K_G565 || lean)
         t->yz = t->z.a + (uint32_t)row * t->z.gy;
-    if (kind == QL__K_PINC || kind == QL__K_PINC3 || kind == QL__K_PINC4) {
+    if (pinc) {
         unsigned i;
         for (i = 0; i < t->u.pi.pnv; i++)
             ql__pvec_row(&t->u.pi.pv[i], row);
@@ -1136,6 +1599,9 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
             case QL__K_PINC: ql__span_pinc(t, row, xl, xr, rowp, zp, t->u.pi.pnv, false); break;
             case QL__K_PINC3: ql__span_pinc(t, row, xl, xr, rowp, zp, 3, true); break;
             case QL__K_PINC4: ql__span_pinc(t, row, xl, xr, rowp, zp, 4, true); break;
+#if QL__ASM_M0
+            case QL__K_PINC3M0: ql__span_pm0(t, &pm, row, xl, xr, rowp, zp); break;
+#endif
             default:
                 if (v->dither) {
                     int32_t k;
@@ -1158,8 +1624,9 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
             zp += vw;
         if (kind == QL__K_FLAT || kind == QL__K_G565 || lean)
             t->yz += t->z.gy;
-        if (kind == QL__K_PINC || kind == QL__K_PINC3 || kind == QL__K_PINC4) {
-            unsigned i, nv = kind == QL__K_PINC3 ? 3u : kind == QL__K_PINC4 ? 4u : t->u.pi.pnv;
+        if (pinc) {
+            unsigned i, nv = kind == QL__K_PINC3 || kind == QL__K_PINC3M0 ? 3u
+                             : kind == QL__K_PINC4 ? 4u : t->u.pi.pnv;
             for (i = 0; i < nv; i++)
                 ql__pvec_down(&t->u.pi.pv[i]);
         }
@@ -1186,6 +1653,9 @@ static QL__NOINLINE uint32_t ql__rows_phong(ql__tri *t, ql__walk *w) { return ql
 static QL__NOINLINE uint32_t ql__rows_pinc(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_PINC); }
 static QL__NOINLINE uint32_t ql__rows_pinc3(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_PINC3); }
 static QL__NOINLINE uint32_t ql__rows_pinc4(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_PINC4); }
+#if QL__ASM_M0
+static QL__NOINLINE uint32_t ql__rows_pinc3m0(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_PINC3M0); }
+#endif
 
 #if QL__ASM_M0
 /*
@@ -1513,14 +1983,6 @@ typedef char ql__lrow_chk[offsetof(ql__edge, f) == 0 && offsetof(ql__edge, d) ==
 /* The walk over s->count rows from s->row with w's edges (at that row) and
  * t's planes, adding -2 x its pixels to s->nacc: RGB565 and RGB565_BE on a
  * little-endian CPU.  Naked: the asm is the whole function. */
-#define QL__UNUSED __attribute__((unused))
-/* noipa: GCC must not assume from the (opaque) body that *s is left alone
- * (GCC 8 and later; before, noinline and noclone do the same). */
-#if __GNUC__ >= 8
-#define QL__NAKED __attribute__((naked, noipa))
-#else
-#define QL__NAKED __attribute__((naked, noinline, noclone))
-#endif
 /* One walk: the asm body ASM with the byte swap SWAP (or none). */
 #define QL__LROWS_FN(NAME, ASM, SWAP)                                            \
     QL__NAKED static void NAME(ql__lrow *s QL__UNUSED, const ql__walk *w QL__UNUSED, \
@@ -1887,8 +2349,15 @@ QL__ALWAYS_INLINE uint32_t ql__tri_run(ql__tri *t, ql__walk *w, const ql_raster_
         if (t->pinc) {
             /* the layout N, V, L1 [, L2]: a local viewer and point lights only */
             bool pl = QL__SPECIALISE && t->u.pi.pvi == 1 && t->u.pi.pnv == 2u + st->prep->light_count;
-            if (pl && t->u.pi.pnv == 3)
+            if (pl && t->u.pi.pnv == 3) {
+#if QL__ASM_M0
+                /* the asm span: RGB565(_BE), depth test, no dither or gamma */
+                if (t->ztest && !v->dither && !v->gamma &&
+                    (v->fmt == QL_FMT_RGB565 || v->fmt == QL_FMT_RGB565_BE))
+                    return ql__rows_pinc3m0(t, w);
+#endif
                 return ql__rows_pinc3(t, w);
+            }
             if (pl && t->u.pi.pnv == 4)
                 return ql__rows_pinc4(t, w);
             return ql__rows_pinc(t, w);
