@@ -1143,9 +1143,12 @@ typedef struct {
     uint32_t ssat;         /* 208: spec_const ? 65535 : pow_table[128] */
     uint32_t ambpx;        /* 212: the pixel of the ambient term alone */
     uint32_t tabm;         /* 216: (address of ql__rsqrt_table) - 128 */
-    uint32_t z;            /* 220: depth plane at the first pixel */
-    uint32_t gz;           /* 224 */
-    uint32_t off;          /* 228: -2 x the pixels of the span */
+    uint32_t k10000;       /* 220: 0x10000 */
+    uint32_t zp;           /* 224: the row's depth entries */
+    uint32_t row[9];       /* 228: the row's values at column 0: L, N, V as c - 2^31 */
+    uint32_t gy[9];        /* 264: their steps from row to row */
+    uint32_t zrow, gzy;    /* 300: the depth plane's */
+    uint32_t gz;           /* 308 */
 } ql__pm0;
 
 /* The asm below reads the block at these offsets. */
@@ -1154,8 +1157,9 @@ typedef char ql__pm0_chk[offsetof(ql__pm0, l) == 4 && offsetof(ql__pm0, ul) == 4
                          offsetof(ql__pm0, v) == 108 && offsetof(ql__pm0, nl15) == 148 &&
                          offsetof(ql__pm0, pow) == 164 && offsetof(ql__pm0, kd) == 168 &&
                          offsetof(ql__pm0, amb) == 192 && offsetof(ql__pm0, pe) == 204 &&
-                         offsetof(ql__pm0, ambpx) == 212 && offsetof(ql__pm0, off) == 228 &&
-                         sizeof(ql__pm0) == 232 ? 1 : -1];
+                         offsetof(ql__pm0, ambpx) == 212 && offsetof(ql__pm0, zp) == 224 &&
+                         offsetof(ql__pm0, row) == 228 && offsetof(ql__pm0, zrow) == 300 &&
+                         offsetof(ql__pm0, gz) == 308 ? 1 : -1];
 
 /* One vector's step (r7 = its state: g, c, ...): c += g; r7 then at lo. */
 #define QL__PM0_STEP                                                           \
@@ -1247,6 +1251,28 @@ typedef char ql__pm0_chk[offsetof(ql__pm0, l) == 4 && offsetof(ql__pm0, ul) == 4
         "muls  r5, r2\n\t"                                                     \
         "asrs  r5, r6\n\t"
 
+/* A vector's c at xl (r1) from its row values (r6, stepped on); r7 = the
+ * state, then at lo. */
+#define QL__PM0_START                                                          \
+        "ldm   r7!, {r0, r2, r3}\n\t"              /* g */                    \
+        "muls  r0, r1\n\t"                                                     \
+        "muls  r2, r1\n\t"                                                     \
+        "muls  r3, r1\n\t"                                                     \
+        "ldm   r6!, {r4, r5}\n\t"                                              \
+        "adds  r0, r4\n\t"                                                     \
+        "adds  r2, r5\n\t"                                                     \
+        "ldm   r6!, {r4}\n\t"                                                  \
+        "adds  r3, r4\n\t"                                                     \
+        "stm   r7!, {r0, r2, r3}\n\t"
+/* Three row values (r0) plus their steps (r1), both stepped on. */
+#define QL__PM0_DOWN                                                           \
+        "ldm   r0!, {r2, r3, r4}\n\t"                                          \
+        "ldm   r1!, {r5, r6, r7}\n\t"                                          \
+        "adds  r2, r5\n\t"                                                     \
+        "adds  r3, r6\n\t"                                                     \
+        "adds  r4, r7\n\t"                                                     \
+        "subs  r0, #12\n\t"                                                    \
+        "stm   r0!, {r2, r3, r4}\n\t"
 #define QL__PM0_ASM(SWAP)                                                      \
     __asm__ volatile(                                                          \
         ".syntax unified\n\t"                                                  \
@@ -1256,16 +1282,38 @@ typedef char ql__pm0_chk[offsetof(ql__pm0, l) == 4 && offsetof(ql__pm0, ul) == 4
         "mov   r6, r10\n\t"                                                    \
         "mov   r7, r11\n\t"                                                    \
         "push  {r4, r5, r6, r7}\n\t"                                           \
+        /* the span xl (r1) .. xr (r2) of the row at rowp (r3) */              \
         "mov   r12, r0\n\t"                                                    \
-        "adds  r0, #216\n\t"                                                   \
-        "ldm   r0!, {r2, r3, r4, r5}\n\t"          /* tabm, z, gz, off */     \
-        "mov   r8, r2\n\t"                                                     \
-        "mov   r10, r3\n\t"                                                    \
-        "mov   r11, r4\n\t"                                                    \
-        "mov   lr, r5\n\t"                                                     \
-        "movs  r2, #1\n\t"                                                     \
-        "lsls  r2, #16\n\t"                                                    \
-        "mov   r9, r2\n"                                                       \
+        "lsls  r2, #1\n\t"                                                     \
+        "adds  r3, r2\n\t"                         /* pe = rowp + 2 xr */     \
+        "lsls  r4, r1, #1\n\t"                                                 \
+        "subs  r4, r2\n\t"                                                     \
+        "mov   lr, r4\n\t"                         /* off = -2 n */           \
+        "movs  r4, r0\n\t"                                                     \
+        "adds  r4, #204\n\t"                                                   \
+        "str   r3, [r4]\n\t"                                                   \
+        "ldr   r5, [r4, #12]\n\t"                                              \
+        "mov   r8, r5\n\t"                         /* tabm */                 \
+        "ldr   r5, [r4, #16]\n\t"                                              \
+        "mov   r9, r5\n\t"                         /* 0x10000 */              \
+        "ldr   r3, [r4, #20]\n\t"                                              \
+        "adds  r3, r2\n\t"                                                     \
+        "str   r3, [r0]\n\t"                       /* ze = zp + 2 xr */       \
+        /* c = row + xl g (ql__pspan_start) for L, N, V */                     \
+        "movs  r6, r4\n\t"                                                     \
+        "adds  r6, #24\n\t"                        /* row */                  \
+        "adds  r7, r0, #4\n\t"                     /* L */                    \
+        QL__PM0_START                                                          \
+        "adds  r7, #28\n\t"                                                    \
+        QL__PM0_START                                                          \
+        "adds  r7, #28\n\t"                                                    \
+        QL__PM0_START                                                          \
+        "ldr   r5, [r6, #44]\n\t"                                              \
+        "mov   r11, r5\n\t"                        /* gz */                   \
+        "muls  r5, r1\n\t"                                                     \
+        "ldr   r4, [r6, #36]\n\t"                                              \
+        "adds  r4, r5\n\t"                                                     \
+        "mov   r10, r4\n"                          /* z = zrow + xl gz */     \
         /* a pixel: the depth test */                                          \
         "10:\n\t"                                                              \
         "mov   r7, r12\n\t"                                                    \
@@ -1362,6 +1410,7 @@ typedef char ql__pm0_chk[offsetof(ql__pm0, l) == 4 && offsetof(ql__pm0, ul) == 4
         "adds  r0, r2\n\t"                                                     \
         "adds  r1, r4\n\t"                                                     \
         "adds  r3, r5\n\t"                                                     \
+        "17:\n\t"                                                              \
         "ldm   r7!, {r2, r4, r5, r6}\n\t"          /* ambient + 0x400, pe */  \
         "adds  r0, r2\n\t"                                                     \
         "adds  r1, r4\n\t"                                                     \
@@ -1369,15 +1418,23 @@ typedef char ql__pm0_chk[offsetof(ql__pm0, l) == 4 && offsetof(ql__pm0, ul) == 4
         "lsrs  r0, #11\n\t"                                                    \
         "lsrs  r1, #11\n\t"                                                    \
         "lsrs  r3, #11\n\t"                        /* Q16 channels */         \
+        /* (31 v + 2^15) >> 16, (63 v + 2^15) >> 16, at most 31, 63 */         \
         "mov   r2, r9\n\t"                                                     \
         "lsrs  r2, #1\n\t"                         /* 0x8000 */               \
-        "lsls  r4, r0, #5\n\t"                                                 \
-        "subs  r4, r0\n\t"                                                     \
-        "adds  r4, r2\n\t"                                                     \
-        "lsrs  r4, #16\n\t"                                                    \
-        "cmp   r4, #31\n\t"                                                    \
+        "movs  r7, #31\n\t"                                                    \
+        "muls  r0, r7\n\t"                                                     \
+        "adds  r0, r2\n\t"                                                     \
+        "lsrs  r0, #16\n\t"                                                    \
+        "cmp   r0, #31\n\t"                                                    \
         "bls   1f\n\t"                                                         \
-        "movs  r4, #31\n"                                                      \
+        "movs  r0, #31\n"                                                      \
+        "1:\n\t"                                                               \
+        "muls  r3, r7\n\t"                                                     \
+        "adds  r3, r2\n\t"                                                     \
+        "lsrs  r3, #16\n\t"                                                    \
+        "cmp   r3, #31\n\t"                                                    \
+        "bls   1f\n\t"                                                         \
+        "movs  r3, #31\n"                                                      \
         "1:\n\t"                                                               \
         "lsls  r5, r1, #6\n\t"                                                 \
         "subs  r5, r1\n\t"                                                     \
@@ -1387,21 +1444,13 @@ typedef char ql__pm0_chk[offsetof(ql__pm0, l) == 4 && offsetof(ql__pm0, ul) == 4
         "bls   1f\n\t"                                                         \
         "movs  r5, #63\n"                                                      \
         "1:\n\t"                                                               \
-        "lsls  r0, r3, #5\n\t"                                                 \
-        "subs  r0, r3\n\t"                                                     \
-        "adds  r0, r2\n\t"                                                     \
-        "lsrs  r0, #16\n\t"                                                    \
-        "cmp   r0, #31\n\t"                                                    \
-        "bls   1f\n\t"                                                         \
-        "movs  r0, #31\n"                                                      \
-        "1:\n\t"                                                               \
-        "lsls  r4, #11\n\t"                                                    \
+        "lsls  r0, #11\n\t"                                                    \
         "lsls  r5, #5\n\t"                                                     \
-        "orrs  r4, r5\n\t"                                                     \
-        "orrs  r4, r0\n\t"                                                     \
+        "orrs  r0, r5\n\t"                                                     \
+        "orrs  r0, r3\n\t"                                                     \
         SWAP                                                                   \
         "mov   r1, lr\n\t"                                                     \
-        "strh  r4, [r6, r1]\n"                                                 \
+        "strh  r0, [r6, r1]\n"                                                 \
         /* the next pixel (r1 = off) */                                        \
         "19:\n\t"                                                              \
         "add   r10, r11\n\t"                                                   \
@@ -1409,7 +1458,19 @@ typedef char ql__pm0_chk[offsetof(ql__pm0, l) == 4 && offsetof(ql__pm0, ul) == 4
         "mov   lr, r1\n\t"                                                     \
         "beq   0f\n\t"                                                         \
         "b     10b\n"                                                          \
+        /* the next row's values: row += gy, zrow += gzy */                    \
         "0:\n\t"                                                               \
+        "mov   r0, r12\n\t"                                                    \
+        "adds  r0, #228\n\t"                                                   \
+        "movs  r1, r0\n\t"                                                     \
+        "adds  r1, #36\n\t"                                                    \
+        QL__PM0_DOWN                                                           \
+        QL__PM0_DOWN                                                           \
+        QL__PM0_DOWN                                                           \
+        "ldm   r1!, {r2, r3}\n\t"                                              \
+        "adds  r2, r3\n\t"                                                     \
+        "subs  r1, #8\n\t"                                                     \
+        "str   r2, [r1]\n\t"                                                   \
         "pop   {r4, r5, r6, r7}\n\t"                                           \
         "mov   r8, r4\n\t"                                                     \
         "mov   r9, r5\n\t"                                                     \
@@ -1445,37 +1506,44 @@ typedef char ql__pm0_chk[offsetof(ql__pm0, l) == 4 && offsetof(ql__pm0, ul) == 4
         "mov   r1, lr\n\t"                                                     \
         "strh  r6, [r0, r1]\n\t"                                               \
         "b     19b\n"                                                          \
-        /* V zero: S = 0 */                                                    \
+        /* V zero, or x^n = 0: S = 0, the diffuse term alone (r2 = nl15) */    \
         "84:\n\t"                                                              \
         "mov   r7, r12\n\t"                                                    \
         "adds  r7, #148\n\t"                                                   \
         "ldm   r7!, {r2, r3, r4, r5, r6}\n\t"                                  \
         "87:\n\t"                                                              \
-        "movs  r6, #0\n\t"                                                     \
-        "b     16b\n"                                                          \
+        "ldm   r7!, {r0, r1, r3}\n\t"              /* kd */                   \
+        "muls  r0, r2\n\t"                                                     \
+        "muls  r1, r2\n\t"                                                     \
+        "muls  r3, r2\n\t"                                                     \
+        "adds  r7, #12\n\t"                                                    \
+        "b     17b\n"                                                          \
         /* x^n saturated (r7 = kd) */                                          \
         "86:\n\t"                                                              \
         "ldr   r6, [r7, #40]\n\t"                  /* ssat */                 \
         "b     16b\n\t")
 
-/* The span's pixels from the block (RGB565; the _s variant byte-swaps
- * them for RGB565_BE on a little-endian CPU).  Naked: the asm is the
- * whole function. */
-QL__NAKED static void ql__pm0_run(ql__pm0 *b QL__UNUSED)
+/* The span [xl, xr) of the row at rowp (its depth entries at b->zp) from
+ * the block, which then holds the next row's values (RGB565; the _s
+ * variant byte-swaps the pixels for RGB565_BE on a little-endian CPU).
+ * Naked: the asm is the whole function. */
+QL__NAKED static void ql__pm0_run(ql__pm0 *b QL__UNUSED, int32_t xl QL__UNUSED,
+                                  int32_t xr QL__UNUSED, uint8_t *rowp QL__UNUSED)
 {
     QL__PM0_ASM("");
 }
-QL__NAKED static void ql__pm0_run_s(ql__pm0 *b QL__UNUSED)
+QL__NAKED static void ql__pm0_run_s(ql__pm0 *b QL__UNUSED, int32_t xl QL__UNUSED,
+                                    int32_t xr QL__UNUSED, uint8_t *rowp QL__UNUSED)
 {
-    QL__PM0_ASM("rev16 r4, r4\n\t");
+    QL__PM0_ASM("rev16 r0, r0\n\t");
 }
 
 /* The vectors of the block in the order the asm takes them: L, N, V. */
 static const uint8_t ql__pm0_pv[3] = { 2, 0, 1 };
 
-/* The triangle's constants in the block (once a triangle; the exponent
- * states then carry from span to span). */
-static void ql__pm0_init(ql__pm0 *b, const ql__tri *t)
+/* The triangle's constants in the block and the row values at row `row`
+ * (once a triangle; the exponent states then carry from span to span). */
+static void ql__pm0_init(ql__pm0 *b, const ql__tri *t, int32_t row)
 {
     const ql_shade_prep *p = t->st->prep;
     const ql_prep_light *pl = &p->light[0];
@@ -1487,8 +1555,13 @@ static void ql__pm0_init(ql__pm0 *b, const ql__tri *t)
     s[2] = b->v;
     for (k = 0; k < 3; k++) {
         const ql__pvec *pv = &t->u.pi.pv[ql__pm0_pv[k]];
-        for (j = 0; j < 3; j++)
-            s[k][j] = pv->pl[j].gx << 6;
+        for (j = 0; j < 3; j++) {
+            const ql__plane *q = &pv->pl[j];
+            s[k][j] = q->gx << 6;
+            /* ql__pvec_row's value plus 2^31 */
+            b->row[3u * k + j] = ((q->a + (uint32_t)row * q->gy) << 6) + 0x00008000u;
+            b->gy[3u * k + j] = q->gy << 6;
+        }
         s[k][6] = 0x40000000u >> pv->sh0;
         s[k][7] = 3u * s[k][6];
         s[k][8] = pv->sh0;
@@ -1508,33 +1581,39 @@ static void ql__pm0_init(ql__pm0 *b, const ql__tri *t)
     px = ((31u * c[0] + 32768u) >> 16) << 11 | ((63u * c[1] + 32768u) >> 16) << 5 |
          ((31u * c[2] + 32768u) >> 16);
     b->ambpx = t->swap ? ql__swap16(px) : px;
-    b->tabm = (uint32_t)(uintptr_t)ql__rsqrt_table - 128u;
     b->gz = t->z.gx;
+    b->k10000 = 0x10000u;
+    b->tabm = (uint32_t)(uintptr_t)ql__rsqrt_table - 128u;
+    b->zrow = t->z.a + (uint32_t)row * t->z.gy;
+    b->gzy = t->z.gy;
+}
+
+/* The next row's values (ql__pvec_down's steps) for a row without a span
+ * (the asm steps those it draws). */
+QL__ALWAYS_INLINE void ql__pm0_down(ql__pm0 *b)
+{
+    b->row[0] += b->gy[0];
+    b->row[1] += b->gy[1];
+    b->row[2] += b->gy[2];
+    b->row[3] += b->gy[3];
+    b->row[4] += b->gy[4];
+    b->row[5] += b->gy[5];
+    b->row[6] += b->gy[6];
+    b->row[7] += b->gy[7];
+    b->row[8] += b->gy[8];
+    b->zrow += b->gzy;
 }
 
 /* ql__span_pinc(t, y, xl, xr, rowp, zp, 3, true) for the RGB565 formats
  * with the depth test, no dither or gamma: the same pixels and depth. */
-QL__ALWAYS_INLINE void ql__span_pm0(const ql__tri *t, ql__pm0 *b, int32_t y, int32_t xl,
-                                    int32_t xr, uint8_t *rowp, uint16_t *zp)
+QL__ALWAYS_INLINE void ql__span_pm0(const ql__tri *t, ql__pm0 *b, int32_t xl, int32_t xr,
+                                    uint8_t *rowp, uint16_t *zp)
 {
-    uint32_t *s[3];
-    unsigned k, j;
-    s[0] = b->l;
-    s[1] = b->n;
-    s[2] = b->v;
-    for (k = 0; k < 3; k++) {
-        const ql__pvec *pv = &t->u.pi.pv[ql__pm0_pv[k]];
-        for (j = 0; j < 3; j++)
-            s[k][3 + j] = pv->row[j] + 0x80000000u + (uint32_t)xl * s[k][j];
-    }
-    b->z = ql__plane_at(&t->z, &t->g, xl, y);
-    b->ze = (uint32_t)(uintptr_t)(zp + xr);
-    b->pe = (uint32_t)(uintptr_t)(rowp + 2 * xr);
-    b->off = (uint32_t)(-2 * (xr - xl));
+    b->zp = (uint32_t)(uintptr_t)zp;
     if (t->swap)
-        ql__pm0_run_s(b);
+        ql__pm0_run_s(b, xl, xr, rowp);
     else
-        ql__pm0_run(b);
+        ql__pm0_run(b, xl, xr, rowp);
 }
 #endif
 
@@ -1561,12 +1640,11 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
     uint32_t n = 0;
     /* Row values at column 0 (stepped by gy: the same bits as ql__plane_at). */
     const bool lean = kind == QL__K_G565Z || kind == QL__K_G565ZS || kind == QL__K_FLATZ;
-    const bool pinc = kind == QL__K_PINC || kind == QL__K_PINC3 || kind == QL__K_PINC4 ||
-                      kind == QL__K_PINC3M0;
+    const bool pinc = kind == QL__K_PINC || kind == QL__K_PINC3 || kind == QL__K_PINC4;
 #if QL__ASM_M0
-    ql__pm0 pm;               /* QL__K_PINC3M0: the asm span's block */
+    ql__pm0 pm;               /* QL__K_PINC3M0: the asm span's block, its own row values */
     if (kind == QL__K_PINC3M0)
-        ql__pm0_init(&pm, t);
+        ql__pm0_init(&pm, t, row);
 #endif
     if (kind == QL__K_FLAT || kind == QL__K_G565 || lean)
         t->yz = t->z.a + (uint32_t)row * t->z.gy;
@@ -1600,7 +1678,7 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
             case QL__K_PINC3: ql__span_pinc(t, row, xl, xr, rowp, zp, 3, true); break;
             case QL__K_PINC4: ql__span_pinc(t, row, xl, xr, rowp, zp, 4, true); break;
 #if QL__ASM_M0
-            case QL__K_PINC3M0: ql__span_pm0(t, &pm, row, xl, xr, rowp, zp); break;
+            case QL__K_PINC3M0: ql__span_pm0(t, &pm, xl, xr, rowp, zp); break;
 #endif
             default:
                 if (v->dither) {
@@ -1612,6 +1690,11 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
                 break;
             }
         }
+#if QL__ASM_M0
+        else if (kind == QL__K_PINC3M0) {
+            ql__pm0_down(&pm);
+        }
+#endif
         if (++row >= w->rb)
             break;
         ql__edge_step(&w->el);
@@ -1625,8 +1708,7 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
         if (kind == QL__K_FLAT || kind == QL__K_G565 || lean)
             t->yz += t->z.gy;
         if (pinc) {
-            unsigned i, nv = kind == QL__K_PINC3 || kind == QL__K_PINC3M0 ? 3u
-                             : kind == QL__K_PINC4 ? 4u : t->u.pi.pnv;
+            unsigned i, nv = kind == QL__K_PINC3 ? 3u : kind == QL__K_PINC4 ? 4u : t->u.pi.pnv;
             for (i = 0; i < nv; i++)
                 ql__pvec_down(&t->u.pi.pv[i]);
         }
