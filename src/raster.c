@@ -1116,8 +1116,10 @@ QL__ALWAYS_INLINE void ql__span_pinc(ql__tri *t, int32_t y, int32_t xl, int32_t 
  *   INT32_MIN, then the saturated value 65535; else xmax = 0x8000 and the
  *   table's last entry);
  * - the ambient terms carry ql__shade_channel_u's 0x400 (sums modulo
- *   2^32), and the clamp of the channel to 1.0 is done on the packed
- *   field: (31 v + 2^15) >> 16 is 31 at v = 2^16 and above.
+ *   2^32), the packed fields are (62 v + 2^16) >> 17 = (31 v + 2^15) >>
+ *   16 (126 v for G), and the clamp of a channel to 1.0 is done on its
+ *   field: (31 v + 2^15) >> 16 is 31 at v = 2^16 and above (one test of
+ *   R | B | G >> 1 <= 31 for the three).
  *
  * The block: r12.  r8 = the rsqrt table's address - 128, r9 = 0x10000,
  * r10 = z, r11 = gz, lr = off (-2 n up to 0: the pixel at pe + off, its
@@ -1313,12 +1315,12 @@ typedef char ql__pm0_chk[offsetof(ql__pm0, l) == 4 && offsetof(ql__pm0, ul) == 4
         "muls  r5, r1\n\t"                                                     \
         "ldr   r4, [r6, #36]\n\t"                                              \
         "adds  r4, r5\n\t"                                                     \
-        "mov   r10, r4\n"                          /* z = zrow + xl gz */     \
-        /* a pixel: the depth test */                                          \
+        "mov   r10, r4\n\t"                        /* z = zrow + xl gz */     \
+        "mov   r1, lr\n"                                                       \
+        /* a pixel (r1 = off): the depth test */                               \
         "10:\n\t"                                                              \
         "mov   r7, r12\n\t"                                                    \
         "ldm   r7!, {r3}\n\t"                      /* ze; r7 = L */           \
-        "mov   r1, lr\n\t"                                                     \
         "ldrh  r2, [r3, r1]\n\t"                                               \
         "mov   r0, r10\n\t"                                                    \
         "lsrs  r0, #8\n\t"                                                     \
@@ -1418,32 +1420,26 @@ typedef char ql__pm0_chk[offsetof(ql__pm0, l) == 4 && offsetof(ql__pm0, ul) == 4
         "lsrs  r0, #11\n\t"                                                    \
         "lsrs  r1, #11\n\t"                                                    \
         "lsrs  r3, #11\n\t"                        /* Q16 channels */         \
-        /* (31 v + 2^15) >> 16, (63 v + 2^15) >> 16, at most 31, 63 */         \
-        "mov   r2, r9\n\t"                                                     \
-        "lsrs  r2, #1\n\t"                         /* 0x8000 */               \
-        "movs  r7, #31\n\t"                                                    \
+        /* (31 v + 2^15) >> 16 as (62 v + 2^16) >> 17 (and 63 as 126), at     \
+         * most 31, 63: one test of R | B | G >> 1 <= 31 */                    \
+        "movs  r7, #62\n\t"                                                    \
         "muls  r0, r7\n\t"                                                     \
-        "adds  r0, r2\n\t"                                                     \
-        "lsrs  r0, #16\n\t"                                                    \
-        "cmp   r0, #31\n\t"                                                    \
-        "bls   1f\n\t"                                                         \
-        "movs  r0, #31\n"                                                      \
-        "1:\n\t"                                                               \
+        "add   r0, r9\n\t"                                                     \
+        "lsrs  r0, #17\n\t"                        /* R */                    \
         "muls  r3, r7\n\t"                                                     \
-        "adds  r3, r2\n\t"                                                     \
-        "lsrs  r3, #16\n\t"                                                    \
-        "cmp   r3, #31\n\t"                                                    \
-        "bls   1f\n\t"                                                         \
-        "movs  r3, #31\n"                                                      \
-        "1:\n\t"                                                               \
-        "lsls  r5, r1, #6\n\t"                                                 \
-        "subs  r5, r1\n\t"                                                     \
-        "adds  r5, r2\n\t"                                                     \
-        "lsrs  r5, #16\n\t"                                                    \
-        "cmp   r5, #63\n\t"                                                    \
-        "bls   1f\n\t"                                                         \
-        "movs  r5, #63\n"                                                      \
-        "1:\n\t"                                                               \
+        "add   r3, r9\n\t"                                                     \
+        "lsrs  r3, #17\n\t"                        /* B */                    \
+        "movs  r5, #126\n\t"                                                   \
+        "muls  r5, r1\n\t"                                                     \
+        "add   r5, r9\n\t"                                                     \
+        "lsrs  r5, #17\n\t"                        /* G */                    \
+        "lsrs  r4, r5, #1\n\t"                                                 \
+        "orrs  r4, r0\n\t"                                                     \
+        "orrs  r4, r3\n\t"                                                     \
+        "cmp   r4, #31\n\t"                                                    \
+        "bls   18f\n\t"                                                        \
+        "b     88f\n"                                                          \
+        "18:\n\t"                                                              \
         "lsls  r0, #11\n\t"                                                    \
         "lsls  r5, #5\n\t"                                                     \
         "orrs  r0, r5\n\t"                                                     \
@@ -1518,6 +1514,21 @@ typedef char ql__pm0_chk[offsetof(ql__pm0, l) == 4 && offsetof(ql__pm0, ul) == 4
         "muls  r3, r2\n\t"                                                     \
         "adds  r7, #12\n\t"                                                    \
         "b     17b\n"                                                          \
+        /* a channel beyond 1.0: R, B at most 31, G at most 63 */              \
+        "88:\n\t"                                                              \
+        "cmp   r0, #31\n\t"                                                    \
+        "bls   1f\n\t"                                                         \
+        "movs  r0, #31\n"                                                      \
+        "1:\n\t"                                                               \
+        "cmp   r3, #31\n\t"                                                    \
+        "bls   1f\n\t"                                                         \
+        "movs  r3, #31\n"                                                      \
+        "1:\n\t"                                                               \
+        "cmp   r5, #63\n\t"                                                    \
+        "bls   1f\n\t"                                                         \
+        "movs  r5, #63\n"                                                      \
+        "1:\n\t"                                                               \
+        "b     18b\n"                                                          \
         /* x^n saturated (r7 = kd) */                                          \
         "86:\n\t"                                                              \
         "ldr   r6, [r7, #40]\n\t"                  /* ssat */                 \
