@@ -204,17 +204,24 @@ typedef struct {
     ql_draw_ctx      draw;
     ql_draw_vertex  *verts;
     ql_draw_tri     *tris;
+    uint32_t        *carry;     /* SIM_CARRY_WORDS for ql_draw_set_carry */
     uint8_t         *rgb;       /* frame image, or NULL */
     uint8_t         *covered;   /* or NULL */
     uint16_t        *depth;     /* the whole frame's depth, or NULL */
 } fixed_frame;
 
+/* Words of the carry buffer: 64 KB, room for every repeat of the named
+ * scenes at their default sizes. */
+#define SIM_CARRY_WORDS 16384u
+
 static void fixed_release(fixed_frame *f)
 {
     free(f->verts);
     free(f->tris);
+    free(f->carry);
     f->verts = NULL;
     f->tris = NULL;
+    f->carry = NULL;
 }
 
 static int fixed_begin(fixed_frame *f, const qlsim_job *job, unsigned frame, unsigned frames,
@@ -231,7 +238,8 @@ static int fixed_begin(fixed_frame *f, const qlsim_job *job, unsigned frame, uns
         dp.prep = &f->prep;
     f->verts = malloc((job->mesh.vertex_count + 1) * sizeof *f->verts);
     f->tris = malloc((job->mesh.triangle_count + 1) * sizeof *f->tris);
-    if (!f->verts || !f->tris) {
+    f->carry = malloc(SIM_CARRY_WORDS * sizeof *f->carry);
+    if (!f->verts || !f->tris || !f->carry) {
         fixed_release(f);
         set_err(err, errlen, "out of memory (vertex buffer)", NULL);
         return -1;
@@ -245,6 +253,8 @@ static int fixed_begin(fixed_frame *f, const qlsim_job *job, unsigned frame, uns
         set_err(err, errlen, msg, NULL);
         return -1;
     }
+    /* set-ups carried across band edges (the same pixels, less work) */
+    ql_draw_set_carry(&f->draw, f->carry, SIM_CARRY_WORDS);
     return 0;
 }
 
