@@ -1275,6 +1275,60 @@ typedef char ql__pm0_chk[offsetof(ql__pm0, l) == 4 && offsetof(ql__pm0, ul) == 4
         "adds  r4, r7\n\t"                                                     \
         "subs  r0, #12\n\t"                                                    \
         "stm   r0!, {r2, r3, r4}\n\t"
+/* The pixel from the light terms r0, r1, r3 (R, G, B, Q5.27), r7 = amb:
+ * plus ambient + 0x400, to Q16, the RGB565 fields (clamped at 88), stored
+ * at pe + off; r1 = off after. */
+#define QL__PM0_PACK(SWAP)                                                     \
+        "ldm   r7!, {r2, r4, r5, r6}\n\t"          /* ambient + 0x400, pe */  \
+        "adds  r0, r2\n\t"                                                     \
+        "adds  r1, r4\n\t"                                                     \
+        "adds  r3, r5\n\t"                                                     \
+        "lsrs  r0, #11\n\t"                                                    \
+        "lsrs  r1, #11\n\t"                                                    \
+        "lsrs  r3, #11\n\t"                        /* Q16 channels */         \
+        /* (31 v + 2^15) >> 16 as (62 v + 2^16) >> 17 (and 63 as 126), at     \
+         * most 31, 63: one test of R | B | G >> 1 <= 31 */                    \
+        "movs  r7, #62\n\t"                                                    \
+        "muls  r0, r7\n\t"                                                     \
+        "add   r0, r9\n\t"                                                     \
+        "lsrs  r0, #17\n\t"                        /* R */                    \
+        "muls  r3, r7\n\t"                                                     \
+        "add   r3, r9\n\t"                                                     \
+        "lsrs  r3, #17\n\t"                        /* B */                    \
+        "movs  r5, #126\n\t"                                                   \
+        "muls  r5, r1\n\t"                                                     \
+        "add   r5, r9\n\t"                                                     \
+        "lsrs  r5, #17\n\t"                        /* G */                    \
+        "lsrs  r4, r5, #1\n\t"                                                 \
+        "orrs  r4, r0\n\t"                                                     \
+        "orrs  r4, r3\n\t"                                                     \
+        "cmp   r4, #31\n\t"                                                    \
+        "bls   18f\n\t"                                                        \
+        "b     88f\n"                                                          \
+        "18:\n\t"                                                              \
+        "lsls  r0, #11\n\t"                                                    \
+        "lsls  r5, #5\n\t"                                                     \
+        "orrs  r0, r5\n\t"                                                     \
+        "orrs  r0, r3\n\t"                                                     \
+        SWAP                                                                   \
+        "mov   r1, lr\n\t"                                                     \
+        "strh  r0, [r6, r1]\n"
+/* The clamp of the fields R (r0), B (r3), G (r5), back to 18. */
+#define QL__PM0_CLAMP                                                          \
+        "88:\n\t"                                                              \
+        "cmp   r0, #31\n\t"                                                    \
+        "bls   1f\n\t"                                                         \
+        "movs  r0, #31\n"                                                      \
+        "1:\n\t"                                                               \
+        "cmp   r3, #31\n\t"                                                    \
+        "bls   1f\n\t"                                                         \
+        "movs  r3, #31\n"                                                      \
+        "1:\n\t"                                                               \
+        "cmp   r5, #63\n\t"                                                    \
+        "bls   1f\n\t"                                                         \
+        "movs  r5, #63\n"                                                      \
+        "1:\n\t"                                                               \
+        "b     18b\n"
 #define QL__PM0_ASM(SWAP)                                                      \
     __asm__ volatile(                                                          \
         ".syntax unified\n\t"                                                  \
@@ -1413,40 +1467,7 @@ typedef char ql__pm0_chk[offsetof(ql__pm0, l) == 4 && offsetof(ql__pm0, ul) == 4
         "adds  r1, r4\n\t"                                                     \
         "adds  r3, r5\n\t"                                                     \
         "17:\n\t"                                                              \
-        "ldm   r7!, {r2, r4, r5, r6}\n\t"          /* ambient + 0x400, pe */  \
-        "adds  r0, r2\n\t"                                                     \
-        "adds  r1, r4\n\t"                                                     \
-        "adds  r3, r5\n\t"                                                     \
-        "lsrs  r0, #11\n\t"                                                    \
-        "lsrs  r1, #11\n\t"                                                    \
-        "lsrs  r3, #11\n\t"                        /* Q16 channels */         \
-        /* (31 v + 2^15) >> 16 as (62 v + 2^16) >> 17 (and 63 as 126), at     \
-         * most 31, 63: one test of R | B | G >> 1 <= 31 */                    \
-        "movs  r7, #62\n\t"                                                    \
-        "muls  r0, r7\n\t"                                                     \
-        "add   r0, r9\n\t"                                                     \
-        "lsrs  r0, #17\n\t"                        /* R */                    \
-        "muls  r3, r7\n\t"                                                     \
-        "add   r3, r9\n\t"                                                     \
-        "lsrs  r3, #17\n\t"                        /* B */                    \
-        "movs  r5, #126\n\t"                                                   \
-        "muls  r5, r1\n\t"                                                     \
-        "add   r5, r9\n\t"                                                     \
-        "lsrs  r5, #17\n\t"                        /* G */                    \
-        "lsrs  r4, r5, #1\n\t"                                                 \
-        "orrs  r4, r0\n\t"                                                     \
-        "orrs  r4, r3\n\t"                                                     \
-        "cmp   r4, #31\n\t"                                                    \
-        "bls   18f\n\t"                                                        \
-        "b     88f\n"                                                          \
-        "18:\n\t"                                                              \
-        "lsls  r0, #11\n\t"                                                    \
-        "lsls  r5, #5\n\t"                                                     \
-        "orrs  r0, r5\n\t"                                                     \
-        "orrs  r0, r3\n\t"                                                     \
-        SWAP                                                                   \
-        "mov   r1, lr\n\t"                                                     \
-        "strh  r0, [r6, r1]\n"                                                 \
+        QL__PM0_PACK(SWAP)                                                     \
         /* the next pixel (r1 = off) */                                        \
         "19:\n\t"                                                              \
         "add   r10, r11\n\t"                                                   \
@@ -1515,20 +1536,7 @@ typedef char ql__pm0_chk[offsetof(ql__pm0, l) == 4 && offsetof(ql__pm0, ul) == 4
         "adds  r7, #12\n\t"                                                    \
         "b     17b\n"                                                          \
         /* a channel beyond 1.0: R, B at most 31, G at most 63 */              \
-        "88:\n\t"                                                              \
-        "cmp   r0, #31\n\t"                                                    \
-        "bls   1f\n\t"                                                         \
-        "movs  r0, #31\n"                                                      \
-        "1:\n\t"                                                               \
-        "cmp   r3, #31\n\t"                                                    \
-        "bls   1f\n\t"                                                         \
-        "movs  r3, #31\n"                                                      \
-        "1:\n\t"                                                               \
-        "cmp   r5, #63\n\t"                                                    \
-        "bls   1f\n\t"                                                         \
-        "movs  r5, #63\n"                                                      \
-        "1:\n\t"                                                               \
-        "b     18b\n"                                                          \
+        QL__PM0_CLAMP                                                          \
         /* x^n saturated (r7 = kd) */                                          \
         "86:\n\t"                                                              \
         "ldr   r6, [r7, #40]\n\t"                  /* ssat */                 \
@@ -1626,6 +1634,445 @@ QL__ALWAYS_INLINE void ql__span_pm0(const ql__tri *t, ql__pm0 *b, int32_t xl, in
     else
         ql__pm0_run(b, xl, xr, rowp);
 }
+
+/*
+ * The same for two point lights and a local viewer (QL__K_PINC4: N, V =
+ * E - P, L1, L2): N, then L1 and L2 with their N.L (a zero L: 0, the light
+ * skipped), V only when some N.L > 0 (zero: S = 0 for both lights), then
+ * per light with N.L > 0 its diffuse and specular terms (the same
+ * arithmetic as above, ql__shade_light_c without the cap: the sums modulo
+ * 2^32 as the C's), the two summed in acc.  The same registers as
+ * ql__pm0.
+ */
+typedef struct {
+    uint32_t ze;           /*   0 */
+    uint32_t n[10];        /*   4: N: g[3], c[3] - 2^31, lo, 3 lo, sh, m */
+    int32_t  un[3];        /*  44 */
+    uint32_t v[10];        /*  56: V */
+    int32_t  uv[3];        /*  96 */
+    int32_t  nv15;         /* 108: N.V >> 15 */
+    uint32_t ssat;         /* 112: spec_const ? 65535 : pow_table[128] */
+    int32_t  xmax;         /* 116: spec_const ? INT32_MIN : 0x8000 */
+    int32_t  x0;           /* 120 */
+    uint32_t scale;        /* 124 */
+    uint32_t pow;          /* 128 */
+    uint32_t acc[3];       /* 132: light 1's terms */
+    uint32_t amb[3];       /* 144: ambient + 0x400 (modulo 2^32) */
+    uint32_t pe;           /* 156 */
+    uint32_t ambpx;        /* 160 */
+    uint32_t l1[10];       /* 164: L1 */
+    int32_t  ul1[3];       /* 204 */
+    int32_t  d1;           /* 216: N.L1 (0: a zero L1) */
+    uint32_t kd1[3];       /* 220 */
+    uint32_t ks1[3];       /* 232 */
+    uint32_t l2[10];       /* 244: L2 */
+    int32_t  ul2[3];       /* 284 */
+    int32_t  d2;           /* 296 */
+    uint32_t kd2[3];       /* 300 */
+    uint32_t ks2[3];       /* 312 */
+    uint32_t tabm;         /* 324 */
+    uint32_t k10000;       /* 328 */
+    uint32_t zp;           /* 332 */
+    uint32_t row[12];      /* 336: N, V, L1, L2 */
+    uint32_t gy[12];       /* 384 */
+    uint32_t zrow, gzy;    /* 432 */
+    uint32_t gz;           /* 440 */
+} ql__pm4;
+
+typedef char ql__pm4_chk[offsetof(ql__pm4, n) == 4 && offsetof(ql__pm4, un) == 44 &&
+                         offsetof(ql__pm4, v) == 56 && offsetof(ql__pm4, uv) == 96 &&
+                         offsetof(ql__pm4, nv15) == 108 && offsetof(ql__pm4, ssat) == 112 &&
+                         offsetof(ql__pm4, pow) == 128 && offsetof(ql__pm4, acc) == 132 &&
+                         offsetof(ql__pm4, amb) == 144 && offsetof(ql__pm4, pe) == 156 &&
+                         offsetof(ql__pm4, ambpx) == 160 && offsetof(ql__pm4, l1) == 164 &&
+                         offsetof(ql__pm4, ul1) == 204 && offsetof(ql__pm4, d1) == 216 &&
+                         offsetof(ql__pm4, l2) == 244 && offsetof(ql__pm4, ul2) == 284 &&
+                         offsetof(ql__pm4, d2) == 296 && offsetof(ql__pm4, tabm) == 324 &&
+                         offsetof(ql__pm4, row) == 336 && offsetof(ql__pm4, gy) == 384 &&
+                         offsetof(ql__pm4, zrow) == 432 && offsetof(ql__pm4, gz) == 440 ? 1 : -1];
+
+/* N.L (or N.V) in r0 of the unit vector r3-r5 and un (r6 = the block). */
+#define QL__PM4_DOTN                                                           \
+        "mov   r6, r12\n\t"                                                    \
+        "ldr   r0, [r6, #44]\n\t"                                              \
+        "muls  r0, r3\n\t"                                                     \
+        "ldr   r1, [r6, #48]\n\t"                                              \
+        "muls  r1, r4\n\t"                                                     \
+        "adds  r0, r1\n\t"                                                     \
+        "ldr   r2, [r6, #52]\n\t"                                              \
+        "muls  r2, r5\n\t"                                                     \
+        "adds  r0, r2\n\t"
+/* A light's terms in r0, r1, r3 (r7 = its ul, d, kd, ks); d <= 0: to SKIP
+ * (far). */
+#define QL__PM4_LIGHT(SKIP)                                                    \
+        "ldm   r7!, {r3, r4, r5}\n\t"              /* ul */                   \
+        "ldm   r7!, {r2}\n\t"                      /* d; r7 = kd */           \
+        "cmp   r2, #0\n\t"                                                     \
+        "bgt   1f\n\t"                                                         \
+        "b     " SKIP "f\n"                                                    \
+        "1:\n\t"                                                               \
+        "lsrs  r2, #15\n\t"                        /* nl15 */                 \
+        "mov   r6, r12\n\t"                                                    \
+        "ldr   r0, [r6, #96]\n\t"                                              \
+        "muls  r3, r0\n\t"                                                     \
+        "ldr   r0, [r6, #100]\n\t"                                             \
+        "muls  r4, r0\n\t"                                                     \
+        "adds  r3, r4\n\t"                                                     \
+        "ldr   r0, [r6, #104]\n\t"                                             \
+        "muls  r5, r0\n\t"                                                     \
+        "adds  r3, r5\n\t"                         /* L.V */                  \
+        "ldr   r1, [r6, #108]\n\t"                 /* N.V >> 15 */            \
+        "muls  r1, r2\n\t"                                                     \
+        "asrs  r3, #1\n\t"                                                     \
+        "subs  r1, r3\n\t"                                                     \
+        "asrs  r1, #14\n\t"                        /* x15 */                  \
+        "adds  r6, #112\n\t"                                                   \
+        "ldm   r6!, {r0, r3, r4, r5}\n\t"          /* ssat xmax x0 scale */   \
+        "cmp   r1, r3\n\t"                                                     \
+        "bge   4f\n\t"                                                         \
+        "subs  r1, r4\n\t"                         /* t = x15 - pow_x0 */     \
+        "ble   2f\n\t"                                                         \
+        "muls  r1, r5\n\t"                                                     \
+        "lsrs  r1, #15\n\t"                        /* pos, Q7.8 */            \
+        "lsrs  r3, r1, #8\n\t"                                                 \
+        "cmp   r3, #127\n\t"                                                   \
+        "bhi   4f\n\t"                                                         \
+        "uxtb  r1, r1\n\t"                                                     \
+        "ldr   r6, [r6]\n\t"                       /* pow */                  \
+        "lsls  r3, #1\n\t"                                                     \
+        "adds  r3, r6\n\t"                                                     \
+        "ldrh  r4, [r3]\n\t"                                                   \
+        "ldrh  r5, [r3, #2]\n\t"                                               \
+        "subs  r5, r4\n\t"                                                     \
+        "muls  r5, r1\n\t"                                                     \
+        "lsrs  r5, #8\n\t"                                                     \
+        "adds  r6, r4, r5\n\t"                     /* S */                    \
+        "b     3f\n"                                                           \
+        "2:\n\t"                                                               \
+        "movs  r6, #0\n\t"                                                     \
+        "b     3f\n"                                                           \
+        "4:\n\t"                                                               \
+        "movs  r6, r0\n"                                                       \
+        "3:\n\t"                                                               \
+        "ldm   r7!, {r0, r1, r3}\n\t"              /* kd */                   \
+        "muls  r0, r2\n\t"                                                     \
+        "muls  r1, r2\n\t"                                                     \
+        "muls  r3, r2\n\t"                                                     \
+        "ldm   r7!, {r2, r4, r5}\n\t"              /* ks */                   \
+        "muls  r2, r6\n\t"                                                     \
+        "muls  r4, r6\n\t"                                                     \
+        "muls  r5, r6\n\t"                                                     \
+        "lsrs  r2, #1\n\t"                                                     \
+        "lsrs  r4, #1\n\t"                                                     \
+        "lsrs  r5, #1\n\t"                                                     \
+        "adds  r0, r2\n\t"                                                     \
+        "adds  r1, r4\n\t"                                                     \
+        "adds  r3, r5\n\t"
+/* The diffuse term of a light with d > 0 (r7 = its d) added to r0, r1, r3. */
+#define QL__PM4_DIFF                                                           \
+        "ldm   r7!, {r2}\n\t"                                                  \
+        "cmp   r2, #0\n\t"                                                     \
+        "ble   1f\n\t"                                                         \
+        "lsrs  r2, #15\n\t"                                                    \
+        "ldm   r7!, {r4, r5, r6}\n\t"                                          \
+        "muls  r4, r2\n\t"                                                     \
+        "muls  r5, r2\n\t"                                                     \
+        "muls  r6, r2\n\t"                                                     \
+        "adds  r0, r4\n\t"                                                     \
+        "adds  r1, r5\n\t"                                                     \
+        "adds  r3, r6\n"                                                       \
+        "1:\n\t"
+#define QL__PM4_ASM(SWAP)                                                      \
+    __asm__ volatile(                                                          \
+        ".syntax unified\n\t"                                                  \
+        "push  {r4, r5, r6, r7, lr}\n\t"                                       \
+        "mov   r4, r8\n\t"                                                     \
+        "mov   r5, r9\n\t"                                                     \
+        "mov   r6, r10\n\t"                                                    \
+        "mov   r7, r11\n\t"                                                    \
+        "push  {r4, r5, r6, r7}\n\t"                                           \
+        /* the span xl (r1) .. xr (r2) of the row at rowp (r3) */              \
+        "mov   r12, r0\n\t"                                                    \
+        "lsls  r2, #1\n\t"                                                     \
+        "adds  r3, r2\n\t"                         /* pe = rowp + 2 xr */     \
+        "lsls  r4, r1, #1\n\t"                                                 \
+        "subs  r4, r2\n\t"                                                     \
+        "mov   lr, r4\n\t"                         /* off = -2 n */           \
+        "movs  r4, r0\n\t"                                                     \
+        "adds  r4, #156\n\t"                                                   \
+        "str   r3, [r4]\n\t"                                                   \
+        "adds  r4, #168\n\t"                       /* tabm */                 \
+        "ldm   r4!, {r5, r6, r7}\n\t"              /* tabm, 0x10000, zp */    \
+        "mov   r8, r5\n\t"                                                     \
+        "mov   r9, r6\n\t"                                                     \
+        "adds  r7, r2\n\t"                                                     \
+        "str   r7, [r0]\n\t"                       /* ze = zp + 2 xr */       \
+        /* c = row + xl g for N, V, L1, L2 */                                  \
+        "movs  r6, r4\n\t"                         /* row */                  \
+        "adds  r7, r0, #4\n\t"                     /* N */                    \
+        QL__PM0_START                                                          \
+        "adds  r7, #28\n\t"                                                    \
+        QL__PM0_START                                                          \
+        "adds  r7, #84\n\t"                                                    \
+        QL__PM0_START                                                          \
+        "adds  r7, #56\n\t"                                                    \
+        QL__PM0_START                                                          \
+        "ldr   r5, [r6, #56]\n\t"                                              \
+        "mov   r11, r5\n\t"                        /* gz */                   \
+        "muls  r5, r1\n\t"                                                     \
+        "ldr   r4, [r6, #48]\n\t"                                              \
+        "adds  r4, r5\n\t"                                                     \
+        "mov   r10, r4\n\t"                        /* z = zrow + xl gz */     \
+        "mov   r1, lr\n"                                                       \
+        /* a pixel (r1 = off): the depth test */                               \
+        "10:\n\t"                                                              \
+        "mov   r7, r12\n\t"                                                    \
+        "ldm   r7!, {r3}\n\t"                      /* ze; r7 = N */           \
+        "ldrh  r2, [r3, r1]\n\t"                                               \
+        "mov   r0, r10\n\t"                                                    \
+        "lsrs  r0, #8\n\t"                                                     \
+        "cmp   r0, r2\n\t"                                                     \
+        "blo   11f\n\t"                                                        \
+        "b     80f\n"                                                          \
+        "11:\n\t"                                                              \
+        "strh  r0, [r3, r1]\n\t"                                               \
+        /* N; L1, L2 and their N.L */                                          \
+        QL__PM0_UNIT("21", "22", "81")                                         \
+        "stm   r7!, {r3, r4, r5}\n\t"              /* un; r7 = V */           \
+        "adds  r7, #108\n\t"                       /* L1 */                   \
+        QL__PM0_UNIT("23", "24", "82")                                         \
+        "stm   r7!, {r3, r4, r5}\n\t"              /* ul1; r7 = d1 */         \
+        QL__PM4_DOTN                                                           \
+        "str   r0, [r7]\n"                                                     \
+        "12:\n\t"                                                              \
+        "adds  r7, #28\n\t"                        /* L2 */                   \
+        QL__PM0_UNIT("25", "26", "83")                                         \
+        "stm   r7!, {r3, r4, r5}\n\t"              /* ul2; r7 = d2 */         \
+        QL__PM4_DOTN                                                           \
+        "str   r0, [r7]\n"                                                     \
+        "13:\n\t"                                                              \
+        "cmp   r0, #0\n\t"                                                     \
+        "bgt   14f\n\t"                                                        \
+        "mov   r6, r12\n\t"                                                    \
+        "adds  r6, #216\n\t"                                                   \
+        "ldr   r1, [r6]\n\t"                       /* d1 */                   \
+        "cmp   r1, #0\n\t"                                                     \
+        "bgt   14f\n\t"                                                        \
+        "b     84f\n"                                                          \
+        /* V and N.V */                                                        \
+        "14:\n\t"                                                              \
+        "mov   r7, r12\n\t"                                                    \
+        "adds  r7, #56\n\t"                                                    \
+        QL__PM0_UNIT("27", "28", "86")                                         \
+        "stm   r7!, {r3, r4, r5}\n\t"              /* uv; r7 = nv15 */        \
+        QL__PM4_DOTN                                                           \
+        "asrs  r0, #15\n\t"                                                    \
+        "str   r0, [r7]\n\t"                                                   \
+        /* light 1's terms to acc, 0 when it is skipped */                     \
+        "mov   r7, r12\n\t"                                                    \
+        "adds  r7, #204\n\t"                                                   \
+        QL__PM4_LIGHT("30")                                                    \
+        "b     31f\n"                                                          \
+        "30:\n\t"                                                              \
+        "movs  r0, #0\n\t"                                                     \
+        "movs  r1, #0\n\t"                                                     \
+        "movs  r3, #0\n"                                                       \
+        "31:\n\t"                                                              \
+        "mov   r7, r12\n\t"                                                    \
+        "adds  r7, #132\n\t"                                                   \
+        "stm   r7!, {r0, r1, r3}\n\t"                                          \
+        /* light 2's, plus acc */                                              \
+        "adds  r7, #140\n\t"                      /* ul2 */                  \
+        QL__PM4_LIGHT("32")                                                    \
+        "mov   r7, r12\n\t"                                                    \
+        "adds  r7, #132\n\t"                                                   \
+        "ldm   r7!, {r2, r4, r5}\n\t"                                          \
+        "adds  r0, r2\n\t"                                                     \
+        "adds  r1, r4\n\t"                                                     \
+        "adds  r3, r5\n"                                                       \
+        /* the pixel (r7 = amb) */                                             \
+        "17:\n\t"                                                              \
+        QL__PM0_PACK(SWAP)                                                     \
+        /* the next pixel (r1 = off) */                                        \
+        "19:\n\t"                                                              \
+        "add   r10, r11\n\t"                                                   \
+        "adds  r1, #2\n\t"                                                     \
+        "mov   lr, r1\n\t"                                                     \
+        "beq   0f\n\t"                                                         \
+        "b     10b\n"                                                          \
+        /* the next row's values: row += gy, zrow += gzy */                    \
+        "0:\n\t"                                                               \
+        "mov   r0, r12\n\t"                                                    \
+        "adds  r0, #255\n\t"                                                   \
+        "adds  r0, #(336 - 255)\n\t"                                           \
+        "movs  r1, r0\n\t"                                                     \
+        "adds  r1, #48\n\t"                                                    \
+        QL__PM0_DOWN                                                           \
+        QL__PM0_DOWN                                                           \
+        QL__PM0_DOWN                                                           \
+        QL__PM0_DOWN                                                           \
+        "ldm   r1!, {r2, r3}\n\t"                                              \
+        "adds  r2, r3\n\t"                                                     \
+        "subs  r1, #8\n\t"                                                     \
+        "str   r2, [r1]\n\t"                                                   \
+        "pop   {r4, r5, r6, r7}\n\t"                                           \
+        "mov   r8, r4\n\t"                                                     \
+        "mov   r9, r5\n\t"                                                     \
+        "mov   r10, r6\n\t"                                                    \
+        "mov   r11, r7\n\t"                                                    \
+        "pop   {r4, r5, r6, r7, pc}\n"                                         \
+        /* light 2 skipped: light 1's terms alone */                           \
+        "32:\n\t"                                                              \
+        "mov   r7, r12\n\t"                                                    \
+        "adds  r7, #132\n\t"                                                   \
+        "ldm   r7!, {r0, r1, r3}\n\t"                                          \
+        "b     17b\n"                                                          \
+        /* behind: the four vectors stepped (r7 = N) */                        \
+        "80:\n\t"                                                              \
+        QL__PM0_STEP                                                           \
+        "adds  r7, #28\n\t"                                                    \
+        QL__PM0_STEP                                                           \
+        "adds  r7, #84\n\t"                                                    \
+        QL__PM0_STEP                                                           \
+        "adds  r7, #56\n\t"                                                    \
+        QL__PM0_STEP                                                           \
+        "mov   r1, lr\n\t"                                                     \
+        "b     19b\n"                                                          \
+        /* L1 zero: d1 = 0 */                                                  \
+        "82:\n\t"                                                              \
+        "mov   r7, r12\n\t"                                                    \
+        "adds  r7, #216\n\t"                                                   \
+        "movs  r0, #0\n\t"                                                     \
+        "str   r0, [r7]\n\t"                                                   \
+        "b     12b\n"                                                          \
+        /* L2 zero: d2 = 0 */                                                  \
+        "83:\n\t"                                                              \
+        "mov   r7, r12\n\t"                                                    \
+        "adds  r7, #255\n\t"                                                   \
+        "adds  r7, #(296 - 255)\n\t"                                           \
+        "movs  r0, #0\n\t"                                                     \
+        "str   r0, [r7]\n\t"                                                   \
+        "b     13b\n"                                                          \
+        /* no light faces: V stepped, the ambient pixel */                     \
+        "84:\n\t"                                                              \
+        "mov   r7, r12\n\t"                                                    \
+        "adds  r7, #56\n\t"                                                    \
+        QL__PM0_STEP                                                           \
+        "85:\n\t"                                                              \
+        "mov   r7, r12\n\t"                                                    \
+        "adds  r7, #156\n\t"                                                   \
+        "ldm   r7!, {r0, r6}\n\t"                  /* pe, ambpx */            \
+        "mov   r1, lr\n\t"                                                     \
+        "strh  r6, [r0, r1]\n\t"                                               \
+        "b     19b\n"                                                          \
+        /* N zero: V, L1, L2 stepped, the ambient pixel */                     \
+        "81:\n\t"                                                              \
+        "mov   r7, r12\n\t"                                                    \
+        "adds  r7, #56\n\t"                                                    \
+        QL__PM0_STEP                                                           \
+        "adds  r7, #84\n\t"                                                    \
+        QL__PM0_STEP                                                           \
+        "adds  r7, #56\n\t"                                                    \
+        QL__PM0_STEP                                                           \
+        "b     85b\n"                                                          \
+        /* V zero: S = 0, the diffuse terms alone */                           \
+        "86:\n\t"                                                              \
+        "movs  r0, #0\n\t"                                                     \
+        "movs  r1, #0\n\t"                                                     \
+        "movs  r3, #0\n\t"                                                     \
+        "mov   r7, r12\n\t"                                                    \
+        "adds  r7, #216\n\t"                                                   \
+        QL__PM4_DIFF                                                           \
+        "mov   r7, r12\n\t"                                                    \
+        "adds  r7, #255\n\t"                                                   \
+        "adds  r7, #(296 - 255)\n\t"                                           \
+        QL__PM4_DIFF                                                           \
+        "mov   r7, r12\n\t"                                                    \
+        "adds  r7, #144\n\t"                                                   \
+        "b     17b\n"                                                          \
+        QL__PM0_CLAMP)
+
+QL__NAKED static void ql__pm4_run(ql__pm4 *b QL__UNUSED, int32_t xl QL__UNUSED,
+                                  int32_t xr QL__UNUSED, uint8_t *rowp QL__UNUSED)
+{
+    QL__PM4_ASM("");
+}
+QL__NAKED static void ql__pm4_run_s(ql__pm4 *b QL__UNUSED, int32_t xl QL__UNUSED,
+                                    int32_t xr QL__UNUSED, uint8_t *rowp QL__UNUSED)
+{
+    QL__PM4_ASM("rev16 r0, r0\n\t");
+}
+
+/* ql__pm0_init for two lights: the vectors in pv's order N, V, L1, L2. */
+static void ql__pm4_init(ql__pm4 *b, const ql__tri *t, int32_t row)
+{
+    const ql_shade_prep *p = t->st->prep;
+    uint32_t *s[4], *kd[2], *ks[2];
+    uint32_t c[3], px;
+    unsigned k, j;
+    s[0] = b->n;
+    s[1] = b->v;
+    s[2] = b->l1;
+    s[3] = b->l2;
+    kd[0] = b->kd1;
+    kd[1] = b->kd2;
+    ks[0] = b->ks1;
+    ks[1] = b->ks2;
+    for (k = 0; k < 4; k++) {
+        const ql__pvec *pv = &t->u.pi.pv[k];
+        for (j = 0; j < 3; j++) {
+            const ql__plane *q = &pv->pl[j];
+            s[k][j] = q->gx << 6;
+            b->row[3u * k + j] = ((q->a + (uint32_t)row * q->gy) << 6) + 0x00008000u;
+            b->gy[3u * k + j] = q->gy << 6;
+        }
+        s[k][6] = 0x40000000u >> pv->sh0;
+        s[k][7] = 3u * s[k][6];
+        s[k][8] = pv->sh0;
+        s[k][9] = 16u - pv->sh0 / 2u;
+    }
+    b->xmax = p->spec_const ? INT32_MIN : 0x8000;
+    b->x0 = p->pow_x0;
+    b->scale = p->pow_scale;
+    b->pow = (uint32_t)(uintptr_t)p->pow_table;
+    b->ssat = p->spec_const ? 65535u : p->pow_table[QL_PREP_POW_SIZE - 1];
+    for (k = 0; k < 3; k++) {
+        for (j = 0; j < 2; j++) {
+            kd[j][k] = (uint32_t)p->light[j].kd[k];
+            ks[j][k] = (uint32_t)p->light[j].ks[k];
+        }
+        b->amb[k] = (uint32_t)p->ambient[k] + 0x400u;
+        c[k] = (uint32_t)ql__shade_channel_u((uint32_t)p->ambient[k]);
+    }
+    px = ((31u * c[0] + 32768u) >> 16) << 11 | ((63u * c[1] + 32768u) >> 16) << 5 |
+         ((31u * c[2] + 32768u) >> 16);
+    b->ambpx = t->swap ? ql__swap16(px) : px;
+    b->gz = t->z.gx;
+    b->k10000 = 0x10000u;
+    b->tabm = (uint32_t)(uintptr_t)ql__rsqrt_table - 128u;
+    b->zrow = t->z.a + (uint32_t)row * t->z.gy;
+    b->gzy = t->z.gy;
+}
+
+QL__ALWAYS_INLINE void ql__pm4_down(ql__pm4 *b)
+{
+    unsigned k;
+    for (k = 0; k < 12; k++)
+        b->row[k] += b->gy[k];
+    b->zrow += b->gzy;
+}
+
+/* ql__span_pinc(t, y, xl, xr, rowp, zp, 4, true) under ql__span_pm0's
+ * conditions: the same pixels and depth. */
+QL__ALWAYS_INLINE void ql__span_pm4(const ql__tri *t, ql__pm4 *b, int32_t xl, int32_t xr,
+                                    uint8_t *rowp, uint16_t *zp)
+{
+    b->zp = (uint32_t)(uintptr_t)zp;
+    if (t->swap)
+        ql__pm4_run_s(b, xl, xr, rowp);
+    else
+        ql__pm4_run(b, xl, xr, rowp);
+}
 #endif
 
 /* The row walk of one triangle: two edges, the middle row where the short
@@ -1638,7 +2085,7 @@ typedef struct {
 } ql__walk;
 
 enum { QL__K_FLAT, QL__K_G565, QL__K_G888, QL__K_GANY, QL__K_PHONG, QL__K_PINC, QL__K_PINC3, QL__K_PINC4,
-       QL__K_G565Z, QL__K_G565ZS, QL__K_FLATZ, QL__K_PINC3M0 };
+       QL__K_G565Z, QL__K_G565ZS, QL__K_FLATZ, QL__K_PINC3M0, QL__K_PINC4M0 };
 
 QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
 {
@@ -1654,8 +2101,11 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
     const bool pinc = kind == QL__K_PINC || kind == QL__K_PINC3 || kind == QL__K_PINC4;
 #if QL__ASM_M0
     ql__pm0 pm;               /* QL__K_PINC3M0: the asm span's block, its own row values */
+    ql__pm4 pm4;              /* QL__K_PINC4M0 */
     if (kind == QL__K_PINC3M0)
         ql__pm0_init(&pm, t, row);
+    if (kind == QL__K_PINC4M0)
+        ql__pm4_init(&pm4, t, row);
 #endif
     if (kind == QL__K_FLAT || kind == QL__K_G565 || lean)
         t->yz = t->z.a + (uint32_t)row * t->z.gy;
@@ -1690,6 +2140,7 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
             case QL__K_PINC4: ql__span_pinc(t, row, xl, xr, rowp, zp, 4, true); break;
 #if QL__ASM_M0
             case QL__K_PINC3M0: ql__span_pm0(t, &pm, xl, xr, rowp, zp); break;
+            case QL__K_PINC4M0: ql__span_pm4(t, &pm4, xl, xr, rowp, zp); break;
 #endif
             default:
                 if (v->dither) {
@@ -1704,6 +2155,8 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
 #if QL__ASM_M0
         else if (kind == QL__K_PINC3M0) {
             ql__pm0_down(&pm);
+        } else if (kind == QL__K_PINC4M0) {
+            ql__pm4_down(&pm4);
         }
 #endif
         if (++row >= w->rb)
@@ -1748,6 +2201,7 @@ static QL__NOINLINE uint32_t ql__rows_pinc3(ql__tri *t, ql__walk *w) { return ql
 static QL__NOINLINE uint32_t ql__rows_pinc4(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_PINC4); }
 #if QL__ASM_M0
 static QL__NOINLINE uint32_t ql__rows_pinc3m0(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_PINC3M0); }
+static QL__NOINLINE uint32_t ql__rows_pinc4m0(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_PINC4M0); }
 #endif
 
 #if QL__ASM_M0
@@ -2451,8 +2905,14 @@ QL__ALWAYS_INLINE uint32_t ql__tri_run(ql__tri *t, ql__walk *w, const ql_raster_
 #endif
                 return ql__rows_pinc3(t, w);
             }
-            if (pl && t->u.pi.pnv == 4)
+            if (pl && t->u.pi.pnv == 4) {
+#if QL__ASM_M0
+                if (t->ztest && !v->dither && !v->gamma &&
+                    (v->fmt == QL_FMT_RGB565 || v->fmt == QL_FMT_RGB565_BE))
+                    return ql__rows_pinc4m0(t, w);
+#endif
                 return ql__rows_pinc4(t, w);
+            }
             return ql__rows_pinc(t, w);
         }
         return ql__rows_phong(t, w);
