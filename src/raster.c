@@ -1641,8 +1641,8 @@ QL__ALWAYS_INLINE void ql__span_pm0(const ql__tri *t, ql__pm0 *b, int32_t xl, in
  * skipped), V only when some N.L > 0 (zero: S = 0 for both lights), then
  * per light with N.L > 0 its diffuse and specular terms (the same
  * arithmetic as above, ql__shade_light_c without the cap: the sums modulo
- * 2^32 as the C's), the two summed in acc.  The same registers as
- * ql__pm0.
+ * 2^32 as the C's), light 1's terms held on the stack and added to light
+ * 2's.  The same registers as ql__pm0.
  */
 typedef struct {
     uint32_t ze;           /*   0 */
@@ -1656,7 +1656,7 @@ typedef struct {
     int32_t  x0;           /* 120 */
     uint32_t scale;        /* 124 */
     uint32_t pow;          /* 128 */
-    uint32_t acc[3];       /* 132: light 1's terms */
+    uint32_t spare[3];     /* 132: (unused; the offsets below are the asm's) */
     uint32_t amb[3];       /* 144: ambient + 0x400 (modulo 2^32) */
     uint32_t pe;           /* 156 */
     uint32_t ambpx;        /* 160 */
@@ -1682,7 +1682,7 @@ typedef struct {
 typedef char ql__pm4_chk[offsetof(ql__pm4, n) == 4 && offsetof(ql__pm4, un) == 44 &&
                          offsetof(ql__pm4, v) == 56 && offsetof(ql__pm4, uv) == 96 &&
                          offsetof(ql__pm4, nv15) == 108 && offsetof(ql__pm4, ssat) == 112 &&
-                         offsetof(ql__pm4, pow) == 128 && offsetof(ql__pm4, acc) == 132 &&
+                         offsetof(ql__pm4, pow) == 128 &&
                          offsetof(ql__pm4, amb) == 144 && offsetof(ql__pm4, pe) == 156 &&
                          offsetof(ql__pm4, ambpx) == 160 && offsetof(ql__pm4, l1) == 164 &&
                          offsetof(ql__pm4, ul1) == 204 && offsetof(ql__pm4, d1) == 216 &&
@@ -1694,12 +1694,11 @@ typedef char ql__pm4_chk[offsetof(ql__pm4, n) == 4 && offsetof(ql__pm4, un) == 4
 /* N.L (or N.V) in r0 of the unit vector r3-r5 and un (r6 = the block). */
 #define QL__PM4_DOTN                                                           \
         "mov   r6, r12\n\t"                                                    \
-        "ldr   r0, [r6, #44]\n\t"                                              \
+        "adds  r6, #44\n\t"                                                    \
+        "ldm   r6!, {r0, r1, r2}\n\t"                                          \
         "muls  r0, r3\n\t"                                                     \
-        "ldr   r1, [r6, #48]\n\t"                                              \
         "muls  r1, r4\n\t"                                                     \
         "adds  r0, r1\n\t"                                                     \
-        "ldr   r2, [r6, #52]\n\t"                                              \
         "muls  r2, r5\n\t"                                                     \
         "adds  r0, r2\n\t"
 /* A light's terms in r0, r1, r3 (r7 = its ul, d, kd, ks); d <= 0: to SKIP
@@ -1868,28 +1867,21 @@ typedef char ql__pm4_chk[offsetof(ql__pm4, n) == 4 && offsetof(ql__pm4, un) == 4
         QL__PM4_DOTN                                                           \
         "asrs  r0, #15\n\t"                                                    \
         "str   r0, [r7]\n\t"                                                   \
-        /* light 1's terms to acc, 0 when it is skipped */                     \
+        /* light 1's terms pushed, 0 when it is skipped */                     \
         "mov   r7, r12\n\t"                                                    \
         "adds  r7, #204\n\t"                                                   \
         QL__PM4_LIGHT("30")                                                    \
-        "b     31f\n"                                                          \
-        "30:\n\t"                                                              \
-        "movs  r0, #0\n\t"                                                     \
-        "movs  r1, #0\n\t"                                                     \
-        "movs  r3, #0\n"                                                       \
         "31:\n\t"                                                              \
-        "mov   r7, r12\n\t"                                                    \
-        "adds  r7, #132\n\t"                                                   \
-        "stm   r7!, {r0, r1, r3}\n\t"                                          \
-        /* light 2's, plus acc */                                              \
-        "adds  r7, #140\n\t"                      /* ul2 */                  \
+        "push  {r0, r1, r3}\n\t"                                               \
+        /* light 2's, plus light 1's */                                        \
+        "adds  r7, #40\n\t"                       /* ul2 */                  \
         QL__PM4_LIGHT("32")                                                    \
-        "mov   r7, r12\n\t"                                                    \
-        "adds  r7, #132\n\t"                                                   \
-        "ldm   r7!, {r2, r4, r5}\n\t"                                          \
+        "pop   {r2, r4, r5}\n\t"                                               \
         "adds  r0, r2\n\t"                                                     \
         "adds  r1, r4\n\t"                                                     \
-        "adds  r3, r5\n"                                                       \
+        "adds  r3, r5\n\t"                                                     \
+        "mov   r7, r12\n\t"                                                    \
+        "adds  r7, #144\n"                                                     \
         /* the pixel (r7 = amb) */                                             \
         "17:\n\t"                                                              \
         QL__PM0_PACK(SWAP)                                                     \
@@ -1921,11 +1913,19 @@ typedef char ql__pm4_chk[offsetof(ql__pm4, n) == 4 && offsetof(ql__pm4, un) == 4
         "mov   r10, r6\n\t"                                                    \
         "mov   r11, r7\n\t"                                                    \
         "pop   {r4, r5, r6, r7, pc}\n"                                         \
+        /* light 1 skipped: 0, r7 = L2's state (ul2 at + 40) */                \
+        "30:\n\t"                                                              \
+        "movs  r0, #0\n\t"                                                     \
+        "movs  r1, #0\n\t"                                                     \
+        "movs  r3, #0\n\t"                                                     \
+        "mov   r7, r12\n\t"                                                    \
+        "adds  r7, #244\n\t"                                                   \
+        "b     31b\n"                                                          \
         /* light 2 skipped: light 1's terms alone */                           \
         "32:\n\t"                                                              \
+        "pop   {r0, r1, r3}\n\t"                                               \
         "mov   r7, r12\n\t"                                                    \
-        "adds  r7, #132\n\t"                                                   \
-        "ldm   r7!, {r0, r1, r3}\n\t"                                          \
+        "adds  r7, #144\n\t"                                                   \
         "b     17b\n"                                                          \
         /* behind: the four vectors stepped (r7 = N) */                        \
         "80:\n\t"                                                              \
