@@ -1329,6 +1329,31 @@ typedef char ql__pm0_chk[offsetof(ql__pm0, l) == 4 && offsetof(ql__pm0, ul) == 4
         "movs  r5, #63\n"                                                      \
         "1:\n\t"                                                               \
         "b     18b\n"
+/* The span's z at xl (the block's gz at offset GZ and zrow at ZROW, from
+ * r6; xl in r1), then a pixel's depth test (label 10; r1 = the pixel's
+ * offset): a hidden pixel goes to 80, a visible one stores its depth and
+ * goes on with r7 = the first vector's state. */
+#define QL__PM_ZTEST(GZ, ZROW)                                                 \
+        "ldr   r5, [r6, #" GZ "]\n\t"                                          \
+        "mov   r11, r5\n\t"                        /* gz */                   \
+        "muls  r5, r1\n\t"                                                     \
+        "ldr   r4, [r6, #" ZROW "]\n\t"                                        \
+        "adds  r4, r5\n\t"                                                     \
+        "mov   r10, r4\n\t"                        /* z = zrow + xl gz */     \
+        "mov   r1, lr\n"                                                       \
+        /* a pixel (r1 = off): the depth test */                               \
+        "10:\n\t"                                                              \
+        "mov   r7, r12\n\t"                                                    \
+        "ldm   r7!, {r3}\n\t"                      /* ze; r7 = first vector */ \
+        "ldrh  r2, [r3, r1]\n\t"                                               \
+        "mov   r0, r10\n\t"                                                    \
+        "lsrs  r0, #8\n\t"                                                     \
+        "cmp   r0, r2\n\t"                                                     \
+        "blo   11f\n\t"                                                        \
+        "b     80f\n"                                                          \
+        "11:\n\t"                                                              \
+        "strh  r0, [r3, r1]\n\t"
+
 #define QL__PM0_ASM(SWAP)                                                      \
     __asm__ volatile(                                                          \
         ".syntax unified\n\t"                                                  \
@@ -1364,25 +1389,7 @@ typedef char ql__pm0_chk[offsetof(ql__pm0, l) == 4 && offsetof(ql__pm0, ul) == 4
         QL__PM0_START                                                          \
         "adds  r7, #28\n\t"                                                    \
         QL__PM0_START                                                          \
-        "ldr   r5, [r6, #44]\n\t"                                              \
-        "mov   r11, r5\n\t"                        /* gz */                   \
-        "muls  r5, r1\n\t"                                                     \
-        "ldr   r4, [r6, #36]\n\t"                                              \
-        "adds  r4, r5\n\t"                                                     \
-        "mov   r10, r4\n\t"                        /* z = zrow + xl gz */     \
-        "mov   r1, lr\n"                                                       \
-        /* a pixel (r1 = off): the depth test */                               \
-        "10:\n\t"                                                              \
-        "mov   r7, r12\n\t"                                                    \
-        "ldm   r7!, {r3}\n\t"                      /* ze; r7 = L */           \
-        "ldrh  r2, [r3, r1]\n\t"                                               \
-        "mov   r0, r10\n\t"                                                    \
-        "lsrs  r0, #8\n\t"                                                     \
-        "cmp   r0, r2\n\t"                                                     \
-        "blo   11f\n\t"                                                        \
-        "b     80f\n"                                                          \
-        "11:\n\t"                                                              \
-        "strh  r0, [r3, r1]\n\t"                                               \
+        QL__PM_ZTEST("44", "36")                                               \
         /* L and N, N.L */                                                     \
         QL__PM0_UNIT("21", "22", "81")                                         \
         "stm   r7!, {r3, r4, r5}\n\t"              /* ul; r7 = N */           \
@@ -1816,25 +1823,7 @@ typedef char ql__pm4_chk[offsetof(ql__pm4, n) == 4 && offsetof(ql__pm4, un) == 4
         QL__PM0_START                                                          \
         "adds  r7, #56\n\t"                                                    \
         QL__PM0_START                                                          \
-        "ldr   r5, [r6, #56]\n\t"                                              \
-        "mov   r11, r5\n\t"                        /* gz */                   \
-        "muls  r5, r1\n\t"                                                     \
-        "ldr   r4, [r6, #48]\n\t"                                              \
-        "adds  r4, r5\n\t"                                                     \
-        "mov   r10, r4\n\t"                        /* z = zrow + xl gz */     \
-        "mov   r1, lr\n"                                                       \
-        /* a pixel (r1 = off): the depth test */                               \
-        "10:\n\t"                                                              \
-        "mov   r7, r12\n\t"                                                    \
-        "ldm   r7!, {r3}\n\t"                      /* ze; r7 = N */           \
-        "ldrh  r2, [r3, r1]\n\t"                                               \
-        "mov   r0, r10\n\t"                                                    \
-        "lsrs  r0, #8\n\t"                                                     \
-        "cmp   r0, r2\n\t"                                                     \
-        "blo   11f\n\t"                                                        \
-        "b     80f\n"                                                          \
-        "11:\n\t"                                                              \
-        "strh  r0, [r3, r1]\n\t"                                               \
+        QL__PM_ZTEST("56", "48")                                               \
         /* N; L1, L2 and their N.L */                                          \
         QL__PM0_UNIT("21", "22", "81")                                         \
         "stm   r7!, {r3, r4, r5}\n\t"              /* un; r7 = V */           \
