@@ -591,6 +591,23 @@ QL__ALWAYS_INLINE void ql__span_flat16z(const ql__tri *t, int32_t xl, int32_t xr
     defined(__ARM_ARCH_6M__) && defined(__thumb__) && defined(__OPTIMIZE__) && \
     !defined(__OPTIMIZE_SIZE__)
 #define QL__ASM_M0 1
+/* A naked function's entry and exit: r4-r11 and lr saved (36 bytes, which
+ * -fstack-usage does not see), and restored with the return. */
+#define QL__ASM_SAVE                                                           \
+        ".syntax unified\n\t"                                                  \
+        "push  {r4, r5, r6, r7, lr}\n\t"                                       \
+        "mov   r4, r8\n\t"                                                     \
+        "mov   r5, r9\n\t"                                                     \
+        "mov   r6, r10\n\t"                                                    \
+        "mov   r7, r11\n\t"                                                    \
+        "push  {r4, r5, r6, r7}\n\t"
+#define QL__ASM_RESTORE                                                        \
+        "pop   {r4, r5, r6, r7}\n\t"                                           \
+        "mov   r8, r4\n\t"                                                     \
+        "mov   r9, r5\n\t"                                                     \
+        "mov   r10, r6\n\t"                                                    \
+        "mov   r11, r7\n\t"                                                    \
+        "pop   {r4, r5, r6, r7, pc}\n"
 /* One pixel of the loop, register names as strings (the inline loop below
  * passes its operands, the row walker ql__lrows_m0 fixed registers). */
 #define QL__G565_PIXEL_R(OFS, D, SKIP, SWAP, ZQ, Z, RB, GW, T1, T2, GZ, GRB, GGW) \
@@ -1329,6 +1346,61 @@ typedef char ql__pm0_chk[offsetof(ql__pm0, l) == 4 && offsetof(ql__pm0, ul) == 4
         "movs  r5, #63\n"                                                      \
         "1:\n\t"                                                               \
         "b     18b\n"
+/* The pixel packed and stored (label 17), the next one (label 19; back to
+ * 10 while off < 0), then at the span's end (label 0) r0 = the block. */
+#define QL__PM_NEXT(SWAP)                                                      \
+        "17:\n\t"                                                              \
+        QL__PM0_PACK(SWAP)                                                     \
+        /* the next pixel (r1 = off) */                                        \
+        "19:\n\t"                                                              \
+        "add   r10, r11\n\t"                                                   \
+        "adds  r1, #2\n\t"                                                     \
+        "mov   lr, r1\n\t"                                                     \
+        "beq   0f\n\t"                                                         \
+        "b     10b\n"                                                          \
+        /* the next row's values: row += gy, zrow += gzy */                    \
+        "0:\n\t"                                                               \
+        "mov   r0, r12\n\t"
+
+/* A light's terms (r2 = N.L >> 15, r6 = S, r7 = its kd[3] then ks[3]):
+ * kd nl15 + (ks S >> 1) per channel in r0, r1, r3 (r7 past ks). */
+#define QL__PM_TERMS                                                           \
+        "ldm   r7!, {r0, r1, r3}\n\t"              /* kd */                   \
+        "muls  r0, r2\n\t"                                                     \
+        "muls  r1, r2\n\t"                                                     \
+        "muls  r3, r2\n\t"                                                     \
+        "ldm   r7!, {r2, r4, r5}\n\t"              /* ks */                   \
+        "muls  r2, r6\n\t"                                                     \
+        "muls  r4, r6\n\t"                                                     \
+        "muls  r5, r6\n\t"                                                     \
+        "lsrs  r2, #1\n\t"                                                     \
+        "lsrs  r4, #1\n\t"                                                     \
+        "lsrs  r5, #1\n\t"                                                     \
+        "adds  r0, r2\n\t"                                                     \
+        "adds  r1, r4\n\t"                                                     \
+        "adds  r3, r5\n\t"
+
+/* A span function's exit (r1 = &zrow): zrow += gzy, r4-r11 restored, return. */
+#define QL__PM_LEAVE                                                           \
+        "ldm   r1!, {r2, r3}\n\t"                                              \
+        "adds  r2, r3\n\t"                                                     \
+        "subs  r1, #8\n\t"                                                     \
+        "str   r2, [r1]\n\t"                                                   \
+        QL__ASM_RESTORE
+
+/* A span function's entry: r4-r11 and lr saved; r12 = the block (r0),
+ * pe = rowp + 2 xr in r3, off = 2 (xl - xr) in lr, r4 = the block. */
+#define QL__PM_ENTER                                                           \
+        QL__ASM_SAVE                                                           \
+        /* the span xl (r1) .. xr (r2) of the row at rowp (r3) */              \
+        "mov   r12, r0\n\t"                                                    \
+        "lsls  r2, #1\n\t"                                                     \
+        "adds  r3, r2\n\t"                         /* pe = rowp + 2 xr */     \
+        "lsls  r4, r1, #1\n\t"                                                 \
+        "subs  r4, r2\n\t"                                                     \
+        "mov   lr, r4\n\t"                         /* off = -2 n */           \
+        "movs  r4, r0\n\t"
+
 /* The span's z at xl (the block's gz at offset GZ and zrow at ZROW, from
  * r6; xl in r1), then a pixel's depth test (label 10; r1 = the pixel's
  * offset): a hidden pixel goes to 80, a visible one stores its depth and
@@ -1356,21 +1428,7 @@ typedef char ql__pm0_chk[offsetof(ql__pm0, l) == 4 && offsetof(ql__pm0, ul) == 4
 
 #define QL__PM0_ASM(SWAP)                                                      \
     __asm__ volatile(                                                          \
-        ".syntax unified\n\t"                                                  \
-        "push  {r4, r5, r6, r7, lr}\n\t"                                       \
-        "mov   r4, r8\n\t"                                                     \
-        "mov   r5, r9\n\t"                                                     \
-        "mov   r6, r10\n\t"                                                    \
-        "mov   r7, r11\n\t"                                                    \
-        "push  {r4, r5, r6, r7}\n\t"                                           \
-        /* the span xl (r1) .. xr (r2) of the row at rowp (r3) */              \
-        "mov   r12, r0\n\t"                                                    \
-        "lsls  r2, #1\n\t"                                                     \
-        "adds  r3, r2\n\t"                         /* pe = rowp + 2 xr */     \
-        "lsls  r4, r1, #1\n\t"                                                 \
-        "subs  r4, r2\n\t"                                                     \
-        "mov   lr, r4\n\t"                         /* off = -2 n */           \
-        "movs  r4, r0\n\t"                                                     \
+        QL__PM_ENTER                                                           \
         "adds  r4, #204\n\t"                                                   \
         "str   r3, [r4]\n\t"                                                   \
         "ldr   r5, [r4, #12]\n\t"                                              \
@@ -1459,48 +1517,15 @@ typedef char ql__pm0_chk[offsetof(ql__pm0, l) == 4 && offsetof(ql__pm0, ul) == 4
         "adds  r6, r4, r5\n"                       /* S */                    \
         /* the light's terms (r2 = nl15, r6 = S, r7 = kd) and the pixel */     \
         "16:\n\t"                                                              \
-        "ldm   r7!, {r0, r1, r3}\n\t"              /* kd */                   \
-        "muls  r0, r2\n\t"                                                     \
-        "muls  r1, r2\n\t"                                                     \
-        "muls  r3, r2\n\t"                                                     \
-        "ldm   r7!, {r2, r4, r5}\n\t"              /* ks */                   \
-        "muls  r2, r6\n\t"                                                     \
-        "muls  r4, r6\n\t"                                                     \
-        "muls  r5, r6\n\t"                                                     \
-        "lsrs  r2, #1\n\t"                                                     \
-        "lsrs  r4, #1\n\t"                                                     \
-        "lsrs  r5, #1\n\t"                                                     \
-        "adds  r0, r2\n\t"                                                     \
-        "adds  r1, r4\n\t"                                                     \
-        "adds  r3, r5\n\t"                                                     \
-        "17:\n\t"                                                              \
-        QL__PM0_PACK(SWAP)                                                     \
-        /* the next pixel (r1 = off) */                                        \
-        "19:\n\t"                                                              \
-        "add   r10, r11\n\t"                                                   \
-        "adds  r1, #2\n\t"                                                     \
-        "mov   lr, r1\n\t"                                                     \
-        "beq   0f\n\t"                                                         \
-        "b     10b\n"                                                          \
-        /* the next row's values: row += gy, zrow += gzy */                    \
-        "0:\n\t"                                                               \
-        "mov   r0, r12\n\t"                                                    \
+        QL__PM_TERMS                                                           \
+        QL__PM_NEXT(SWAP)                                                      \
         "adds  r0, #228\n\t"                                                   \
         "movs  r1, r0\n\t"                                                     \
         "adds  r1, #36\n\t"                                                    \
         QL__PM0_DOWN                                                           \
         QL__PM0_DOWN                                                           \
         QL__PM0_DOWN                                                           \
-        "ldm   r1!, {r2, r3}\n\t"                                              \
-        "adds  r2, r3\n\t"                                                     \
-        "subs  r1, #8\n\t"                                                     \
-        "str   r2, [r1]\n\t"                                                   \
-        "pop   {r4, r5, r6, r7}\n\t"                                           \
-        "mov   r8, r4\n\t"                                                     \
-        "mov   r9, r5\n\t"                                                     \
-        "mov   r10, r6\n\t"                                                    \
-        "mov   r11, r7\n\t"                                                    \
-        "pop   {r4, r5, r6, r7, pc}\n"                                         \
+        QL__PM_LEAVE                                                           \
         /* behind: the three vectors stepped (r7 = L) */                       \
         "80:\n\t"                                                              \
         QL__PM0_STEP                                                           \
@@ -1567,6 +1592,62 @@ QL__NAKED static void ql__pm0_run_s(ql__pm0 *b QL__UNUSED, int32_t xl QL__UNUSED
 /* The vectors of the block in the order the asm takes them: L, N, V. */
 static const uint8_t ql__pm0_pv[3] = { 2, 0, 1 };
 
+/* One vector's span state s[10] (g, c, lo, 3 lo, sh, m as the asm blocks
+ * lay them out; c is set per span) and its row values at `row` (ql__pvec_row's
+ * plus 2^31) and row steps. */
+static void ql__pm_vec(uint32_t s[10], uint32_t rv[3], uint32_t gv[3], const ql__pvec *pv, int32_t row)
+{
+    unsigned j;
+    for (j = 0; j < 3; j++) {
+        const ql__plane *q = &pv->pl[j];
+        s[j] = q->gx << 6;
+        rv[j] = ((q->a + (uint32_t)row * q->gy) << 6) + 0x00008000u;
+        gv[j] = q->gy << 6;
+    }
+    s[6] = 0x40000000u >> pv->sh0;
+    s[7] = 3u * s[6];
+    s[8] = pv->sh0;
+    s[9] = 16u - pv->sh0 / 2u;
+}
+
+/* The power table's parameters into block B (both blocks name their
+ * fields alike). */
+#define QL__PM_POW(B, P)                                                       \
+    do {                                                                       \
+        (B)->xmax = (P)->spec_const ? INT32_MIN : 0x8000;                      \
+        (B)->x0 = (P)->pow_x0;                                                 \
+        (B)->scale = (P)->pow_scale;                                           \
+        (B)->pow = (uint32_t)(uintptr_t)(P)->pow_table;                        \
+        (B)->ssat = (P)->spec_const ? 65535u : (P)->pow_table[QL_PREP_POW_SIZE - 1]; \
+    } while (0)
+
+/* The ambient term, the depth plane at row ROW and the constants of block B. */
+#define QL__PM_TRI(B, T, P, ROW)                                               \
+    do {                                                                       \
+        (B)->ambpx = ql__pm_ambient(T, P, (B)->amb);                           \
+        (B)->gz = (T)->z.gx;                                                   \
+        (B)->k10000 = 0x10000u;                                                \
+        (B)->tabm = (uint32_t)(uintptr_t)ql__rsqrt_table - 128u;               \
+        (B)->zrow = (T)->z.a + (uint32_t)(ROW) * (T)->z.gy;                    \
+        (B)->gzy = (T)->z.gy;                                                  \
+    } while (0)
+
+/* The ambient sums as the asm blocks start them (amb + 0x400, modulo
+ * 2^32) and the RGB565 pixel of the ambient term alone (byte-swapped for
+ * RGB565_BE on a little-endian CPU). */
+static uint32_t ql__pm_ambient(const ql__tri *t, const ql_shade_prep *p, uint32_t amb[3])
+{
+    uint32_t c[3], px;
+    unsigned k;
+    for (k = 0; k < 3; k++) {
+        amb[k] = (uint32_t)p->ambient[k] + 0x400u;
+        c[k] = (uint32_t)ql__shade_channel_u((uint32_t)p->ambient[k]);
+    }
+    px = ((31u * c[0] + 32768u) >> 16) << 11 | ((63u * c[1] + 32768u) >> 16) << 5 |
+         ((31u * c[2] + 32768u) >> 16);
+    return t->swap ? ql__swap16(px) : px;
+}
+
 /* The triangle's constants in the block and the row values at row `row`
  * (once a triangle; the exponent states then carry from span to span). */
 static void ql__pm0_init(ql__pm0 *b, const ql__tri *t, int32_t row)
@@ -1574,73 +1655,46 @@ static void ql__pm0_init(ql__pm0 *b, const ql__tri *t, int32_t row)
     const ql_shade_prep *p = t->st->prep;
     const ql_prep_light *pl = &p->light[0];
     uint32_t *s[3];
-    uint32_t c[3], px;
-    unsigned k, j;
+    unsigned k;
     s[0] = b->l;
     s[1] = b->n;
     s[2] = b->v;
-    for (k = 0; k < 3; k++) {
-        const ql__pvec *pv = &t->u.pi.pv[ql__pm0_pv[k]];
-        for (j = 0; j < 3; j++) {
-            const ql__plane *q = &pv->pl[j];
-            s[k][j] = q->gx << 6;
-            /* ql__pvec_row's value plus 2^31 */
-            b->row[3u * k + j] = ((q->a + (uint32_t)row * q->gy) << 6) + 0x00008000u;
-            b->gy[3u * k + j] = q->gy << 6;
-        }
-        s[k][6] = 0x40000000u >> pv->sh0;
-        s[k][7] = 3u * s[k][6];
-        s[k][8] = pv->sh0;
-        s[k][9] = 16u - pv->sh0 / 2u;
-    }
-    b->xmax = p->spec_const ? INT32_MIN : 0x8000;
-    b->x0 = p->pow_x0;
-    b->scale = p->pow_scale;
-    b->pow = (uint32_t)(uintptr_t)p->pow_table;
-    b->ssat = p->spec_const ? 65535u : p->pow_table[QL_PREP_POW_SIZE - 1];
+    for (k = 0; k < 3; k++)
+        ql__pm_vec(s[k], &b->row[3u * k], &b->gy[3u * k], &t->u.pi.pv[ql__pm0_pv[k]], row);
+    QL__PM_POW(b, p);
     for (k = 0; k < 3; k++) {
         b->kd[k] = (uint32_t)pl->kd[k];
         b->ks[k] = (uint32_t)pl->ks[k];
-        b->amb[k] = (uint32_t)p->ambient[k] + 0x400u;
-        c[k] = (uint32_t)ql__shade_channel_u((uint32_t)p->ambient[k]);
     }
-    px = ((31u * c[0] + 32768u) >> 16) << 11 | ((63u * c[1] + 32768u) >> 16) << 5 |
-         ((31u * c[2] + 32768u) >> 16);
-    b->ambpx = t->swap ? ql__swap16(px) : px;
-    b->gz = t->z.gx;
-    b->k10000 = 0x10000u;
-    b->tabm = (uint32_t)(uintptr_t)ql__rsqrt_table - 128u;
-    b->zrow = t->z.a + (uint32_t)row * t->z.gy;
-    b->gzy = t->z.gy;
+    QL__PM_TRI(b, t, p, row);
 }
 
 /* The next row's values (ql__pvec_down's steps) for a row without a span
  * (the asm steps those it draws). */
-QL__ALWAYS_INLINE void ql__pm0_down(ql__pm0 *b)
-{
-    b->row[0] += b->gy[0];
-    b->row[1] += b->gy[1];
-    b->row[2] += b->gy[2];
-    b->row[3] += b->gy[3];
-    b->row[4] += b->gy[4];
-    b->row[5] += b->gy[5];
-    b->row[6] += b->gy[6];
-    b->row[7] += b->gy[7];
-    b->row[8] += b->gy[8];
-    b->zrow += b->gzy;
-}
+#define QL__PM_DOWN_FN(NAME, T, N)                                             \
+    QL__ALWAYS_INLINE void NAME(T *b)                                          \
+    {                                                                          \
+        unsigned k;                                                            \
+        for (k = 0; k < (N); k++)                                              \
+            b->row[k] += b->gy[k];                                             \
+        b->zrow += b->gzy;                                                     \
+    }
+QL__PM_DOWN_FN(ql__pm0_down, ql__pm0, 9u)
 
+/* A span through the asm of block type T (RUN native, RUNS byte-swapped). */
+#define QL__PM_SPAN_FN(NAME, T, RUN, RUNS)                                     \
+    QL__ALWAYS_INLINE void NAME(const ql__tri *t, T *b, int32_t xl, int32_t xr, \
+                                uint8_t *rowp, uint16_t *zp)                   \
+    {                                                                          \
+        b->zp = (uint32_t)(uintptr_t)zp;                                       \
+        if (t->swap)                                                           \
+            RUNS(b, xl, xr, rowp);                                             \
+        else                                                                   \
+            RUN(b, xl, xr, rowp);                                              \
+    }
 /* ql__span_pinc(t, y, xl, xr, rowp, zp, 3, true) for the RGB565 formats
  * with the depth test, no dither or gamma: the same pixels and depth. */
-QL__ALWAYS_INLINE void ql__span_pm0(const ql__tri *t, ql__pm0 *b, int32_t xl, int32_t xr,
-                                    uint8_t *rowp, uint16_t *zp)
-{
-    b->zp = (uint32_t)(uintptr_t)zp;
-    if (t->swap)
-        ql__pm0_run_s(b, xl, xr, rowp);
-    else
-        ql__pm0_run(b, xl, xr, rowp);
-}
+QL__PM_SPAN_FN(ql__span_pm0, ql__pm0, ql__pm0_run, ql__pm0_run_s)
 
 /*
  * The same for two point lights and a local viewer (QL__K_PINC4: N, V =
@@ -1760,20 +1814,7 @@ typedef char ql__pm4_chk[offsetof(ql__pm4, n) == 4 && offsetof(ql__pm4, un) == 4
         "4:\n\t"                                                               \
         "movs  r6, r0\n"                                                       \
         "3:\n\t"                                                               \
-        "ldm   r7!, {r0, r1, r3}\n\t"              /* kd */                   \
-        "muls  r0, r2\n\t"                                                     \
-        "muls  r1, r2\n\t"                                                     \
-        "muls  r3, r2\n\t"                                                     \
-        "ldm   r7!, {r2, r4, r5}\n\t"              /* ks */                   \
-        "muls  r2, r6\n\t"                                                     \
-        "muls  r4, r6\n\t"                                                     \
-        "muls  r5, r6\n\t"                                                     \
-        "lsrs  r2, #1\n\t"                                                     \
-        "lsrs  r4, #1\n\t"                                                     \
-        "lsrs  r5, #1\n\t"                                                     \
-        "adds  r0, r2\n\t"                                                     \
-        "adds  r1, r4\n\t"                                                     \
-        "adds  r3, r5\n\t"
+        QL__PM_TERMS
 /* The diffuse term of a light with d > 0 (r7 = its d) added to r0, r1, r3. */
 #define QL__PM4_DIFF                                                           \
         "ldm   r7!, {r2}\n\t"                                                  \
@@ -1790,21 +1831,7 @@ typedef char ql__pm4_chk[offsetof(ql__pm4, n) == 4 && offsetof(ql__pm4, un) == 4
         "1:\n\t"
 #define QL__PM4_ASM(SWAP)                                                      \
     __asm__ volatile(                                                          \
-        ".syntax unified\n\t"                                                  \
-        "push  {r4, r5, r6, r7, lr}\n\t"                                       \
-        "mov   r4, r8\n\t"                                                     \
-        "mov   r5, r9\n\t"                                                     \
-        "mov   r6, r10\n\t"                                                    \
-        "mov   r7, r11\n\t"                                                    \
-        "push  {r4, r5, r6, r7}\n\t"                                           \
-        /* the span xl (r1) .. xr (r2) of the row at rowp (r3) */              \
-        "mov   r12, r0\n\t"                                                    \
-        "lsls  r2, #1\n\t"                                                     \
-        "adds  r3, r2\n\t"                         /* pe = rowp + 2 xr */     \
-        "lsls  r4, r1, #1\n\t"                                                 \
-        "subs  r4, r2\n\t"                                                     \
-        "mov   lr, r4\n\t"                         /* off = -2 n */           \
-        "movs  r4, r0\n\t"                                                     \
+        QL__PM_ENTER                                                           \
         "adds  r4, #156\n\t"                                                   \
         "str   r3, [r4]\n\t"                                                   \
         "adds  r4, #168\n\t"                       /* tabm */                 \
@@ -1872,18 +1899,7 @@ typedef char ql__pm4_chk[offsetof(ql__pm4, n) == 4 && offsetof(ql__pm4, un) == 4
         "mov   r7, r12\n\t"                                                    \
         "adds  r7, #144\n"                                                     \
         /* the pixel (r7 = amb) */                                             \
-        "17:\n\t"                                                              \
-        QL__PM0_PACK(SWAP)                                                     \
-        /* the next pixel (r1 = off) */                                        \
-        "19:\n\t"                                                              \
-        "add   r10, r11\n\t"                                                   \
-        "adds  r1, #2\n\t"                                                     \
-        "mov   lr, r1\n\t"                                                     \
-        "beq   0f\n\t"                                                         \
-        "b     10b\n"                                                          \
-        /* the next row's values: row += gy, zrow += gzy */                    \
-        "0:\n\t"                                                               \
-        "mov   r0, r12\n\t"                                                    \
+        QL__PM_NEXT(SWAP)                                                      \
         "adds  r0, #255\n\t"                                                   \
         "adds  r0, #(336 - 255)\n\t"                                           \
         "movs  r1, r0\n\t"                                                     \
@@ -1892,16 +1908,7 @@ typedef char ql__pm4_chk[offsetof(ql__pm4, n) == 4 && offsetof(ql__pm4, un) == 4
         QL__PM0_DOWN                                                           \
         QL__PM0_DOWN                                                           \
         QL__PM0_DOWN                                                           \
-        "ldm   r1!, {r2, r3}\n\t"                                              \
-        "adds  r2, r3\n\t"                                                     \
-        "subs  r1, #8\n\t"                                                     \
-        "str   r2, [r1]\n\t"                                                   \
-        "pop   {r4, r5, r6, r7}\n\t"                                           \
-        "mov   r8, r4\n\t"                                                     \
-        "mov   r9, r5\n\t"                                                     \
-        "mov   r10, r6\n\t"                                                    \
-        "mov   r11, r7\n\t"                                                    \
-        "pop   {r4, r5, r6, r7, pc}\n"                                         \
+        QL__PM_LEAVE                                                           \
         /* light 1 skipped: 0, r7 = L2's state (ul2 at + 40) */                \
         "30:\n\t"                                                              \
         "movs  r0, #0\n\t"                                                     \
@@ -1997,7 +2004,6 @@ static void ql__pm4_init(ql__pm4 *b, const ql__tri *t, int32_t row)
 {
     const ql_shade_prep *p = t->st->prep;
     uint32_t *s[4], *kd[2], *ks[2];
-    uint32_t c[3], px;
     unsigned k, j;
     s[0] = b->n;
     s[1] = b->v;
@@ -2007,61 +2013,23 @@ static void ql__pm4_init(ql__pm4 *b, const ql__tri *t, int32_t row)
     kd[1] = b->kd2;
     ks[0] = b->ks1;
     ks[1] = b->ks2;
-    for (k = 0; k < 4; k++) {
-        const ql__pvec *pv = &t->u.pi.pv[k];
-        for (j = 0; j < 3; j++) {
-            const ql__plane *q = &pv->pl[j];
-            s[k][j] = q->gx << 6;
-            b->row[3u * k + j] = ((q->a + (uint32_t)row * q->gy) << 6) + 0x00008000u;
-            b->gy[3u * k + j] = q->gy << 6;
-        }
-        s[k][6] = 0x40000000u >> pv->sh0;
-        s[k][7] = 3u * s[k][6];
-        s[k][8] = pv->sh0;
-        s[k][9] = 16u - pv->sh0 / 2u;
-    }
-    b->xmax = p->spec_const ? INT32_MIN : 0x8000;
-    b->x0 = p->pow_x0;
-    b->scale = p->pow_scale;
-    b->pow = (uint32_t)(uintptr_t)p->pow_table;
-    b->ssat = p->spec_const ? 65535u : p->pow_table[QL_PREP_POW_SIZE - 1];
+    for (k = 0; k < 4; k++)
+        ql__pm_vec(s[k], &b->row[3u * k], &b->gy[3u * k], &t->u.pi.pv[k], row);
+    QL__PM_POW(b, p);
     for (k = 0; k < 3; k++) {
         for (j = 0; j < 2; j++) {
             kd[j][k] = (uint32_t)p->light[j].kd[k];
             ks[j][k] = (uint32_t)p->light[j].ks[k];
         }
-        b->amb[k] = (uint32_t)p->ambient[k] + 0x400u;
-        c[k] = (uint32_t)ql__shade_channel_u((uint32_t)p->ambient[k]);
     }
-    px = ((31u * c[0] + 32768u) >> 16) << 11 | ((63u * c[1] + 32768u) >> 16) << 5 |
-         ((31u * c[2] + 32768u) >> 16);
-    b->ambpx = t->swap ? ql__swap16(px) : px;
-    b->gz = t->z.gx;
-    b->k10000 = 0x10000u;
-    b->tabm = (uint32_t)(uintptr_t)ql__rsqrt_table - 128u;
-    b->zrow = t->z.a + (uint32_t)row * t->z.gy;
-    b->gzy = t->z.gy;
+    QL__PM_TRI(b, t, p, row);
 }
 
-QL__ALWAYS_INLINE void ql__pm4_down(ql__pm4 *b)
-{
-    unsigned k;
-    for (k = 0; k < 12; k++)
-        b->row[k] += b->gy[k];
-    b->zrow += b->gzy;
-}
+QL__PM_DOWN_FN(ql__pm4_down, ql__pm4, 12u)
 
 /* ql__span_pinc(t, y, xl, xr, rowp, zp, 4, true) under ql__span_pm0's
  * conditions: the same pixels and depth. */
-QL__ALWAYS_INLINE void ql__span_pm4(const ql__tri *t, ql__pm4 *b, int32_t xl, int32_t xr,
-                                    uint8_t *rowp, uint16_t *zp)
-{
-    b->zp = (uint32_t)(uintptr_t)zp;
-    if (t->swap)
-        ql__pm4_run_s(b, xl, xr, rowp);
-    else
-        ql__pm4_run(b, xl, xr, rowp);
-}
+QL__PM_SPAN_FN(ql__span_pm4, ql__pm4, ql__pm4_run, ql__pm4_run_s)
 #endif
 
 /* The row walk of one triangle: two edges, the middle row where the short
@@ -2271,13 +2239,7 @@ typedef char ql__lrow_chk[offsetof(ql__edge, f) == 0 && offsetof(ql__edge, d) ==
 
 /* Parts shared by the Gouraud and flat walks. */
 #define QL__LROWS_ENTER                                                         \
-        ".syntax unified\n\t"                                                  \
-        "push  {r4, r5, r6, r7, lr}\n\t"                                       \
-        "mov   r4, r8\n\t"                                                     \
-        "mov   r5, r9\n\t"                                                     \
-        "mov   r6, r10\n\t"                                                    \
-        "mov   r7, r11\n\t"                                                    \
-        "push  {r4, r5, r6, r7}\n\t"                                           \
+        QL__ASM_SAVE                                                           \
         "mov   r12, r0\n\t"                                                    \
         /* the band's constants: r0 = s, r1 = w, r2 = t */                     \
         "movs  r3, r2\n\t"                                                     \
@@ -2345,12 +2307,7 @@ typedef char ql__lrow_chk[offsetof(ql__edge, f) == 0 && offsetof(ql__edge, d) ==
         "subs  r7, #8\n\t"                                                     \
         "stm   r7!, {r4, r5}\n"
 #define QL__LROWS_LEAVE                                                         \
-        "pop   {r4, r5, r6, r7}\n\t"                                           \
-        "mov   r8, r4\n\t"                                                     \
-        "mov   r9, r5\n\t"                                                     \
-        "mov   r10, r6\n\t"                                                    \
-        "mov   r11, r7\n\t"                                                    \
-        "pop   {r4, r5, r6, r7, pc}\n"
+        QL__ASM_RESTORE
 
 /* A span of the row (r3 = XL - XR; none: on to label SKIP): ze (r8) =
  * zrow + 2 XR, zq (r0) = -2 n, nacc (r7 the block) += -2 n. */
