@@ -1578,16 +1578,18 @@ typedef char ql__pm0_chk[offsetof(ql__pm0, l) == 4 && offsetof(ql__pm0, ul) == 4
  * the block, which then holds the next row's values (RGB565; the _s
  * variant byte-swaps the pixels for RGB565_BE on a little-endian CPU).
  * Naked: the asm is the whole function. */
-QL__NAKED static void ql__pm0_run(ql__pm0 *b QL__UNUSED, int32_t xl QL__UNUSED,
-                                  int32_t xr QL__UNUSED, uint8_t *rowp QL__UNUSED)
-{
-    QL__PM0_ASM("");
-}
-QL__NAKED static void ql__pm0_run_s(ql__pm0 *b QL__UNUSED, int32_t xl QL__UNUSED,
-                                    int32_t xr QL__UNUSED, uint8_t *rowp QL__UNUSED)
-{
-    QL__PM0_ASM("rev16 r0, r0\n\t");
-}
+#define QL__PM_RUN_FNS(NAME, T, ASM)                                           \
+    QL__NAKED static void NAME(T *b QL__UNUSED, int32_t xl QL__UNUSED,         \
+                               int32_t xr QL__UNUSED, uint8_t *rowp QL__UNUSED) \
+    {                                                                          \
+        ASM("");                                                               \
+    }                                                                          \
+    QL__NAKED static void NAME##_s(T *b QL__UNUSED, int32_t xl QL__UNUSED,     \
+                                   int32_t xr QL__UNUSED, uint8_t *rowp QL__UNUSED) \
+    {                                                                          \
+        ASM("rev16 r0, r0\n\t");                                               \
+    }
+QL__PM_RUN_FNS(ql__pm0_run, ql__pm0, QL__PM0_ASM)
 
 /* The vectors of the block in the order the asm takes them: L, N, V. */
 static const uint8_t ql__pm0_pv[3] = { 2, 0, 1 };
@@ -1988,16 +1990,7 @@ typedef char ql__pm4_chk[offsetof(ql__pm4, n) == 4 && offsetof(ql__pm4, un) == 4
         "b     17b\n"                                                          \
         QL__PM0_CLAMP)
 
-QL__NAKED static void ql__pm4_run(ql__pm4 *b QL__UNUSED, int32_t xl QL__UNUSED,
-                                  int32_t xr QL__UNUSED, uint8_t *rowp QL__UNUSED)
-{
-    QL__PM4_ASM("");
-}
-QL__NAKED static void ql__pm4_run_s(ql__pm4 *b QL__UNUSED, int32_t xl QL__UNUSED,
-                                    int32_t xr QL__UNUSED, uint8_t *rowp QL__UNUSED)
-{
-    QL__PM4_ASM("rev16 r0, r0\n\t");
-}
+QL__PM_RUN_FNS(ql__pm4_run, ql__pm4, QL__PM4_ASM)
 
 /* ql__pm0_init for two lights: the vectors in pv's order N, V, L1, L2. */
 static void ql__pm4_init(ql__pm4 *b, const ql__tri *t, int32_t row)
@@ -2842,23 +2835,19 @@ QL__ALWAYS_INLINE uint32_t ql__tri_run(ql__tri *t, ql__walk *w, const ql_raster_
         if (t->pinc) {
             /* the layout N, V, L1 [, L2]: a local viewer and point lights only */
             bool pl = QL__SPECIALISE && t->u.pi.pvi == 1 && t->u.pi.pnv == 2u + st->prep->light_count;
-            if (pl && t->u.pi.pnv == 3) {
 #if QL__ASM_M0
-                /* the asm span: RGB565(_BE), depth test, no dither or gamma */
-                if (t->ztest && !v->dither && !v->gamma &&
-                    (v->fmt == QL_FMT_RGB565 || v->fmt == QL_FMT_RGB565_BE))
-                    return ql__rows_pinc3m0(t, w);
+            /* the asm spans: RGB565(_BE), depth test, no dither or gamma */
+            bool asm565 = t->ztest && !v->dither && !v->gamma &&
+                          (v->fmt == QL_FMT_RGB565 || v->fmt == QL_FMT_RGB565_BE);
+            if (pl && asm565 && t->u.pi.pnv == 3)
+                return ql__rows_pinc3m0(t, w);
+            if (pl && asm565 && t->u.pi.pnv == 4)
+                return ql__rows_pinc4m0(t, w);
 #endif
+            if (pl && t->u.pi.pnv == 3)
                 return ql__rows_pinc3(t, w);
-            }
-            if (pl && t->u.pi.pnv == 4) {
-#if QL__ASM_M0
-                if (t->ztest && !v->dither && !v->gamma &&
-                    (v->fmt == QL_FMT_RGB565 || v->fmt == QL_FMT_RGB565_BE))
-                    return ql__rows_pinc4m0(t, w);
-#endif
+            if (pl && t->u.pi.pnv == 4)
                 return ql__rows_pinc4(t, w);
-            }
             return ql__rows_pinc(t, w);
         }
         return ql__rows_phong(t, w);
