@@ -38,7 +38,9 @@
  * QL_CONFIG_RASTER_ASM: 1 = on armv6-m with GCC at -O1..-O3 (not -Os), the
  * depth-tested RGB565 Gouraud and flat row walks run as Thumb-1 assembly
  * (a Gouraud pixel 19.5 instructions instead of about 31, about 44 a row
- * instead of 112; the same pixels); 0 = the C walks everywhere.  Set 0 when
+ * instead of 112), and so do the prepared Phong spans of one and two point
+ * lights with a local viewer (231 and about 338 a pixel instead of 543 and
+ * 739); the same pixels; 0 = the C walks everywhere.  Set 0 when
  * building with -fno-omit-frame-pointer (the loops need r7) or with a
  * reserved r9 (-ffixed-r9, -msingle-pic-base: the walks use r8-r12 and lr,
  * saved and restored).
