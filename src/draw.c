@@ -738,13 +738,12 @@ static uint32_t ql__draw_kept(ql__band_job *j, const ql_index *ix, uint32_t k)
             return ql__draw_tri(j, pa, pb, pd);
         /* set up by the band above (the same slot and vertices), or set up
          * here (and maybe kept) */
+        j->bv.cid = k;
         j->bv.cvi[0] = a | b << 16;
         j->bv.cvi[1] = d;
-        if (ql__carry_maybe(j->bv.cy, k) && ql__carry_draw(&j->bv, &j->st, k, j->bv.cvi, &px))
-            return px;
-        j->bv.cid = k;
-        px = ql__draw_tri(j, pa, pb, pd);
-        j->bv.cid = QL__NOCARRY;
+        if (!ql__carry_maybe(j->bv.cy, k) || !ql__carry_draw(&j->bv, &j->st, &px))
+            px = ql__draw_tri(j, pa, pb, pd);
+        j->bv.cid = QL__NOCARRY;        /* (the clipped path keeps nothing) */
         return px;
     }
     if (pa->clip | pb->clip | pd->clip) {

@@ -52,10 +52,11 @@ uint32_t ql__raster_tri_view(const ql__bandv *v, const ql_raster_state *st,
  * triangles that go on below it.  ql__carry_init: a new frame (false when
  * the buffer is too small).  ql__carry_band: at the start of a band with
  * view v, from the owner (the draw context) and the buffer's size; returns
- * the buffer to put in v->cy, or NULL.  ql__carry_draw: triangle id (vertex
- * indices vi, as ql__bandv.cvi) from its carried set-up when the band
- * above stored it (*px its pixels, as ql__raster_tri_view would count
- * them); false: draw it afresh.
+ * the buffer to put in v->cy, or NULL.  ql__carry_draw: triangle v->cid
+ * (vertex indices v->cvi) from its carried set-up when the band above
+ * stored it (*px its pixels, as ql__raster_tri_view would count them);
+ * false: draw it afresh (with v->cid set, ql__raster_tri_view then keeps
+ * its set-up when it goes on below the band).
  */
 #define QL__CARRY_HDR 18u
 /* header words (OWNER and GAMMA: two words each, a pointer's halves) */
@@ -67,8 +68,7 @@ enum {
 bool ql__carry_init(uint32_t *words, uint32_t count, const void *owner);
 uint32_t *ql__carry_band(uint32_t *words, uint32_t count, const void *owner, const ql__bandv *v,
                          unsigned shading);
-bool ql__carry_draw(const ql__bandv *v, const ql_raster_state *st, uint32_t id, const uint32_t vi[2],
-                    uint32_t *px);
+bool ql__carry_draw(const ql__bandv *v, const ql_raster_state *st, uint32_t *px);
 void ql__carry_figures(const uint32_t *words, uint32_t count, const void *owner, uint32_t out[3]);
 
 /* Whether ql__carry_draw may find triangle id: the next stored set-up is

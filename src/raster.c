@@ -2622,6 +2622,17 @@ QL_INLINE int32_t ql__pclamp(ql_fix a, unsigned fb)
     return (a > lim ? lim : a < -lim ? -lim : a) * (1 << fb);
 }
 
+/* t's band and raster state, and whether RGB565_BE pixels need a byte swap
+ * (the CPU's byte order, probed). */
+QL_INLINE void ql__tri_bind(ql__tri *t, const ql__bandv *v, const ql_raster_state *st)
+{
+    const uint16_t probe = 1;
+    t->v = v;
+    t->st = st;
+    t->little = *(const uint8_t *)&probe == 1;
+    t->swap = v->fmt == QL_FMT_RGB565_BE && t->little;
+}
+
 /* ------------------------------------------------------ carried set-ups */
 
 /*
@@ -2710,8 +2721,6 @@ static const uint32_t *ql__cget_i8s(const uint32_t *w, int8_t *b, unsigned n)
     return w;
 }
 
-#define QL__CW_STRI QL__I8_WORDS(2u + QL_PREP_MAX_LIGHTS)
-
 /*
  * Store t (set up, not yet walked) for the band below when a largest entry
  * still fits the half; its length is where the writing ended.  Prepared
@@ -2719,7 +2728,7 @@ static const uint32_t *ql__cget_i8s(const uint32_t *w, int8_t *b, unsigned n)
  * use, then per vector its three planes (a, gx, gy: its spans never read
  * gx5) and sh0.
  */
-static void ql__carry_put(const ql__bandv *v, uint32_t id, const ql__tri *t, const int32_t sx[3],
+static void ql__carry_put(const ql__bandv *v, const ql__tri *t, const int32_t sx[3],
                           const int32_t sy[3], bool longleft, bool lean, unsigned shading)
 {
     uint32_t *h = v->cy, *e, *w, k;
@@ -2731,7 +2740,7 @@ static void ql__carry_put(const ql__bandv *v, uint32_t id, const ql__tri *t, con
         return;
     }
     e = h + QL__CARRY_HDR + (h[QL__H_RDH] ^ 1u) * h[QL__H_HALF] + h[QL__H_WR];
-    e[QL__E_ID] = id;
+    e[QL__E_ID] = v->cid;
     e[QL__E_VI] = v->cvi[0];
     e[QL__E_VI + 1] = v->cvi[1];
     for (k = 0; k < 3; k++) {
@@ -2915,16 +2924,10 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
     if (ra >= rb)
         return 0;
 
-    t.v = v;
-    t.st = st;
+    ql__tri_bind(&t, v, st);
     t.ztest = st->depth_test && v->depth;
     t.pinc = false;
     t.fast = false;
-    {
-        const uint16_t probe = 1;
-        t.little = *(const uint8_t *)&probe == 1;
-        t.swap = v->fmt == QL_FMT_RGB565_BE && t.little;
-    }
     {
         int32_t xmin = x0, xmax = x0;
         for (k = 1; k < 3; k++) {
@@ -3067,7 +3070,7 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
             sx[k] = s[k]->x;
             sy[k] = s[k]->y;
         }
-        ql__carry_put(v, v->cid, &t, sx, sy, w.longleft, lean, st->shading);
+        ql__carry_put(v, &t, sx, sy, w.longleft, lean, st->shading);
     }
     return ql__tri_run(&t, &w, st, x0, ytop, ra, rm, rb, lean);
 }
@@ -3105,7 +3108,7 @@ uint32_t *ql__carry_band(uint32_t *h, uint32_t count, const void *owner, const q
                          unsigned shading)
 {
     uint32_t key = (uint32_t)v->fmt | (v->dither ? 0x100u : 0u) | (v->depth ? 0x200u : 0u) |
-                   (v->gamma ? 0x400u : 0u) | (uint32_t)shading << 12;
+                   (uint32_t)shading << 12;
     uint32_t g[2];
     if (!ql__carry_ok(h, count, owner))
         return 0;
@@ -3129,10 +3132,9 @@ uint32_t *ql__carry_band(uint32_t *h, uint32_t count, const void *owner, const q
     return h;
 }
 
-bool ql__carry_draw(const ql__bandv *v, const ql_raster_state *st, uint32_t id, const uint32_t vi[2],
-                    uint32_t *px)
+bool ql__carry_draw(const ql__bandv *v, const ql_raster_state *st, uint32_t *px)
 {
-    uint32_t *h = v->cy;
+    uint32_t *h = v->cy, id = v->cid;
     const uint32_t *base, *e, *w;
     uint32_t rd, end, meta, k, n;
     unsigned fl, shading;
@@ -3169,23 +3171,17 @@ bool ql__carry_draw(const ql__bandv *v, const ql_raster_state *st, uint32_t id, 
     shading = (meta >> 16) & 0xFFu;
     fl = meta >> 24;
     /* another triangle in this slot (the mesh changed), or another state */
-    if (e[QL__E_VI] != vi[0] || e[QL__E_VI + 1] != vi[1] || shading != (unsigned)st->shading)
+    if (e[QL__E_VI] != v->cvi[0] || e[QL__E_VI + 1] != v->cvi[1] || shading != (unsigned)st->shading)
         return false;
     for (k = 0; k < 3; k++) {
         sx[k] = ql__cs32(e[QL__E_X + k]);
         sy[k] = ql__cs32(e[QL__E_Y + k]);
     }
-    t.v = v;
-    t.st = st;
+    ql__tri_bind(&t, v, st);
     t.ztest = (fl & QL__CF_ZTEST) != 0;
     t.safe = (fl & QL__CF_SAFE) != 0;
     t.fast = (fl & QL__CF_FAST) != 0;
     t.pinc = (fl & QL__CF_PINC) != 0;
-    {
-        const uint16_t probe = 1;
-        t.little = *(const uint8_t *)&probe == 1;
-        t.swap = v->fmt == QL_FMT_RGB565_BE && t.little;
-    }
     w = ql__cget_plane(e + QL__E_Z, &t.z);
     switch (shading) {
     case QL_SHADE_GOURAUD:
@@ -3271,7 +3267,7 @@ bool ql__carry_draw(const ql__bandv *v, const ql_raster_state *st, uint32_t id, 
     wk.yb = sy[2];
     /* on below this band too: keep it for the next */
     if (rb < ql__rowc(sy[2]) && rb < v->h)
-        ql__carry_put(v, id, &t, sx, sy, wk.longleft, (fl & QL__CF_LEAN) != 0, shading);
+        ql__carry_put(v, &t, sx, sy, wk.longleft, (fl & QL__CF_LEAN) != 0, shading);
     h[QL__H_REUSED]++;
     *px = ql__tri_run(&t, &wk, st, sx[0], sy[0], ra, rm, rb, (fl & QL__CF_LEAN) != 0);
     return true;

@@ -124,7 +124,7 @@ static uint8_t *render(const ql_draw_params *p, ql_format fmt, int dither, int b
     ql_draw_vertex *verts = (ql_draw_vertex *)(void *)(vraw + 9);
     ql_draw_tri *tris = (ql_draw_tri *)(void *)(traw + 1);
     ql_draw_ctx ctx;
-    int y, k, rc;
+    int k, rc;
     *writes = 0;
     for (k = 0; k < 9; k++) vraw[k] = GUARD;
     traw[0] = GUARD;
@@ -195,7 +195,6 @@ static uint8_t *render(const ql_draw_params *p, ql_format fmt, int dither, int b
         }
         memcpy(frame + (size_t)yb * w * bpp, px, (size_t)rows * w * bpp);
     }
-    (void)y;
     memset(&g_carry_last, 0, sizeof g_carry_last);
     if (carry) {
         ql_draw_get_carry_figures(&ctx, &g_carry_last);
