@@ -66,6 +66,12 @@ enum {
     QL__H_CONT, QL__H_REUSED, QL__H_STORED, QL__H_DROPPED
 };
 bool ql__carry_init(uint32_t *words, uint32_t count, const void *owner);
+
+/* Test hook: the lerp mode (0 none, 1 every vector but N, 2 all: the
+ * prepared Phong spans' interpolated unit vectors) the set-up gives the
+ * triangle a, b, c, or -1 when the incremental spans do not serve it. */
+int ql__pinc_mode(const ql_raster_state *st, const ql_raster_vertex *a, const ql_raster_vertex *b,
+                  const ql_raster_vertex *c);
 uint32_t *ql__carry_band(uint32_t *words, uint32_t count, const void *owner, const ql__bandv *v,
                          unsigned shading);
 bool ql__carry_draw(const ql__bandv *v, const ql_raster_state *st, uint32_t *px);

@@ -423,6 +423,7 @@ typedef struct {
     ql__plane pl[3];
     uint32_t  row[3];         /* the current row's values at column 0, << 6, biased */
     unsigned  sh0;
+    uint32_t  lo0;            /* the asm spans' first state word: 2^30 >> sh0, or QL__LERP_K (lerp) */
 } ql__pvec;
 
 typedef struct {
@@ -431,6 +432,7 @@ typedef struct {
     int8_t pli[QL_PREP_MAX_LIGHTS]; /* light i: its pv index, or -1: constant pcl[i] */
     int8_t pvi;               /* V: pv index, or -1: constant pcv */
     uint8_t pnv;              /* vectors in pv */
+    uint8_t lerp;             /* QL__LERP_*: which of pv interpolate unit vectors (ql__pv_lerp) */
 } ql__pinc;
 
 typedef struct {
@@ -1007,6 +1009,48 @@ bool ql__pv_unit(ql__pspan *q, int32_t u[3])
     return true;
 }
 
+/*
+ * The unit vector of q's components when they interpolate unit vectors
+ * (ql__pinc.lerp: Q1.14 at the vertices, no two of them more than about
+ * 8.8 degrees apart, see ql__pinc_lerp): one Newton step for 1/|v| from 1,
+ * u = v (3 - |v|^2) / 2, in Q1.15.  Between the vertices |v|^2 = 1 - d
+ * with d <= 1/128, so |u| is within 3 d^2 / 8 < 2.3e-5 of 1; no table, no
+ * exponent.  The same arithmetic for any components (modulo 2^32), so any
+ * input has a defined result.
+ */
+/* 3 2^28 + 2^13: f = (3 - |v|^2) / 2 rounded to Q1.15 (the asm spans read
+ * it from the vector's state) */
+#define QL__LERP_K 0x30002000u
+QL__ALWAYS_INLINE void ql__pv_lerp(const ql__pspan *q, int32_t u[3])
+{
+    int32_t x = (int32_t)(q->c[0] >> 16) - 32768, y = (int32_t)(q->c[1] >> 16) - 32768;
+    int32_t z = (int32_t)(q->c[2] >> 16) - 32768;
+    uint32_t s = (uint32_t)x * (uint32_t)x + (uint32_t)y * (uint32_t)y + (uint32_t)z * (uint32_t)z;
+    uint32_t f = (uint32_t)ql__sar((int32_t)(QL__LERP_K - s), 14); /* (3 - |v|^2) / 2, Q1.15 */
+    u[0] = ql__sar((int32_t)((uint32_t)x * f), 14);
+    u[1] = ql__sar((int32_t)((uint32_t)y * f), 14);
+    u[2] = ql__sar((int32_t)((uint32_t)z * f), 14);
+}
+
+/* ql__pinc.lerp: no vector, every one but N (pv[0]), or all of them
+ * interpolate unit vectors (the modes the set-up chooses from). */
+#define QL__LERP_NONE 0
+#define QL__LERP_BUT_N 1
+#define QL__LERP_ALL 2
+#define QL__LERPS(mode, i) ((mode) == QL__LERP_ALL || ((mode) == QL__LERP_BUT_N && (i) != 0))
+/* the same as a mask of the vectors (bit i: pv[i]) */
+#define QL__LERP_MASK(mode) ((mode) == QL__LERP_ALL ? 0xFu : (mode) == QL__LERP_BUT_N ? 0xEu : 0u)
+
+/* ql__pv_unit, or ql__pv_lerp (never zero) for interpolated unit vectors. */
+QL__ALWAYS_INLINE bool ql__pv_get(ql__pspan *q, int32_t u[3], bool lerp)
+{
+    if (lerp) {
+        ql__pv_lerp(q, u);
+        return true;
+    }
+    return ql__pv_unit(q, u);
+}
+
 QL_INLINE int32_t ql__dot15(const int32_t a[3], const int32_t b[3])
 {
     return (int32_t)((uint32_t)a[0] * (uint32_t)b[0] + (uint32_t)a[1] * (uint32_t)b[1] +
@@ -1015,7 +1059,7 @@ QL_INLINE int32_t ql__dot15(const int32_t a[3], const int32_t b[3])
 
 /* The unit vector of the viewer direction: from q (local viewer) or the
  * constant; false when it is zero. */
-QL_INLINE bool ql__pv_view(const ql__tri *t, ql__pspan *q, int32_t uv[3])
+QL_INLINE bool ql__pv_view(const ql__tri *t, ql__pspan *q, int32_t uv[3], unsigned lmask)
 {
     if (t->u.pi.pvi < 0) {
         uv[0] = t->u.pi.pcv[0];
@@ -1023,16 +1067,17 @@ QL_INLINE bool ql__pv_view(const ql__tri *t, ql__pspan *q, int32_t uv[3])
         uv[2] = t->u.pi.pcv[2];
         return true;
     }
-    return ql__pv_unit(&q[t->u.pi.pvi], uv);
+    return ql__pv_get(&q[t->u.pi.pvi], uv, ((lmask >> t->u.pi.pvi) & 1u) != 0);
 }
 
 /*
  * nv vectors in t->pv.  pl: the layout N, V, L1 .. L(nv-2) (local viewer,
- * point lights only), nv then a compile-time constant.  The viewer's unit
- * vector is only formed at pixels some light faces.
+ * point lights only), nv then a compile-time constant.  lm: t->u.pi.lerp
+ * (a constant in the specialised spans).  The viewer's unit vector is only
+ * formed at pixels some light faces.
  */
 QL__ALWAYS_INLINE void ql__span_pinc(ql__tri *t, int32_t y, int32_t xl, int32_t xr,
-                                     uint8_t *rowp, uint16_t *zp, unsigned nv, bool pl)
+                                     uint8_t *rowp, uint16_t *zp, unsigned nv, bool pl, int lm)
 {
     const ql__bandv *v = t->v;
     const ql_shade_prep *p = t->st->prep;
@@ -1041,6 +1086,7 @@ QL__ALWAYS_INLINE void ql__span_pinc(ql__tri *t, int32_t y, int32_t xl, int32_t 
     int direct = v->dither || v->gamma ? -1 : (int)v->fmt;
     bool swap = v->fmt == QL_FMT_RGB565_BE && t->little;
     unsigned i, nl = pl ? nv - 2u : p->light_count;
+    const unsigned lmask = QL__LERP_MASK(lm);
     int32_t x;
     for (i = 0; i < nv; i++)
         ql__pspan_start(&q[i], &t->u.pi.pv[i], xl);
@@ -1056,15 +1102,15 @@ QL__ALWAYS_INLINE void ql__span_pinc(ql__tri *t, int32_t y, int32_t xl, int32_t 
             acc[0] = p->ambient[0];
             acc[1] = p->ambient[1];
             acc[2] = p->ambient[2];
-            if (ql__pv_unit(&q[0], un)) {
+            if (ql__pv_get(&q[0], un, (lmask & 1u) != 0)) {
                 for (i = 0; i < nl; i++) {
                     const int32_t *lv = ul;
                     int32_t nld;
                     if (pl) {
-                        if (!ql__pv_unit(&q[2 + i], ul))
+                        if (!ql__pv_get(&q[2 + i], ul, ((lmask >> 2) & 1u) != 0))
                             continue;
                     } else if (t->u.pi.pli[i] >= 0) {
-                        if (!ql__pv_unit(&q[t->u.pi.pli[i]], ul))
+                        if (!ql__pv_get(&q[t->u.pi.pli[i]], ul, ((lmask >> t->u.pi.pli[i]) & 1u) != 0))
                             continue;
                     } else {
                         lv = t->u.pi.pcl[i];
@@ -1073,7 +1119,7 @@ QL__ALWAYS_INLINE void ql__span_pinc(ql__tri *t, int32_t y, int32_t xl, int32_t 
                     if (nld <= 0)
                         continue;
                     if (have_v < 0) {
-                        have_v = pl ? ql__pv_unit(&q[1], uv) : ql__pv_view(t, q, uv);
+                        have_v = pl ? ql__pv_get(&q[1], uv, ((lmask >> 1) & 1u) != 0) : ql__pv_view(t, q, uv, lmask);
                         if (have_v)
                             nvd = ql__dot15(un, uv);
                     }
@@ -1270,6 +1316,34 @@ typedef char ql__pm0_chk[offsetof(ql__pm0, l) == 4 && offsetof(ql__pm0, ul) == 4
         "muls  r5, r2\n\t"                                                     \
         "asrs  r5, r6\n\t"
 
+/* ql__pv_lerp of the vector at r7 (then stepped; the state's word at lo
+ * holds QL__LERP_K): the unit vector in r3, r4, r5, r7 just past the state.
+ * B, S, ZERO: unused (as QL__PM0_UNIT's, so the two are interchangeable;
+ * an interpolated unit vector is never zero). */
+#define QL__PM0_LERP(B, S, ZERO)                                               \
+        QL__PM0_STEP                               /* r3-r5: c before */      \
+        "asrs  r3, r3, #16\n\t"                    /* x */                    \
+        "asrs  r4, r4, #16\n\t"                    /* y */                    \
+        "asrs  r5, r5, #16\n\t"                    /* z */                    \
+        "movs  r0, r3\n\t"                                                     \
+        "muls  r0, r0\n\t"                                                     \
+        "movs  r1, r4\n\t"                                                     \
+        "muls  r1, r1\n\t"                                                     \
+        "adds  r0, r1\n\t"                                                     \
+        "movs  r1, r5\n\t"                                                     \
+        "muls  r1, r1\n\t"                                                     \
+        "adds  r0, r1\n\t"                         /* s = |v|^2, Q2.28 */     \
+        "ldr   r1, [r7]\n\t"                       /* QL__LERP_K */            \
+        "adds  r7, #16\n\t"                                                    \
+        "subs  r1, r0\n\t"                                                     \
+        "asrs  r1, r1, #14\n\t"                    /* f = (3 - s) / 2, Q1.15 */ \
+        "muls  r3, r1\n\t"                                                     \
+        "asrs  r3, r3, #14\n\t"                                                \
+        "muls  r4, r1\n\t"                                                     \
+        "asrs  r4, r4, #14\n\t"                                                \
+        "muls  r5, r1\n\t"                                                     \
+        "asrs  r5, r5, #14\n\t"
+
 /* A vector's c at xl (r1) from its row values (r6, stepped on); r7 = the
  * state, then at lo. */
 #define QL__PM0_START                                                          \
@@ -1426,7 +1500,7 @@ typedef char ql__pm0_chk[offsetof(ql__pm0, l) == 4 && offsetof(ql__pm0, ul) == 4
         "11:\n\t"                                                              \
         "strh  r0, [r3, r1]\n\t"
 
-#define QL__PM0_ASM(SWAP)                                                      \
+#define QL__PM0_ASM(SWAP, UN, UL)                                              \
     __asm__ volatile(                                                          \
         QL__PM_ENTER                                                           \
         "adds  r4, #204\n\t"                                                   \
@@ -1449,9 +1523,9 @@ typedef char ql__pm0_chk[offsetof(ql__pm0, l) == 4 && offsetof(ql__pm0, ul) == 4
         QL__PM0_START                                                          \
         QL__PM_ZTEST("44", "36")                                               \
         /* L and N, N.L */                                                     \
-        QL__PM0_UNIT("21", "22", "81")                                         \
+        UL("21", "22", "81")                                                   \
         "stm   r7!, {r3, r4, r5}\n\t"              /* ul; r7 = N */           \
-        QL__PM0_UNIT("23", "24", "82")                                         \
+        UN("23", "24", "82")                                                   \
         "stm   r7!, {r3, r4, r5}\n\t"              /* un; r7 = V */           \
         "subs  r7, #64\n\t"                                                    \
         "ldm   r7!, {r0, r1, r2}\n\t"              /* ul */                   \
@@ -1468,7 +1542,7 @@ typedef char ql__pm0_chk[offsetof(ql__pm0, l) == 4 && offsetof(ql__pm0, ul) == 4
         "adds  r7, #52\n\t"                        /* V */                    \
         "str   r0, [r7, #40]\n\t"                  /* nl15 */                 \
         /* V, L.V and N.V */                                                   \
-        QL__PM0_UNIT("25", "26", "84")                                         \
+        UL("25", "26", "84")                                                   \
         "subs  r7, #104\n\t"                                                   \
         "ldm   r7!, {r0, r1, r2}\n\t"              /* ul */                   \
         "muls  r0, r3\n\t"                                                     \
@@ -1578,18 +1652,22 @@ typedef char ql__pm0_chk[offsetof(ql__pm0, l) == 4 && offsetof(ql__pm0, ul) == 4
  * the block, which then holds the next row's values (RGB565; the _s
  * variant byte-swaps the pixels for RGB565_BE on a little-endian CPU).
  * Naked: the asm is the whole function. */
-#define QL__PM_RUN_FNS(NAME, T, ASM)                                           \
+#define QL__PM_RUN_FNS(NAME, T, ASM, UN, UL)                                   \
     QL__NAKED static void NAME(T *b QL__UNUSED, int32_t xl QL__UNUSED,         \
                                int32_t xr QL__UNUSED, uint8_t *rowp QL__UNUSED) \
     {                                                                          \
-        ASM("");                                                               \
+        ASM("", UN, UL);                                                       \
     }                                                                          \
     QL__NAKED static void NAME##_s(T *b QL__UNUSED, int32_t xl QL__UNUSED,     \
                                    int32_t xr QL__UNUSED, uint8_t *rowp QL__UNUSED) \
     {                                                                          \
-        ASM("rev16 r0, r0\n\t");                                               \
+        ASM("rev16 r0, r0\n\t", UN, UL);                                       \
     }
-QL__PM_RUN_FNS(ql__pm0_run, ql__pm0, QL__PM0_ASM)
+/* N and the other vectors through the rsqrt table (QL__LERP_NONE), the
+ * others interpolated unit vectors (_m, QL__LERP_BUT_N), all of them (_l) */
+QL__PM_RUN_FNS(ql__pm0_run, ql__pm0, QL__PM0_ASM, QL__PM0_UNIT, QL__PM0_UNIT)
+QL__PM_RUN_FNS(ql__pm0_run_m, ql__pm0, QL__PM0_ASM, QL__PM0_UNIT, QL__PM0_LERP)
+QL__PM_RUN_FNS(ql__pm0_run_l, ql__pm0, QL__PM0_ASM, QL__PM0_LERP, QL__PM0_LERP)
 
 /* The vectors of the block in the order the asm takes them: L, N, V. */
 static const uint8_t ql__pm0_pv[3] = { 2, 0, 1 };
@@ -1606,7 +1684,7 @@ static void ql__pm_vec(uint32_t s[10], uint32_t rv[3], uint32_t gv[3], const ql_
         rv[j] = ((q->a + (uint32_t)row * q->gy) << 6) + 0x00008000u;
         gv[j] = q->gy << 6;
     }
-    s[6] = 0x40000000u >> pv->sh0;
+    s[6] = pv->lo0;
     s[7] = 3u * s[6];
     s[8] = pv->sh0;
     s[9] = 16u - pv->sh0 / 2u;
@@ -1652,7 +1730,7 @@ static uint32_t ql__pm_ambient(const ql__tri *t, const ql_shade_prep *p, uint32_
 
 /* The triangle's constants in the block and the row values at row `row`
  * (once a triangle; the exponent states then carry from span to span). */
-static void ql__pm0_init(ql__pm0 *b, const ql__tri *t, int32_t row)
+QL__ALWAYS_INLINE void ql__pm0_init(ql__pm0 *b, const ql__tri *t, int32_t row)
 {
     const ql_shade_prep *p = t->st->prep;
     const ql_prep_light *pl = &p->light[0];
@@ -1683,20 +1761,20 @@ static void ql__pm0_init(ql__pm0 *b, const ql__tri *t, int32_t row)
     }
 QL__PM_DOWN_FN(ql__pm0_down, ql__pm0, 9u)
 
-/* A span through the asm of block type T (RUN native, RUNS byte-swapped). */
-#define QL__PM_SPAN_FN(NAME, T, RUN, RUNS)                                     \
-    QL__ALWAYS_INLINE void NAME(const ql__tri *t, T *b, int32_t xl, int32_t xr, \
-                                uint8_t *rowp, uint16_t *zp)                   \
-    {                                                                          \
-        b->zp = (uint32_t)(uintptr_t)zp;                                       \
-        if (t->swap)                                                           \
-            RUNS(b, xl, xr, rowp);                                             \
-        else                                                                   \
-            RUN(b, xl, xr, rowp);                                              \
+/* ql__span_pinc(t, y, xl, xr, rowp, zp, 3, true, t's lerp mode) for the
+ * RGB565 formats with the depth test, no dither or gamma: the same pixels
+ * and depth, through the asm of the block (its zp set by the walk). */
+/* The span function of t's lerp mode and byte order (one walk serves the
+ * three modes: the mode's function is picked once a walk). */
+typedef void (*ql__pm0_fn)(ql__pm0 *, int32_t, int32_t, uint8_t *);
+QL_INLINE ql__pm0_fn ql__pm0_pick(const ql__tri *t)
+{
+    switch (t->u.pi.lerp) {
+    case QL__LERP_ALL: return t->swap ? ql__pm0_run_l_s : ql__pm0_run_l;
+    case QL__LERP_BUT_N: return t->swap ? ql__pm0_run_m_s : ql__pm0_run_m;
+    default: return t->swap ? ql__pm0_run_s : ql__pm0_run;
     }
-/* ql__span_pinc(t, y, xl, xr, rowp, zp, 3, true) for the RGB565 formats
- * with the depth test, no dither or gamma: the same pixels and depth. */
-QL__PM_SPAN_FN(ql__span_pm0, ql__pm0, ql__pm0_run, ql__pm0_run_s)
+}
 
 /*
  * The same for two point lights and a local viewer (QL__K_PINC4: N, V =
@@ -1831,7 +1909,7 @@ typedef char ql__pm4_chk[offsetof(ql__pm4, n) == 4 && offsetof(ql__pm4, un) == 4
         "adds  r1, r5\n\t"                                                     \
         "adds  r3, r6\n"                                                       \
         "1:\n\t"
-#define QL__PM4_ASM(SWAP)                                                      \
+#define QL__PM4_ASM(SWAP, UN, UL)                                              \
     __asm__ volatile(                                                          \
         QL__PM_ENTER                                                           \
         "adds  r4, #156\n\t"                                                   \
@@ -1854,16 +1932,16 @@ typedef char ql__pm4_chk[offsetof(ql__pm4, n) == 4 && offsetof(ql__pm4, un) == 4
         QL__PM0_START                                                          \
         QL__PM_ZTEST("56", "48")                                               \
         /* N; L1, L2 and their N.L */                                          \
-        QL__PM0_UNIT("21", "22", "81")                                         \
+        UN("21", "22", "81")                                                   \
         "stm   r7!, {r3, r4, r5}\n\t"              /* un; r7 = V */           \
         "adds  r7, #108\n\t"                       /* L1 */                   \
-        QL__PM0_UNIT("23", "24", "82")                                         \
+        UL("23", "24", "82")                                                   \
         "stm   r7!, {r3, r4, r5}\n\t"              /* ul1; r7 = d1 */         \
         QL__PM4_DOTN                                                           \
         "str   r0, [r7]\n"                                                     \
         "12:\n\t"                                                              \
         "adds  r7, #28\n\t"                        /* L2 */                   \
-        QL__PM0_UNIT("25", "26", "83")                                         \
+        UL("25", "26", "83")                                                   \
         "stm   r7!, {r3, r4, r5}\n\t"              /* ul2; r7 = d2 */         \
         QL__PM4_DOTN                                                           \
         "str   r0, [r7]\n"                                                     \
@@ -1880,7 +1958,7 @@ typedef char ql__pm4_chk[offsetof(ql__pm4, n) == 4 && offsetof(ql__pm4, un) == 4
         "14:\n\t"                                                              \
         "mov   r7, r12\n\t"                                                    \
         "adds  r7, #56\n\t"                                                    \
-        QL__PM0_UNIT("27", "28", "86")                                         \
+        UL("27", "28", "86")                                                   \
         "stm   r7!, {r3, r4, r5}\n\t"              /* uv; r7 = nv15 */        \
         QL__PM4_DOTN                                                           \
         "asrs  r0, #15\n\t"                                                    \
@@ -1990,10 +2068,12 @@ typedef char ql__pm4_chk[offsetof(ql__pm4, n) == 4 && offsetof(ql__pm4, un) == 4
         "b     17b\n"                                                          \
         QL__PM0_CLAMP)
 
-QL__PM_RUN_FNS(ql__pm4_run, ql__pm4, QL__PM4_ASM)
+QL__PM_RUN_FNS(ql__pm4_run, ql__pm4, QL__PM4_ASM, QL__PM0_UNIT, QL__PM0_UNIT)
+QL__PM_RUN_FNS(ql__pm4_run_m, ql__pm4, QL__PM4_ASM, QL__PM0_UNIT, QL__PM0_LERP)
+QL__PM_RUN_FNS(ql__pm4_run_l, ql__pm4, QL__PM4_ASM, QL__PM0_LERP, QL__PM0_LERP)
 
 /* ql__pm0_init for two lights: the vectors in pv's order N, V, L1, L2. */
-static void ql__pm4_init(ql__pm4 *b, const ql__tri *t, int32_t row)
+QL__ALWAYS_INLINE void ql__pm4_init(ql__pm4 *b, const ql__tri *t, int32_t row)
 {
     const ql_shade_prep *p = t->st->prep;
     uint32_t *s[4], *kd[2], *ks[2];
@@ -2020,9 +2100,17 @@ static void ql__pm4_init(ql__pm4 *b, const ql__tri *t, int32_t row)
 
 QL__PM_DOWN_FN(ql__pm4_down, ql__pm4, 12u)
 
-/* ql__span_pinc(t, y, xl, xr, rowp, zp, 4, true) under ql__span_pm0's
- * conditions: the same pixels and depth. */
-QL__PM_SPAN_FN(ql__span_pm4, ql__pm4, ql__pm4_run, ql__pm4_run_s)
+/* ql__span_pinc(t, y, xl, xr, rowp, zp, 4, true, t's lerp mode) under
+ * ql__pm0_pick's conditions: the same pixels and depth. */
+typedef void (*ql__pm4_fn)(ql__pm4 *, int32_t, int32_t, uint8_t *);
+QL_INLINE ql__pm4_fn ql__pm4_pick(const ql__tri *t)
+{
+    switch (t->u.pi.lerp) {
+    case QL__LERP_ALL: return t->swap ? ql__pm4_run_l_s : ql__pm4_run_l;
+    case QL__LERP_BUT_N: return t->swap ? ql__pm4_run_m_s : ql__pm4_run_m;
+    default: return t->swap ? ql__pm4_run_s : ql__pm4_run;
+    }
+}
 #endif
 
 /* The row walk of one triangle: two edges, the middle row where the short
@@ -2034,8 +2122,11 @@ typedef struct {
     bool longleft;
 } ql__walk;
 
+/* (the Phong kinds of one lerp mode each: ...M for QL__LERP_BUT_N, ...L
+ * for QL__LERP_ALL) */
 enum { QL__K_FLAT, QL__K_G565, QL__K_G888, QL__K_GANY, QL__K_PHONG, QL__K_PINC, QL__K_PINC3, QL__K_PINC4,
-       QL__K_G565Z, QL__K_G565ZS, QL__K_FLATZ, QL__K_PINC3M0, QL__K_PINC4M0 };
+       QL__K_PINC3M, QL__K_PINC4M, QL__K_PINC3L, QL__K_PINC4L, QL__K_G565Z, QL__K_G565ZS, QL__K_FLATZ,
+       QL__K_PINC3M0, QL__K_PINC4M0 };
 
 QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
 {
@@ -2048,14 +2139,23 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
     uint32_t n = 0;
     /* Row values at column 0 (stepped by gy: the same bits as ql__plane_at). */
     const bool lean = kind == QL__K_G565Z || kind == QL__K_G565ZS || kind == QL__K_FLATZ;
-    const bool pinc = kind == QL__K_PINC || kind == QL__K_PINC3 || kind == QL__K_PINC4;
+    const bool pinc3 = kind == QL__K_PINC3 || kind == QL__K_PINC3M || kind == QL__K_PINC3L;
+    const bool pinc4 = kind == QL__K_PINC4 || kind == QL__K_PINC4M || kind == QL__K_PINC4L;
+    const bool pinc = kind == QL__K_PINC || pinc3 || pinc4;
 #if QL__ASM_M0
     ql__pm0 pm;               /* QL__K_PINC3M0: the asm span's block, its own row values */
     ql__pm4 pm4;              /* QL__K_PINC4M0 */
-    if (kind == QL__K_PINC3M0)
+    ql__pm0_fn run0 = 0;      /* (the asm span of the triangle's lerp mode) */
+    ql__pm4_fn run4 = 0;
+    const bool pm0k = kind == QL__K_PINC3M0, pm4k = kind == QL__K_PINC4M0;
+    if (pm0k) {
         ql__pm0_init(&pm, t, row);
-    if (kind == QL__K_PINC4M0)
+        run0 = ql__pm0_pick(t);
+    }
+    if (pm4k) {
         ql__pm4_init(&pm4, t, row);
+        run4 = ql__pm4_pick(t);
+    }
 #endif
     if (kind == QL__K_FLAT || kind == QL__K_G565 || lean)
         t->yz = t->z.a + (uint32_t)row * t->z.gy;
@@ -2085,12 +2185,22 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
             case QL__K_G888: ql__span_g888(t, row, xl, xr, rowp, zp); break;
             case QL__K_GANY: ql__span_gany(t, row, xl, xr, rowp, zp); break;
             case QL__K_PHONG: ql__span_phong(t, row, xl, xr, rowp, zp); break;
-            case QL__K_PINC: ql__span_pinc(t, row, xl, xr, rowp, zp, t->u.pi.pnv, false); break;
-            case QL__K_PINC3: ql__span_pinc(t, row, xl, xr, rowp, zp, 3, true); break;
-            case QL__K_PINC4: ql__span_pinc(t, row, xl, xr, rowp, zp, 4, true); break;
+            case QL__K_PINC: ql__span_pinc(t, row, xl, xr, rowp, zp, t->u.pi.pnv, false, t->u.pi.lerp); break;
+            case QL__K_PINC3: ql__span_pinc(t, row, xl, xr, rowp, zp, 3, true, QL__LERP_NONE); break;
+            case QL__K_PINC4: ql__span_pinc(t, row, xl, xr, rowp, zp, 4, true, QL__LERP_NONE); break;
+            case QL__K_PINC3M: ql__span_pinc(t, row, xl, xr, rowp, zp, 3, true, QL__LERP_BUT_N); break;
+            case QL__K_PINC4M: ql__span_pinc(t, row, xl, xr, rowp, zp, 4, true, QL__LERP_BUT_N); break;
+            case QL__K_PINC3L: ql__span_pinc(t, row, xl, xr, rowp, zp, 3, true, QL__LERP_ALL); break;
+            case QL__K_PINC4L: ql__span_pinc(t, row, xl, xr, rowp, zp, 4, true, QL__LERP_ALL); break;
 #if QL__ASM_M0
-            case QL__K_PINC3M0: ql__span_pm0(t, &pm, xl, xr, rowp, zp); break;
-            case QL__K_PINC4M0: ql__span_pm4(t, &pm4, xl, xr, rowp, zp); break;
+            case QL__K_PINC3M0:
+                pm.zp = (uint32_t)(uintptr_t)zp;
+                run0(&pm, xl, xr, rowp);
+                break;
+            case QL__K_PINC4M0:
+                pm4.zp = (uint32_t)(uintptr_t)zp;
+                run4(&pm4, xl, xr, rowp);
+                break;
 #endif
             default:
                 if (v->dither) {
@@ -2103,9 +2213,9 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
             }
         }
 #if QL__ASM_M0
-        else if (kind == QL__K_PINC3M0) {
+        else if (pm0k) {
             ql__pm0_down(&pm);
-        } else if (kind == QL__K_PINC4M0) {
+        } else if (pm4k) {
             ql__pm4_down(&pm4);
         }
 #endif
@@ -2122,7 +2232,7 @@ QL__ALWAYS_INLINE uint32_t ql__walk_rows(ql__tri *t, ql__walk *w, int kind)
         if (kind == QL__K_FLAT || kind == QL__K_G565 || lean)
             t->yz += t->z.gy;
         if (pinc) {
-            unsigned i, nv = kind == QL__K_PINC3 ? 3u : kind == QL__K_PINC4 ? 4u : t->u.pi.pnv;
+            unsigned i, nv = pinc3 ? 3u : pinc4 ? 4u : t->u.pi.pnv;
             for (i = 0; i < nv; i++)
                 ql__pvec_down(&t->u.pi.pv[i]);
         }
@@ -2149,6 +2259,12 @@ static QL__NOINLINE uint32_t ql__rows_phong(ql__tri *t, ql__walk *w) { return ql
 static QL__NOINLINE uint32_t ql__rows_pinc(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_PINC); }
 static QL__NOINLINE uint32_t ql__rows_pinc3(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_PINC3); }
 static QL__NOINLINE uint32_t ql__rows_pinc4(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_PINC4); }
+#if !QL__ASM_M0
+static QL__NOINLINE uint32_t ql__rows_pinc3m(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_PINC3M); }
+static QL__NOINLINE uint32_t ql__rows_pinc4m(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_PINC4M); }
+static QL__NOINLINE uint32_t ql__rows_pinc3l(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_PINC3L); }
+static QL__NOINLINE uint32_t ql__rows_pinc4l(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_PINC4L); }
+#endif
 #if QL__ASM_M0
 static QL__NOINLINE uint32_t ql__rows_pinc3m0(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_PINC3M0); }
 static QL__NOINLINE uint32_t ql__rows_pinc4m0(ql__tri *t, ql__walk *w) { return ql__walk_rows(t, w, QL__K_PINC4M0); }
@@ -2528,7 +2644,7 @@ static QL__NOINLINE uint32_t ql__rows_flatm0(ql__tri *t, ql__walk *w)
 
 /* Planes and seed exponent of one vector from its Q16 values c[vertex][axis]
  * at the sorted vertices: c 2^(27 - b) with b the bit length of the largest. */
-static void ql__pvec_set(ql__pvec *pv, const ql__geom *g, int32_t c[3][3])
+static QL__NOINLINE void ql__pvec_set(ql__pvec *pv, const ql__geom *g, int32_t c[3][3])
 {
     uint32_t m = 0, s0 = 0;
     int32_t a[3][3];
@@ -2547,36 +2663,171 @@ static void ql__pvec_set(ql__pvec *pv, const ql__geom *g, int32_t c[3][3])
         s0 += (uint32_t)c0 * (uint32_t)c0;
     }
     pv->sh0 = s0 ? ql__clz32(s0) & ~1u : 0u;
+    pv->lo0 = 0x40000000u >> pv->sh0;
+}
+
+/*
+ * ql__pinc's lerp mode (ql__pv_lerp): a vector whose values at the three
+ * vertices point within about 8.8 degrees of each other, and whose lengths
+ * differ little, is interpolated as its unit vectors and normalized per
+ * pixel by one Newton step from 1 instead of the rsqrt table: N of a
+ * tessellated smooth mesh, and E - P, Lpos - P of a triangle small against
+ * its distance to the eye and the light.
+ *
+ * The unit vectors u[3][3] (Q1.14) of c[3][3] at a shared scale; whether
+ * the vector qualifies:
+ * - every pairwise u_i.u_j >= 1 - 3/256, so inside the triangle |v|^2 =
+ *   1 - d with d <= (2/3)(1 - min u_i.u_j) <= 1/128 (the Newton step's
+ *   length error 3 d^2 / 8 < 2.3e-5);
+ * - interpolating the unit vectors instead of the vectors turns the
+ *   direction by at most about theta rho / 4 (theta the largest angle,
+ *   rho the relative spread of the lengths): required below 2^-11 rad,
+ *   as D R^2 <= 2^-17 with D = 1 - min u_i.u_j ~ theta^2 / 2 and R the
+ *   relative spread of |v|^2 ~ 2 rho.
+ */
+#define QL__LERP_MIN_DOT ((1 << 28) - (3 << 20))
+/* Triangles from 32 pixels (|o| = 2 area 16^2 >= 2^14) try the lerp modes. */
+#define QL__LERP_MIN_E (-17)
+static QL__NOINLINE bool ql__pinc_lerp(int32_t c[3][3], int32_t u[3][3])
+{
+    uint32_t m = 0, sq[3], smin, smax, bias;
+    int32_t x[3][3], dmin;
+    unsigned k, b;
+    for (k = 0; k < 3; k++)
+        m |= ql__uabs(c[k][0]) | ql__uabs(c[k][1]) | ql__uabs(c[k][2]);
+    if (m == 0)
+        return false;
+    b = 32u - ql__clz32(m);
+    /* components to 15 bits, shared: floor(c / 2^(b - 15)) as an unsigned
+     * shift of c + 2^31 (vectors below 2^14 in Q16 are never tried) */
+    if (b < 15u)
+        return false;
+    b -= 15u;
+    bias = 0x80000000u >> b;
+    for (k = 0; k < 3; k++) {
+        int32_t x0 = (int32_t)((((uint32_t)c[k][0] + 0x80000000u) >> b) - bias);
+        int32_t x1 = (int32_t)((((uint32_t)c[k][1] + 0x80000000u) >> b) - bias);
+        int32_t x2 = (int32_t)((((uint32_t)c[k][2] + 0x80000000u) >> b) - bias);
+        x[k][0] = x0;
+        x[k][1] = x1;
+        x[k][2] = x2;
+        sq[k] = (uint32_t)x0 * (uint32_t)x0 + (uint32_t)x1 * (uint32_t)x1 + (uint32_t)x2 * (uint32_t)x2;
+    }
+    smin = sq[0] < sq[1] ? sq[0] : sq[1];
+    smin = sq[2] < smin ? sq[2] : smin;
+    smax = sq[0] > sq[1] ? sq[0] : sq[1];
+    smax = sq[2] > smax ? sq[2] : smax;
+    /* smax >= 2^28 (a component of 2^14 or more); R > 1/8 refused */
+    if (smax - smin > smin >> 3)
+        return false;
+    /* A cheap test first (most vectors that fail, fail it): |v_i - v_j|^2 =
+     * (l_i - l_j)^2 + 2 l_i l_j (1 - cos) is at most 0.0037 + 2 (9/8)
+     * (3/256) = 0.0300 < 8/256 of the smallest |v|^2 for a vector that
+     * qualifies (R <= 1/8, the dot bound below), so each component differs
+     * by less than 2^14 there.  It only ever refuses what the full test
+     * below would. */
+    for (k = 0; k < 3; k++) {
+        const int32_t *a = x[k], *d = x[k == 2 ? 0 : k + 1];
+        uint32_t d0 = ql__uabs(a[0] - d[0]), d1 = ql__uabs(a[1] - d[1]), d2 = ql__uabs(a[2] - d[2]);
+        if ((d0 | d1 | d2) >= 0x4000u || d0 * d0 + d1 * d1 + d2 * d2 > 8u * (smin >> 8))
+            return false;
+    }
+    for (k = 0; k < 3; k++) {
+        /* 1 / |x| from ql__pv_unit's seed (2^14 / sqrt(xs / 2^32) here),
+         * xs = |x|^2 2^sh in [2^30, 2^32) (|x|^2 >= 2^27.8 here); |u|
+         * within about 2^-14 of 1, which the Newton step corrects with the
+         * rest; |x| y14 <= 2^(30 - sh / 2); rounded as floor(v / 2^r + 1/2)
+         * by the unsigned shift of v + 2^31 */
+        unsigned sh = sq[k] >= 0x40000000u ? 0u : sq[k] >= 0x10000000u ? 2u : 4u, r = 16u - sh / 2u;
+        uint32_t xs = sq[k] << sh, t0, t1, f, y14, off = 0x80000000u + (1u << (r - 1u));
+        uint32_t sub = 0x80000000u >> r;
+        unsigned i = (unsigned)(xs >> 24) - 64u;
+        f = (xs >> 8) & 0xFFFFu;
+        t0 = ql__rsqrt_table[i];
+        t1 = ql__rsqrt_table[i + 1];
+        y14 = (0x10000u + t0 - (((t0 - t1) * f) >> 16)) >> 2;
+        u[k][0] = (int32_t)((((uint32_t)x[k][0] * y14 + off) >> r) - sub);
+        u[k][1] = (int32_t)((((uint32_t)x[k][1] * y14 + off) >> r) - sub);
+        u[k][2] = (int32_t)((((uint32_t)x[k][2] * y14 + off) >> r) - sub);
+    }
+    {
+        int32_t d0 = (int32_t)((uint32_t)u[0][0] * (uint32_t)u[1][0] + (uint32_t)u[0][1] * (uint32_t)u[1][1] +
+                               (uint32_t)u[0][2] * (uint32_t)u[1][2]);
+        int32_t d1 = (int32_t)((uint32_t)u[1][0] * (uint32_t)u[2][0] + (uint32_t)u[1][1] * (uint32_t)u[2][1] +
+                               (uint32_t)u[1][2] * (uint32_t)u[2][2]);
+        int32_t d2 = (int32_t)((uint32_t)u[2][0] * (uint32_t)u[0][0] + (uint32_t)u[2][1] * (uint32_t)u[0][1] +
+                               (uint32_t)u[2][2] * (uint32_t)u[0][2]);
+        dmin = d0 < d1 ? d0 : d1;
+        dmin = d2 < dmin ? d2 : dmin;
+    }
+    if (dmin < QL__LERP_MIN_DOT)
+        return false;
+    {
+        /* D R^2 <= 2^-17: D28 ds^2 <= 2^11 smin^2, on smin >> 16 (in [2^11.8,
+         * 3 2^14): a, bb below 2^15, every product below 2^32) */
+        uint32_t a = (smax - smin) >> 16, bb = smin >> 16;
+        uint32_t d = dmin >= (1 << 28) ? 0u : (uint32_t)((1 << 28) - dmin) >> 7; /* < 3 2^13 */
+        return ((d * a) >> 12) * a <= (bb * bb) >> 8;
+    }
+}
+
+/* The lerp mode's planes: the unit vectors u[vertex][axis] in Q1.14, read
+ * back by the spans as 14-bit integers (a = u 2^10, as ql__pvec_set). */
+static QL__NOINLINE void ql__pvec_unit(ql__pvec *pv, const ql__geom *g, int32_t u[3][3])
+{
+    unsigned j;
+    for (j = 0; j < 3; j++)
+        ql__plane_small(&pv->pl[j], g, u[0][j] * 1024, u[1][j] * 1024, u[2][j] * 1024);
+    pv->sh0 = 0;
+    pv->lo0 = QL__LERP_K;     /* (QL__PM0_LERP's constant) */
 }
 
 /* Whether the incremental Phong spans serve this triangle (prepared scene,
- * Phong's R.V, at most QL__PV per-pixel vectors); sets their planes. */
-static bool ql__pinc_setup(ql__tri *t, const ql_raster_vertex *const s[3])
+ * Phong's R.V, at most QL__PV per-pixel vectors); sets their planes, as
+ * interpolated unit vectors (ql__pinc_lerp) for every vector but N when
+ * those all qualify, and for N too when it qualifies as well. */
+/* Vector k's values at the three vertices (Q16): the normals (o NULL) or
+ * o - P, saturating. */
+static void ql__pinc_raw(const ql_vec3 *o, const ql_raster_vertex *const s[3], int32_t c[3][3])
+{
+    unsigned k;
+    for (k = 0; k < 3; k++) {
+        if (o) {
+            c[k][0] = ql__subs(o->x, s[k]->pos.x);
+            c[k][1] = ql__subs(o->y, s[k]->pos.y);
+            c[k][2] = ql__subs(o->z, s[k]->pos.z);
+        } else {
+            c[k][0] = s[k]->normal.x;
+            c[k][1] = s[k]->normal.y;
+            c[k][2] = s[k]->normal.z;
+        }
+    }
+}
+
+static QL__NOINLINE bool ql__pinc_setup(ql__tri *t, const ql_raster_vertex *const s[3])
 {
     const ql_shade_prep *p = t->st->prep;
-    int32_t c[3][3];
+    const ql_vec3 *org[QL__PV];   /* vector i: N (NULL), E - P or Lpos - P */
+    int32_t c[3][3], u[3][3];
     unsigned i, k, n = 0, need = 1u + (p->local_viewer ? 1u : 0u);
+    /* The lerp modes' set-up (ql__pinc_lerp, about 700 Cortex-M0
+     * instructions a vector) against 13-16 a pixel and vector saved: tried
+     * from 32 pixels (|o| >= 2^(31 + e), QL__LERP_MIN_E: the best of 16,
+     * 32, 64 on the sphere and teapot frames).  (A separate function whose
+     * frame stays small: each vector's values are formed again where they
+     * are needed instead of kept.) */
+    int lm = t->g.e >= QL__LERP_MIN_E ? QL__LERP_BUT_N : QL__LERP_NONE;
     if (p->blinn)
         return false;
     for (i = 0; i < p->light_count; i++)
         need += p->light[i].point ? 1u : 0u;
     if (need > QL__PV)
         return false;
-    for (k = 0; k < 3; k++) {
-        c[k][0] = s[k]->normal.x;
-        c[k][1] = s[k]->normal.y;
-        c[k][2] = s[k]->normal.z;
-    }
-    ql__pvec_set(&t->u.pi.pv[n++], &t->g, c);
+    org[n++] = 0;
     t->u.pi.pvi = -1;
     if (p->local_viewer) {
-        for (k = 0; k < 3; k++) {
-            c[k][0] = ql__subs(p->eye.x, s[k]->pos.x);
-            c[k][1] = ql__subs(p->eye.y, s[k]->pos.y);
-            c[k][2] = ql__subs(p->eye.z, s[k]->pos.z);
-        }
         t->u.pi.pvi = (int8_t)n;
-        ql__pvec_set(&t->u.pi.pv[n++], &t->g, c);
+        org[n++] = &p->eye;
     } else {
         for (k = 0; k < 3; k++)
             t->u.pi.pcv[k] = 2 * p->vdir[k];
@@ -2589,16 +2840,71 @@ static bool ql__pinc_setup(ql__tri *t, const ql_raster_vertex *const s[3])
                 t->u.pi.pcl[i][k] = 2 * pl->dir[k];
             continue;
         }
-        for (k = 0; k < 3; k++) {
-            c[k][0] = ql__subs(pl->pos.x, s[k]->pos.x);
-            c[k][1] = ql__subs(pl->pos.y, s[k]->pos.y);
-            c[k][2] = ql__subs(pl->pos.z, s[k]->pos.z);
-        }
         t->u.pi.pli[i] = (int8_t)n;
-        ql__pvec_set(&t->u.pi.pv[n++], &t->g, c);
+        org[n++] = &pl->pos;
     }
-    t->u.pi.pnv = n;
+    t->u.pi.pnv = (uint8_t)n;
+    /* the vectors but N first, lights first (they fail more often than N's
+     * neighbours: a light nearer than the eye), their planes set as each
+     * qualifies (and set again if a later one does not) */
+    for (i = n - 1u; i >= 1u && lm != QL__LERP_NONE; i--) {
+        ql__pinc_raw(org[i], s, c);
+        if (ql__pinc_lerp(c, u))
+            ql__pvec_unit(&t->u.pi.pv[i], &t->g, u);
+        else
+            lm = QL__LERP_NONE;
+    }
+    if (lm == QL__LERP_NONE) {
+        for (i = 0; i < n; i++) {
+            ql__pinc_raw(org[i], s, c);
+            ql__pvec_set(&t->u.pi.pv[i], &t->g, c);
+        }
+    } else {
+        ql__pinc_raw(0, s, c);
+        if (ql__pinc_lerp(c, u)) {
+            lm = QL__LERP_ALL;
+            ql__pvec_unit(&t->u.pi.pv[0], &t->g, u);
+        } else {
+            ql__pvec_set(&t->u.pi.pv[0], &t->g, c);
+        }
+    }
+    t->u.pi.lerp = (uint8_t)lm;
     return true;
+}
+
+/* Test hook (ql_raster.h): the lerp mode the set-up gives the prepared
+ * Phong triangle a, b, c (the mode does not depend on the vertex order),
+ * or -1 when the incremental spans do not serve it. */
+int ql__pinc_mode(const ql_raster_state *st, const ql_raster_vertex *a, const ql_raster_vertex *b,
+                  const ql_raster_vertex *c)
+{
+    ql__tri t;
+    const ql_raster_vertex *s[3];
+    int64_t o;
+    uint64_t mag;
+    if ((ql__uabs(a->x) | ql__uabs(a->y) | ql__uabs(b->x) | ql__uabs(b->y) | ql__uabs(c->x) | ql__uabs(c->y)) >= 0x40000000u)
+        return -1;              /* (the hook's own limit: differences in 32 bits) */
+    o = ql__smul64(b->x - a->x, c->y - a->y) - ql__smul64(c->x - a->x, b->y - a->y);
+    mag = o < 0 ? 0u - (uint64_t)o : (uint64_t)o;
+    if (!st || !st->prep || !st->prep->usable || st->shading != QL_SHADE_PHONG || mag == 0)
+        return -1;
+    t.st = st;
+    if ((mag >> 32) == 0)
+        t.g.e = -(int32_t)ql__clz32((uint32_t)mag);
+    else
+        (void)ql__norm64(mag, &t.g.e);
+    t.g.small = false;
+    t.g.rsh = 0;           /* (the general plane set-up: the planes are not used) */
+    t.g.dx1 = t.g.dy1 = t.g.dx2 = t.g.dy2 = 1;
+    t.g.inv = 0x80000000u;
+    t.g.il = 1;
+    t.g.oneg = false;
+    t.g.lim = 1;
+    t.g.c0 = t.g.r0 = t.g.ox = t.g.oy = 0;
+    s[0] = a;
+    s[1] = b;
+    s[2] = c;
+    return ql__pinc_setup(&t, s) ? (int)t.u.pi.lerp : -1;
 }
 
 /* Extra fraction bits so that the largest |value| stays below 2^26. */
@@ -2764,7 +3070,7 @@ static void ql__carry_put(const ql__bandv *v, const ql__tri *t, const int32_t sx
             const ql__pinc *pi = &t->u.pi;
             unsigned nl = t->st->prep->light_count, j;
             w = ql__cput_i8s(w, pi->pli, nl, QL_PREP_MAX_LIGHTS);
-            *w++ = (uint32_t)(uint8_t)pi->pvi | (uint32_t)pi->pnv << 8;
+            *w++ = (uint32_t)(uint8_t)pi->pvi | (uint32_t)pi->pnv << 8 | (uint32_t)pi->lerp << 16;
             for (k = 0; k < nl; k++)
                 if (pi->pli[k] < 0)
                     for (j = 0; j < 3; j++)
@@ -2844,6 +3150,7 @@ QL__ALWAYS_INLINE uint32_t ql__tri_run(ql__tri *t, ql__walk *w, const ql_raster_
         if (t->pinc) {
             /* the layout N, V, L1 [, L2]: a local viewer and point lights only */
             bool pl = QL__SPECIALISE && t->u.pi.pvi == 1 && t->u.pi.pnv == 2u + st->prep->light_count;
+            int lm = t->u.pi.lerp;
 #if QL__ASM_M0
             /* the asm spans: RGB565(_BE), depth test, no dither or gamma */
             bool asm565 = t->ztest && !v->dither && !v->gamma &&
@@ -2852,6 +3159,15 @@ QL__ALWAYS_INLINE uint32_t ql__tri_run(ql__tri *t, ql__walk *w, const ql_raster_
                 return ql__rows_pinc3m0(t, w);
             if (pl && asm565 && t->u.pi.pnv == 4)
                 return ql__rows_pinc4m0(t, w);
+            /* (the other formats: no C spans of the lerp modes here, the
+             * general one draws the same pixels) */
+            if (lm != QL__LERP_NONE)
+                return ql__rows_pinc(t, w);
+#else
+            if (pl && t->u.pi.pnv == 3 && lm != QL__LERP_NONE)
+                return lm == QL__LERP_ALL ? ql__rows_pinc3l(t, w) : ql__rows_pinc3m(t, w);
+            if (pl && t->u.pi.pnv == 4 && lm != QL__LERP_NONE)
+                return lm == QL__LERP_ALL ? ql__rows_pinc4l(t, w) : ql__rows_pinc4m(t, w);
 #endif
             if (pl && t->u.pi.pnv == 3)
                 return ql__rows_pinc3(t, w);
@@ -3207,7 +3523,10 @@ bool ql__carry_draw(const ql__bandv *v, const ql_raster_state *st, uint32_t *px)
                 (void)ql__cget_i8s(w, b, 1);
                 pi->pvi = b[0];
             }
-            pi->pnv = (uint8_t)((*w++ >> 8) & 0xFFu);
+            pi->pnv = (uint8_t)((*w >> 8) & 0xFFu);
+            pi->lerp = (uint8_t)((*w++ >> 16) & 0xFFu);
+            if (pi->lerp > QL__LERP_ALL)
+                return false;
             /* every vector index inside pv (the spans index their states by them) */
             if (pi->pnv > QL__PV || pi->pvi >= (int)pi->pnv)
                 return false;
@@ -3229,7 +3548,8 @@ bool ql__carry_draw(const ql__bandv *v, const ql_raster_state *st, uint32_t *px)
                     pi->pv[k].pl[j].gx5 = 0;
                     w += 3;
                 }
-                pi->pv[k].sh0 = *w++;
+                pi->pv[k].sh0 = *w++ & 30u;     /* (even, below 32 whatever the buffer holds) */
+                pi->pv[k].lo0 = QL__LERPS(pi->lerp, k) ? QL__LERP_K : 0x40000000u >> pi->pv[k].sh0;
             }
         } else {
             int8_t b[2 + QL_PREP_MAX_LIGHTS];

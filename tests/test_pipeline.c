@@ -85,7 +85,9 @@ static int own_fixed(const qlsim_job *job, unsigned frame, unsigned frames, cons
     dp.proj = &p;
     dp.scene = &scene;
     dp.material = &job->def->material;
-    dp.shading = QL_SHADE_GOURAUD;
+    dp.shading = job->shading == QLS_SHADE_FLAT      ? QL_SHADE_FLAT
+                 : job->shading == QLS_SHADE_GOURAUD ? QL_SHADE_GOURAUD
+                                                     : QL_SHADE_PHONG;
     dp.flags = job->cull_back ? 0u : QL_DRAW_NO_CULL;
     if (prep_out) {
         /* prepared here, from this frame's own scene (as a caller does) */
@@ -260,9 +262,11 @@ static void run(const char *scene, qls_shading shading, unsigned frame, unsigned
     run_def(scene, NULL, shading, frame, frames);
 }
 
-/* Gouraud lit by ql_shade_fast (params.prep) against the double pipeline. */
-static void run_prepared(const char *scene, unsigned frame, unsigned frames)
+/* Gouraud lit by ql_shade_fast (params.prep), or Phong through the
+ * prepared (incremental) spans, against the double pipeline. */
+static void run_prepared(const char *scene, qls_shading shading, unsigned frame, unsigned frames)
 {
+    const char *sname = shading == QLS_SHADE_PHONG ? "phong" : "gouraud";
     char name[160], err[256];
     qlsim_job job;
     size_t npix, i;
@@ -273,8 +277,8 @@ static void run_prepared(const char *scene, unsigned frame, unsigned frames)
     int maxd = 0, rc;
     double sum = 0;
 
-    snprintf(name, sizeof name, "pipeline: %s gouraud, prepared (params.prep) frame %u/%u, fixed vs "
-             "double over same-triangle pixels", scene, frame, frames);
+    snprintf(name, sizeof name, "pipeline: %s %s, prepared (params.prep) frame %u/%u, fixed vs "
+             "double over same-triangle pixels", scene, sname, frame, frames);
     qt_case(name);
     rc = qlsim_job_init(&job, scene, NULL, err, sizeof err);
     QT_CHECK(rc == 0, "job: %s", err);
@@ -282,7 +286,7 @@ static void run_prepared(const char *scene, unsigned frame, unsigned frames)
         qt_end();
         return;
     }
-    job.shading = QLS_SHADE_GOURAUD;
+    job.shading = shading;
     job.format = QL_FMT_RGB888;
     npix = (size_t)job.width * (size_t)job.height;
     fx = malloc(npix * 3);
@@ -326,14 +330,18 @@ static void run_prepared(const char *scene, unsigned frame, unsigned frames)
             sum += e;
         }
         hist[d < 7 ? d : 7]++;
+        if (d >= 2 && getenv("QL_DEBUG"))
+            printf("DBG %s %zu,%zu fixed %u %u %u double %u %u %u exact %u %u %u\n", scene, i % (size_t)job.width,
+                   i / (size_t)job.width, pr[3 * i], pr[3 * i + 1], pr[3 * i + 2], rf[3 * i], rf[3 * i + 1],
+                   rf[3 * i + 2], fx[3 * i], fx[3 * i + 1], fx[3 * i + 2]);
         within1 += d <= 1;
         beyond3 += d > 3;
         maxd = d > maxd ? d : maxd;
     }
-    printf("%-7s gouraud prepared %u/%u: same-triangle pixels %ld, within 1 level of double %.3f%% "
+    printf("%-7s %-7s prepared %u/%u: same-triangle pixels %ld, within 1 level of double %.3f%% "
            "(bound >= 99%%), beyond 3: %ld (bound 0), max %d, mean %.4f; equal to the exact fixed "
            "frame %.2f%%; |d| histogram 0..6,7+: %ld %ld %ld %ld %ld %ld %ld %ld\n",
-           scene, frame, frames, same, same ? 100.0 * (double)within1 / (double)same : 0.0, beyond3,
+           scene, sname, frame, frames, same, same ? 100.0 * (double)within1 / (double)same : 0.0, beyond3,
            maxd, same ? sum / (3.0 * (double)same) : 0.0,
            same ? 100.0 * (double)equal_exact / (double)same : 0.0, hist[0], hist[1], hist[2],
            hist[3], hist[4], hist[5], hist[6], hist[7]);
@@ -370,10 +378,18 @@ int main(void)
     run("teapot", QLS_SHADE_FLAT, 0, 1);
     run("cube", QLS_SHADE_FLAT, 0, 1);
     /* Gouraud through params.prep (ql_shade_fast per vertex), same bounds */
-    run_prepared("teapot", 0, 1);
-    run_prepared("torus", 0, 1);
-    run_prepared("teapot", 2, 4);
-    run_prepared("torus", 3, 4);
+    run_prepared("teapot", QLS_SHADE_GOURAUD, 0, 1);
+    run_prepared("torus", QLS_SHADE_GOURAUD, 0, 1);
+    run_prepared("teapot", QLS_SHADE_GOURAUD, 2, 4);
+    run_prepared("torus", QLS_SHADE_GOURAUD, 3, 4);
+    /* Phong through the prepared spans (interpolated unit vectors where the
+     * set-up allows them: most of the sphere's triangles, all but N on the
+     * teapot's and the torus'), same bounds */
+    run_prepared("teapot", QLS_SHADE_PHONG, 0, 1);
+    run_prepared("torus", QLS_SHADE_PHONG, 0, 1);
+    run_prepared("sphere", QLS_SHADE_PHONG, 0, 1);
+    run_prepared("teapot", QLS_SHADE_PHONG, 1, 4);
+    run_prepared("torus", QLS_SHADE_PHONG, 2, 4);
     /* the sphere seen from 2.2 with the near plane at 1.3: the near plane
      * cuts off its front cap (z > 0.9), a ring stays (both pipelines clip;
      * pixels of clipped triangles are left out of the comparison) */

@@ -1013,6 +1013,173 @@ static void test_phong_prep_layouts(void)
     qt_end();
 }
 
+/* A unit vector within about `spread` radians of d (Q16). */
+static ql_vec3 near_dir(qt_rng *r, const double d[3], double spread)
+{
+    double v[3], l;
+    ql_vec3 o;
+    int k;
+    for (k = 0; k < 3; k++)
+        v[k] = d[k] + spread * ((double)qt_u32(r) / 4294967296.0 - 0.5);
+    l = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    o.x = (ql_fix)floor(65536 * v[0] / l + 0.5);
+    o.y = (ql_fix)floor(65536 * v[1] / l + 0.5);
+    o.z = (ql_fix)floor(65536 * v[2] / l + 0.5);
+    return o;
+}
+
+/*
+ * The prepared Phong spans' lerp modes (interpolated unit vectors): big
+ * triangles (10-40 pixels a side) on patches of a unit sphere facing the
+ * eye (0, 0, 3), their normals spread by about 4, 16 or 50 degrees and
+ * their positions by 0.02 or 0.5, in the one- and two-light layouts (the
+ * specialised spans) and with a directional light (the general span).
+ * The set-up's mode (ql__pinc_mode) is asserted to cover all three in
+ * each layout: every vector interpolated (narrow normals and positions),
+ * all but N (wide normals), none (wide positions, or a triangle below 32
+ * pixels); it does not depend on the vertex order.  Each pixel is within
+ * the prepared path's bounds: against ql_shade_fast of the Q16 affine
+ * interpolants within 1 level, >= 90% equal; against the double equation
+ * (ql_ref_shade_q) max 3 levels, >= 99.9% within 1.
+ */
+static void test_phong_lerp_modes(void)
+{
+    static uint8_t pix[SW * SH * 3];
+    static const char *const name[] = { "1 point, local", "2 point, local", "point + directional, local" };
+    static const double nsp[4] = { 0.07, 0.28, 0.9, 0.07 }, psp[4] = { 0.02, 0.02, 0.02, 0.5 };
+    int cfg;
+    qt_case("phong: the prepared spans' lerp modes, each taken; pixels within 1 level of ql_shade_fast "
+            "(>= 90% equal) and 3 of the double equation (>= 99.9% within 1)");
+    for (cfg = 0; cfg < 3; cfg++) {
+        ql_light lt[2];
+        ql_scene sc = g_scene;
+        ql_shade_prep prep;
+        qt_rng r = { 0x5EED0200u + (uint32_t)cfg };
+        long n = 0, exact = 0, max = 0, nr = 0, within1r = 0, maxr = 0, modes[3] = { 0, 0, 0 }, order_bad = 0;
+        int k, rep;
+        for (k = 0; k < 2; k++) {
+            lt[k] = g_light;
+            lt[k].position.x = (k ? -2 : 2) * QL_FIX_ONE;
+            lt[k].position.y = (k ? 1 : 2) * QL_FIX_ONE;
+            lt[k].intensity.r = QL_FIX_RATIO(3, 5);
+        }
+        if (cfg == 2)
+            lt[1].type = QL_LIGHT_DIRECTIONAL;
+        sc.lights = lt;
+        sc.light_count = cfg == 0 ? 1u : 2u;
+        QT_CHECK(ql_shade_prepare(&prep, &sc, &g_mat), "layout %s: not prepared", name[cfg]);
+        for (rep = 0; rep < 48; rep++) {
+            ql_band band;
+            ql_raster_state st;
+            vtx v[3];
+            int x, y, cls = rep % 4, mode;
+            double d[3], th = (double)qt_u32(&r) / 4294967296.0 * 0.9, ph = (double)qt_u32(&r) / 4294967296.0 * 6.28;
+            double det;
+            int32_t side = rep % 12 == 11 ? 4 * 16 : qt_range(&r, 10 * 16, 40 * 16);
+            d[0] = sin(th) * cos(ph);
+            d[1] = sin(th) * sin(ph);
+            d[2] = cos(th);
+            ql_band_init(&band, QL_FMT_RGB888, SW, SH, 0, SH, pix, NULL);
+            memset(&st, 0, sizeof st);
+            st.shading = QL_SHADE_PHONG;
+            st.scene = &sc;
+            st.material = &g_mat;
+            st.prep = &prep;
+            v[0] = VR(&r, 0, SW * 16 - side, 0, SH * 16 - side);
+            v[1] = v[0];
+            v[2] = v[0];
+            v[1].x += side;
+            v[1].y += qt_range(&r, 0, side / 2);
+            v[2].x += qt_range(&r, 0, side / 2);
+            v[2].y += side;
+            for (k = 0; k < 3; k++) {
+                v[k].normal = near_dir(&r, d, nsp[cls]);
+                v[k].pos.x = (ql_fix)floor(65536 * (d[0] + psp[cls] * ((double)qt_u32(&r) / 4294967296.0 - 0.5)) + 0.5);
+                v[k].pos.y = (ql_fix)floor(65536 * (d[1] + psp[cls] * ((double)qt_u32(&r) / 4294967296.0 - 0.5)) + 0.5);
+                v[k].pos.z = (ql_fix)floor(65536 * (d[2] + psp[cls] * ((double)qt_u32(&r) / 4294967296.0 - 0.5)) + 0.5);
+            }
+            mode = ql__pinc_mode(&st, &v[0], &v[1], &v[2]);
+            if (mode >= 0 && mode <= 2)
+                modes[mode]++;
+            order_bad += ql__pinc_mode(&st, &v[1], &v[2], &v[0]) != mode || ql__pinc_mode(&st, &v[2], &v[1], &v[0]) != mode;
+            memset(pix, 0, sizeof pix);
+            ql_raster_triangle(&band, &st, &v[0], &v[1], &v[2]);
+            ql_raster_triangle(&band, &st, &v[0], &v[2], &v[1]);   /* whichever winding */
+            det = (double)(v[1].x - v[0].x) * (v[2].y - v[0].y) - (double)(v[2].x - v[0].x) * (v[1].y - v[0].y);
+            if (det == 0)
+                continue;
+            for (y = 0; y < SH; y++)
+                for (x = 0; x < SW; x++) {
+                    double px = 16.0 * x + 8, py = 16.0 * y + 8, l1, l2, l0;
+                    ql_vec3 nn, pp;
+                    ql_rgb c;
+                    ql_ref_rgb rc;
+                    ql_shade_tri stri;
+                    ql_vec3 tp[3] = { v[0].pos, v[1].pos, v[2].pos }, tn[3] = { v[0].normal, v[1].normal, v[2].normal };
+                    uint8_t *p;
+                    long dd = 0, dr = 0, w[3], wr[3];
+                    int ch;
+                    if (!oracle(&v[0], &v[1], &v[2], x, y) && !oracle(&v[0], &v[2], &v[1], x, y))
+                        continue;
+                    l1 = ((px - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (py - v[0].y)) / det;
+                    l2 = ((v[1].x - v[0].x) * (py - v[0].y) - (px - v[0].x) * (v[1].y - v[0].y)) / det;
+                    l0 = 1 - l1 - l2;
+#define LERP(f) (ql_fix)floor(l0 * v[0].f + l1 * v[1].f + l2 * v[2].f + 0.5)
+                    nn.x = LERP(normal.x); nn.y = LERP(normal.y); nn.z = LERP(normal.z);
+                    pp.x = LERP(pos.x); pp.y = LERP(pos.y); pp.z = LERP(pos.z);
+#undef LERP
+                    ql_shade_prepare_triangle(&prep, &stri, tp, tn);
+                    c = ql_shade_fast(&prep, &stri, pp, nn);
+                    rc = ql_ref_shade_q(&sc, &g_mat, pp, nn);
+                    w[0] = refq(255.0 * c.r / 65536); w[1] = refq(255.0 * c.g / 65536); w[2] = refq(255.0 * c.b / 65536);
+                    wr[0] = refq(255.0 * rc.r); wr[1] = refq(255.0 * rc.g); wr[2] = refq(255.0 * rc.b);
+                    p = (uint8_t *)ql_band_pixel(&band, x, y);
+                    for (ch = 0; ch < 3; ch++) {
+                        if (labs(p[ch] - w[ch]) > dd) dd = labs(p[ch] - w[ch]);
+                        if (labs(p[ch] - wr[ch]) > dr) dr = labs(p[ch] - wr[ch]);
+                    }
+                    n++;
+                    exact += dd == 0;
+                    if (dd > max) max = dd;
+                    nr++;
+                    within1r += dr <= 1;
+                    if (dr > maxr) maxr = dr;
+                    if (dr > 1 && getenv("QL_DEBUG"))
+                        printf("DBG cfg %d rep %d cls %d mode %d (%d,%d) got %u %u %u double %ld %ld %ld fast %ld %ld %ld\n", cfg, rep, cls, mode, x, y,
+                               p[0], p[1], p[2], wr[0], wr[1], wr[2], w[0], w[1], w[2]);
+                }
+        }
+        printf("  %-28s modes none/but N/all %ld/%ld/%ld; %6ld pixels: ql_shade_fast %.3f%% equal, max %ld; "
+               "double %.3f%% within 1, max %ld\n", name[cfg], modes[0], modes[1], modes[2], n,
+               100.0 * (double)exact / (double)(n ? n : 1), max, 100.0 * (double)within1r / (double)(nr ? nr : 1), maxr);
+        QT_CHECK(modes[0] >= 5 && modes[1] >= 5 && modes[2] >= 5, "layout %s: modes %ld/%ld/%ld (each >= 5)",
+                 name[cfg], modes[0], modes[1], modes[2]);
+        QT_CHECK(order_bad == 0, "layout %s: the mode depends on the vertex order (%ld)", name[cfg], order_bad);
+        QT_CHECK(n > 10000 && max <= 1 && exact * 100 >= n * 90, "layout %s: max %ld, %ld of %ld equal", name[cfg],
+                 max, exact, n);
+        QT_CHECK(maxr <= 3 && within1r * 1000 >= nr * 999, "layout %s: double max %ld, %ld of %ld within 1",
+                 name[cfg], maxr, within1r, nr);
+        {
+            /* a big triangle with zero normals, or at the light: never a lerp
+             * mode (and no undefined operation: fuzz_raster found a clz(0)) */
+            ql_raster_state st;
+            vtx v[3];
+            memset(&st, 0, sizeof st);
+            st.shading = QL_SHADE_PHONG;
+            st.scene = &sc;
+            st.material = &g_mat;
+            st.prep = &prep;
+            for (k = 0; k < 3; k++) {
+                v[k] = V(k == 1 ? 600 : 0, k == 2 ? 600 : 0);
+                v[k].pos = lt[0].position;
+            }
+            QT_CHECK(ql__pinc_mode(&st, &v[0], &v[1], &v[2]) == 0, "layout %s: zero vectors took a lerp mode",
+                     name[cfg]);
+        }
+    }
+    qt_end();
+}
+
 /* Phong: each pixel equals ql_shade of the double affine interpolant of the
  * normals and positions (rounded to Q16) within 1 level; and the depth test. */
 static void test_phong_depth(void)
@@ -1412,6 +1579,7 @@ int main(void)
     test_colours();
     test_phong_depth();
     test_phong_prep_layouts();
+    test_phong_lerp_modes();
     test_bands();
     test_guard();
     test_frame();

@@ -516,7 +516,11 @@ static void bench_blocks(void)
 static uint32_t sb_px[SB_W * SB_ROWS / 2];
 static uint16_t sb_depth[SB_W * SB_ROWS];
 
-static uint64_t draw_rect(const ql_raster_state *st, int32_t w, uint32_t *pixels)
+/* narrow: 0 the patch above; 1 its positions shrunk 8 times about its
+ * centre (V and L then vary by about 1 degree: the prepared spans
+ * interpolate them as unit vectors, QL__LERP_BUT_N); 2 its normals too
+ * (about 4 degrees: N as well, QL__LERP_ALL). */
+static uint64_t draw_rect(const ql_raster_state *st, int32_t w, uint32_t *pixels, int narrow)
 {
     ql_band band;
     ql_raster_vertex v[4];
@@ -540,6 +544,14 @@ static uint64_t draw_rect(const ql_raster_state *st, int32_t w, uint32_t *pixels
         v[k].normal.y = bottom ? QL_FIX_RATIO(1, 10) : QL_FIX_RATIO(4, 10);
         v[k].normal.z = QL_FIX_RATIO(9, 10);
         v[k].pos = v[k].normal;
+        if (narrow) {
+            v[k].pos.x = QL_FIX_RATIO(1, 10) + (v[k].pos.x - QL_FIX_RATIO(1, 10)) / 8;
+            v[k].pos.y = QL_FIX_RATIO(1, 4) + (v[k].pos.y - QL_FIX_RATIO(1, 4)) / 8;
+        }
+        if (narrow == 2) {
+            v[k].normal.x = QL_FIX_RATIO(1, 10) + (v[k].normal.x - QL_FIX_RATIO(1, 10)) / 8;
+            v[k].normal.y = QL_FIX_RATIO(1, 4) + (v[k].normal.y - QL_FIX_RATIO(1, 4)) / 8;
+        }
     }
     t0 = fw_count();
     /* counter-clockwise on screen (y down): 0, 3, 1 and 1, 3, 2 */
@@ -551,7 +563,8 @@ static uint64_t draw_rect(const ql_raster_state *st, int32_t w, uint32_t *pixels
 
 static void bench_spans(void)
 {
-    static const char *const key[4] = { "span.flat", "span.gouraud", "span.phong", "span.phong_prep" };
+    static const char *const key[6] = { "span.flat", "span.gouraud", "span.phong", "span.phong_prep",
+                                        "span.phong_prep_m", "span.phong_prep_l" };
     static ql_shade_prep prep;
     ql_raster_state st;
     unsigned s;
@@ -559,20 +572,20 @@ static void bench_spans(void)
     make_scene(1, 0);
     if (!ql_shade_prepare(&prep, &q_scene, &q_mat))
         fw_printf("ql_shade_prepare: the scene is not served by the prepared path\n");
-    for (s = 0; s < 4; s++) {
+    for (s = 0; s < 6; s++) {
         uint32_t p_small, p_big;
         uint64_t c_small, c_big;
         st = zero_st;
         st.shading = s < 3 ? (ql_shading)s : QL_SHADE_PHONG;
-        st.prep = s == 3 ? &prep : 0;
+        st.prep = s >= 3 ? &prep : 0;
         st.depth_test = true;
         st.flat_color.r = QL_FIX_RATIO(1, 2);
         st.flat_color.g = QL_FIX_RATIO(1, 3);
         st.flat_color.b = QL_FIX_RATIO(1, 4);
         st.scene = &q_scene;
         st.material = &q_mat;
-        c_small = draw_rect(&st, 64, &p_small);
-        c_big = draw_rect(&st, 224, &p_big);
+        c_small = draw_rect(&st, 64, &p_small, s > 3 ? s - 3 : 0);
+        c_big = draw_rect(&st, 224, &p_big, s > 3 ? s - 3 : 0);
         if (p_big <= p_small) {
             fw_printf("%s: no pixels (%lu, %lu)\n", key[s], (unsigned long)p_small,
                       (unsigned long)p_big);
@@ -664,9 +677,9 @@ static uint32_t pr_px[SB_W * PR_ROWS / 2];
 static uint16_t pr_depth[SB_W * PR_ROWS];
 static uint32_t pr_carry[PR_CARRY_WORDS];
 #endif
-/* Regions 5..: a Phong span rectangle; the sphere scene's Gouraud frame
+/* Regions 5..: a Phong span rectangle; the sphere scene's Gouraud frames
  * (vertex pass, then every 16-row band cleared and drawn with carried
- * set-ups, no flush); the
+ * set-ups, no flush), exact and prepared; its prepared Phong frame; the
  * Phong rectangle again through the prepared spans. */
 static void profile_raster(void)
 {
@@ -681,7 +694,7 @@ static void profile_raster(void)
     st.material = &q_mat;
     fw_printf("profile 5: Phong rectangle 224 x 8 (1792 pixels), 1 calls\n");
     fw_prof_begin();
-    (void)draw_rect(&st, 224, &px);
+    (void)draw_rect(&st, 224, &px, 0);
     fw_prof_end();
 #if FW_BENCH_VERTEX_BUFFER
     {
@@ -732,16 +745,30 @@ static void profile_raster(void)
             }
             fw_prof_end();
         }
+        /* 8: the same frame, prepared Phong (the incremental spans) */
+        dp.shading = QL_SHADE_PHONG;
+        if (dp.prep) {
+            fw_printf("profile 8: sphere scene, prepared Phong frame 240x240 (as 6), 1 calls\n");
+            fw_prof_begin();
+            (void)ql_draw_begin(&ctx, &dp, 240, 240, bv_verts, 2304, bv_tris, 4096);
+            ql_draw_set_carry(&ctx, pr_carry, PR_CARRY_WORDS);
+            for (y = 0; y < 240; y += PR_ROWS) {
+                ql_band_init(&band, QL_FMT_RGB565_BE, 240, 240, y, PR_ROWS, pr_px, pr_depth);
+                ql_band_clear(&band, black, QL_DEPTH_FAR);
+                (void)ql_draw_band(&ctx, &band);
+            }
+            fw_prof_end();
+        }
     }
 #endif
     {
-        /* 8: the same rectangle through the prepared spans (ql_shade_fast) */
+        /* 9: the same rectangle through the prepared spans (ql_shade_fast) */
         static ql_shade_prep prep;
         if (ql_shade_prepare(&prep, &q_scene, &q_mat)) {
             st.prep = &prep;
-            fw_printf("profile 8: prepared Phong rectangle 224 x 8 (1792 pixels), 1 calls\n");
+            fw_printf("profile 9: prepared Phong rectangle 224 x 8 (1792 pixels), 1 calls\n");
             fw_prof_begin();
-            (void)draw_rect(&st, 224, &px);
+            (void)draw_rect(&st, 224, &px, 0);
             fw_prof_end();
         }
     }

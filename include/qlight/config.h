@@ -40,10 +40,11 @@
  * (a Gouraud pixel 19.5 instructions instead of about 31, about 44 a row
  * instead of 112), and so do the prepared Phong spans of one and two point
  * lights with a local viewer (231 and about 338 a pixel instead of 543 and
- * 739); the same pixels; 0 = the C walks everywhere.  Set 0 when
- * building with -fno-omit-frame-pointer (the loops need r7) or with a
- * reserved r9 (-ffixed-r9, -msingle-pic-base: the walks use r8-r12 and lr,
- * saved and restored).
+ * 739; 192 and 204 for one light in the lerp modes); the same pixels;
+ * 0 = the C walks everywhere.  Set 0 when building with
+ * -fno-omit-frame-pointer (the loops need r7) or with a reserved r9
+ * (-ffixed-r9, -msingle-pic-base: the walks use r8-r12 and lr, saved and
+ * restored).
  */
 #ifndef QL_CONFIG_RASTER_ASM
 #define QL_CONFIG_RASTER_ASM 1

@@ -55,8 +55,9 @@ for m in microbit mps2-an385 mps2-an386 virt; do
       }
       if ("span.flat" in a) {
         printf "   %-26s %10s %10s\n", "per pixel (span)", "-O2", "-Os"
-        split("flat gouraud phong phong_prep", sp, " ")
-        for (i = 1; i <= 4; i++) if (("span." sp[i]) in a) printf "   %-26s %10s %10s\n", sp[i], t(a["span." sp[i]]), t(b["span." sp[i]])
+        split("flat gouraud phong phong_prep phong_prep_m phong_prep_l", sp, " ")
+        split("flat|gouraud|phong (ql_shade)|phong prepared|  V, L interpolated units|  N, V, L interpolated units", spn, "|")
+        for (i = 1; i <= 6; i++) if (("span." sp[i]) in a) printf "   %-26s %10s %10s\n", spn[i], t(a["span." sp[i]]), t(b["span." sp[i]])
       }
       if ("vertex.gouraud" in a) {
         printf "   %-26s %10s %10s\n", "per vertex (transform+light)", "-O2", "-Os"
