@@ -29,6 +29,8 @@
 #include <qlight/qlight.h>
 #include <stdbool.h>
 
+#include "../src/ql_raster.h" /* internal: ql__pinc_mode (the prepared spans' lerp modes) */
+
 #ifndef QL_FW
 #include <stddef.h>
 static uint32_t crc32_update(uint32_t crc, const void *data, size_t n)
@@ -464,6 +466,114 @@ static void raster_lean_digest(qt_rng *r)
     digest("raster_lean", crc, n);
 }
 
+/*
+ * The prepared Phong spans in each of their lerp modes (none, all but N,
+ * all), where armv6-m builds run one assembly span each (and its byte-
+ * swapping twin): RGB565, RGB565_BE and RGB888 with depth, one and two
+ * point lights and a local viewer, triangles of 10 to 40 pixels a side on
+ * patches of a sphere (normals spread by about 2 or 20 degrees, positions
+ * by 0.05 or 0.9).  The digest covers the pixels, the depth and how many
+ * triangles took each mode, format and light count (asserted: every
+ * combination at least 4 times).
+ */
+static void raster_lerp_digest(qt_rng *r)
+{
+    static const ql_light zero_light;
+    static const ql_scene zero_scene;
+    static const ql_material zero_material;
+    static const ql_raster_state zero_st;
+    static const ql_format fmts[3] = { QL_FMT_RGB565, QL_FMT_RGB565_BE, QL_FMT_RGB888 };
+    static ql_shade_prep prep;
+    ql_light l[2];
+    ql_scene sc = zero_scene;
+    ql_material m = zero_material;
+    uint32_t crc = 0, seen[3][3][2] = { { { 0 } } };
+    unsigned g, i, n = 0, f, k, j, low = 0;
+    l[0] = l[1] = zero_light;
+    l[0].type = l[1].type = QL_LIGHT_POINT;
+    l[0].position.x = 2 * 65536;
+    l[0].position.y = 2 * 65536;
+    l[0].position.z = 3 * 65536;
+    l[0].intensity.r = l[0].intensity.g = l[0].intensity.b = 45000;
+    l[1].position.x = -2 * 65536;
+    l[1].position.y = 65536;
+    l[1].position.z = 3 * 65536;
+    l[1].intensity.r = 40000;
+    l[1].intensity.g = l[1].intensity.b = 30000;
+    l[0].c1 = l[1].c1 = 65536;
+    sc.ambient.r = sc.ambient.g = sc.ambient.b = 6554;
+    sc.lights = l;
+    sc.viewer.z = 3 * 65536;
+    sc.local_viewer = 1;
+    m.diffuse.r = 52429;
+    m.diffuse.g = 19661;
+    m.diffuse.b = 13107;
+    m.specular.r = m.specular.g = m.specular.b = 65536;
+    m.ka = 65536;
+    m.kd = 58982;
+    m.ks = 39322;
+    m.shininess = 32;
+    for (g = 0; g < 48; g++) {
+        ql_band band;
+        ql_raster_state st = zero_st;
+        unsigned nl = 1u + (g & 1u);
+        f = (g >> 1) % 3u;
+        sc.light_count = nl;
+        if (!ql_shade_prepare(&prep, &sc, &m))
+            crc = crc_i32(crc, -1);
+        (void)ql_band_init(&band, fmts[f], RD_W, 2 * RD_ROWS, RD_Y0, RD_ROWS, rd_pix, rd_depth);
+        ql_band_clear(&band, rnd_rgb(r, 65536), QL_DEPTH_FAR);
+        st.shading = QL_SHADE_PHONG;
+        st.prep = &prep;
+        st.depth_test = true;
+        st.scene = &sc;
+        st.material = &m;
+        for (i = 0; i < 12; i++) {
+            ql_raster_vertex v[3];
+            unsigned cls = i % 3u;                /* all, all but N, none */
+            int32_t nsp = cls == 0 ? 1200 : 12000, psp = cls == 2 ? 30000 : 1600;
+            int32_t side = 16 * qt_range(r, 10, 40), cx = qt_range(r, -30000, 30000);
+            int32_t cy = qt_range(r, -30000, 30000), mode;
+            for (k = 0; k < 3; k++)
+                rnd_rvertex(r, 0, &v[k]);
+            v[0].x = qt_range(r, 0, 16 * RD_W - side / 2);
+            v[0].y = qt_range(r, 16 * RD_Y0 - side, 16 * (RD_Y0 + RD_ROWS));
+            v[1].x = v[0].x + side;
+            v[1].y = v[0].y + qt_range(r, 0, side / 2);
+            v[2].x = v[0].x + qt_range(r, 0, side / 2);
+            v[2].y = v[0].y + side;
+            for (k = 0; k < 3; k++) {
+                v[k].normal.x = cx + qt_range(r, -nsp, nsp);
+                v[k].normal.y = cy + qt_range(r, -nsp, nsp);
+                v[k].normal.z = 52000 + qt_range(r, -nsp, nsp);
+                v[k].pos.x = cx + qt_range(r, -psp, psp);
+                v[k].pos.y = cy + qt_range(r, -psp, psp);
+                v[k].pos.z = 52000 + qt_range(r, -psp, psp);
+            }
+            mode = ql__pinc_mode(&st, &v[0], &v[1], &v[2]);
+            if (mode >= 0 && mode <= 2)
+                seen[mode][f][nl - 1u]++;
+            crc = crc_i32(crc, mode);
+            /* both windings: one of them is drawn */
+            crc = crc_i32(crc, (int32_t)ql_raster_triangle(&band, &st, &v[0], &v[1], &v[2]));
+            crc = crc_i32(crc, (int32_t)ql_raster_triangle(&band, &st, &v[0], &v[2], &v[1]));
+            n += 2;
+        }
+        crc = crc32_update(crc, rd_pix, (unsigned)ql_format_bytes(fmts[f]) * RD_W * RD_ROWS);
+        crc = crc32_update(crc, rd_depth, sizeof rd_depth);
+    }
+    qt_case("digest raster_lerp: every lerp mode in every format and light count");
+    for (k = 0; k < 3; k++)
+        for (f = 0; f < 3; f++)
+            for (j = 0; j < 2; j++)
+                low += seen[k][f][j] < 4u;
+    QT_CHECK(low == 0, "%u mode/format/light combinations taken fewer than 4 times (modes all %lu, but N %lu, "
+             "none %lu with one RGB565 light)", low, (unsigned long)seen[2][0][0], (unsigned long)seen[1][0][0],
+             (unsigned long)seen[0][0][0]);
+    qt_end();
+    digest("raster_lerp", crc, n);
+}
+
 static void digests(void)
 {
     qt_rng r = { SEED ^ 3u };
@@ -556,6 +666,7 @@ static void digests(void)
 
     raster_digest(&r);
     raster_lean_digest(&r);
+    raster_lerp_digest(&r);
 }
 
 int main(void)
