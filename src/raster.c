@@ -1234,10 +1234,9 @@ typedef char ql__pm0_chk[offsetof(ql__pm0, l) == 4 && offsetof(ql__pm0, ul) == 4
         "adds  r2, r5\n\t"                                                     \
         "subs  r7, #12\n\t"                                                    \
         "stm   r7!, {r0, r1, r2}\n\t"
-/* ql__pv_unit of the vector at r7 (then stepped): the unit vector in r3,
- * r4, r5, r7 just past the state; the zero vector: to label ZERO (far).
- * B, S: local label numbers. */
-#define QL__PM0_UNIT(B, S, ZERO)                                               \
+/* A vector's step (r7 = its state, then at lo) with its components x, y, z
+ * (before the step) in r3, r4, r5 and s = x^2 + y^2 + z^2 in r0. */
+#define QL__PM0_SQ                                                             \
         QL__PM0_STEP                               /* r3-r5: c before */      \
         "asrs  r3, r3, #16\n\t"                    /* x */                    \
         "asrs  r4, r4, #16\n\t"                    /* y */                    \
@@ -1249,7 +1248,13 @@ typedef char ql__pm0_chk[offsetof(ql__pm0, l) == 4 && offsetof(ql__pm0, ul) == 4
         "adds  r0, r1\n\t"                                                     \
         "movs  r1, r5\n\t"                                                     \
         "muls  r1, r1\n\t"                                                     \
-        "adds  r0, r1\n\t"                         /* s = |v|^2 */            \
+        "adds  r0, r1\n\t"                         /* s = |v|^2 */
+
+/* ql__pv_unit of the vector at r7 (then stepped): the unit vector in r3,
+ * r4, r5, r7 just past the state; the zero vector: to label ZERO (far).
+ * B, S: local label numbers. */
+#define QL__PM0_UNIT(B, S, ZERO)                                               \
+        QL__PM0_SQ                                                             \
         "ldm   r7!, {r1, r2, r6}\n\t"              /* lo, 3 lo, sh */         \
         "subs  r1, r0, r1\n\t"                                                 \
         "cmp   r1, r2\n\t"                                                     \
@@ -1321,18 +1326,7 @@ typedef char ql__pm0_chk[offsetof(ql__pm0, l) == 4 && offsetof(ql__pm0, ul) == 4
  * B, S, ZERO: unused (as QL__PM0_UNIT's, so the two are interchangeable;
  * an interpolated unit vector is never zero). */
 #define QL__PM0_LERP(B, S, ZERO)                                               \
-        QL__PM0_STEP                               /* r3-r5: c before */      \
-        "asrs  r3, r3, #16\n\t"                    /* x */                    \
-        "asrs  r4, r4, #16\n\t"                    /* y */                    \
-        "asrs  r5, r5, #16\n\t"                    /* z */                    \
-        "movs  r0, r3\n\t"                                                     \
-        "muls  r0, r0\n\t"                                                     \
-        "movs  r1, r4\n\t"                                                     \
-        "muls  r1, r1\n\t"                                                     \
-        "adds  r0, r1\n\t"                                                     \
-        "movs  r1, r5\n\t"                                                     \
-        "muls  r1, r1\n\t"                                                     \
-        "adds  r0, r1\n\t"                         /* s = |v|^2, Q2.28 */     \
+        QL__PM0_SQ                                 /* s, Q2.28 */             \
         "ldr   r1, [r7]\n\t"                       /* QL__LERP_K */            \
         "adds  r7, #16\n\t"                                                    \
         "subs  r1, r0\n\t"                                                     \

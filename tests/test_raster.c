@@ -913,6 +913,33 @@ static void test_colours(void)
     qt_end();
 }
 
+/* The Q16 affine interpolants of v's normals and positions at the centre
+ * of pixel (x, y) (det: the triangle's doubled signed area, non-zero). */
+static void affine_q16(const vtx v[3], double det, int x, int y, ql_vec3 *nn, ql_vec3 *pp)
+{
+    double px = 16.0 * x + 8, py = 16.0 * y + 8, l1, l2, l0;
+    l1 = ((px - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (py - v[0].y)) / det;
+    l2 = ((v[1].x - v[0].x) * (py - v[0].y) - (px - v[0].x) * (v[1].y - v[0].y)) / det;
+    l0 = 1 - l1 - l2;
+#define LERP(f) (ql_fix)floor(l0 * v[0].f + l1 * v[1].f + l2 * v[2].f + 0.5)
+    nn->x = LERP(normal.x); nn->y = LERP(normal.y); nn->z = LERP(normal.z);
+    pp->x = LERP(pos.x); pp->y = LERP(pos.y); pp->z = LERP(pos.z);
+#undef LERP
+}
+
+/* ql_shade_fast of the triangle v at (pp, nn), in 8-bit levels. */
+static void fast_levels(const ql_shade_prep *prep, const vtx v[3], ql_vec3 pp, ql_vec3 nn, long w[3])
+{
+    ql_shade_tri stri;
+    ql_vec3 tp[3] = { v[0].pos, v[1].pos, v[2].pos }, tn[3] = { v[0].normal, v[1].normal, v[2].normal };
+    ql_rgb c;
+    ql_shade_prepare_triangle(prep, &stri, tp, tn);
+    c = ql_shade_fast(prep, &stri, pp, nn);
+    w[0] = refq(255.0 * c.r / 65536);
+    w[1] = refq(255.0 * c.g / 65536);
+    w[2] = refq(255.0 * c.b / 65536);
+}
+
 /*
  * The prepared Phong path in every scene layout it takes: one or two point
  * lights with a local viewer (the specialised spans), directional lights,
@@ -977,26 +1004,14 @@ static void test_phong_prep_layouts(void)
                 continue;
             for (y = 0; y < SH; y++)
                 for (x = 0; x < SW; x++) {
-                    double px = 16.0 * x + 8, py = 16.0 * y + 8, l1, l2, l0;
                     ql_vec3 nn, pp;
-                    ql_rgb c;
-                    ql_shade_tri stri;
-                    ql_vec3 tp[3] = { v[0].pos, v[1].pos, v[2].pos }, tn[3] = { v[0].normal, v[1].normal, v[2].normal };
                     uint8_t *p;
                     long d = 0, w[3];
                     int ch;
                     if (!oracle(&v[0], &v[1], &v[2], x, y))
                         continue;
-                    l1 = ((px - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (py - v[0].y)) / det;
-                    l2 = ((v[1].x - v[0].x) * (py - v[0].y) - (px - v[0].x) * (v[1].y - v[0].y)) / det;
-                    l0 = 1 - l1 - l2;
-#define LERP(f) (ql_fix)floor(l0 * v[0].f + l1 * v[1].f + l2 * v[2].f + 0.5)
-                    nn.x = LERP(normal.x); nn.y = LERP(normal.y); nn.z = LERP(normal.z);
-                    pp.x = LERP(pos.x); pp.y = LERP(pos.y); pp.z = LERP(pos.z);
-#undef LERP
-                    ql_shade_prepare_triangle(&prep, &stri, tp, tn);
-                    c = ql_shade_fast(&prep, &stri, pp, nn);
-                    w[0] = refq(255.0 * c.r / 65536); w[1] = refq(255.0 * c.g / 65536); w[2] = refq(255.0 * c.b / 65536);
+                    affine_q16(v, det, x, y, &nn, &pp);
+                    fast_levels(&prep, v, pp, nn, w);
                     p = (uint8_t *)ql_band_pixel(&band, x, y);
                     for (ch = 0; ch < 3; ch++)
                         if (labs(p[ch] - w[ch]) > d) d = labs(p[ch] - w[ch]);
@@ -1110,28 +1125,16 @@ static void test_phong_lerp_modes(void)
                 continue;
             for (y = 0; y < SH; y++)
                 for (x = 0; x < SW; x++) {
-                    double px = 16.0 * x + 8, py = 16.0 * y + 8, l1, l2, l0;
                     ql_vec3 nn, pp;
-                    ql_rgb c;
                     ql_ref_rgb rc;
-                    ql_shade_tri stri;
-                    ql_vec3 tp[3] = { v[0].pos, v[1].pos, v[2].pos }, tn[3] = { v[0].normal, v[1].normal, v[2].normal };
                     uint8_t *p;
                     long dd = 0, dr = 0, w[3], wr[3];
                     int ch;
                     if (!oracle(&v[0], &v[1], &v[2], x, y) && !oracle(&v[0], &v[2], &v[1], x, y))
                         continue;
-                    l1 = ((px - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (py - v[0].y)) / det;
-                    l2 = ((v[1].x - v[0].x) * (py - v[0].y) - (px - v[0].x) * (v[1].y - v[0].y)) / det;
-                    l0 = 1 - l1 - l2;
-#define LERP(f) (ql_fix)floor(l0 * v[0].f + l1 * v[1].f + l2 * v[2].f + 0.5)
-                    nn.x = LERP(normal.x); nn.y = LERP(normal.y); nn.z = LERP(normal.z);
-                    pp.x = LERP(pos.x); pp.y = LERP(pos.y); pp.z = LERP(pos.z);
-#undef LERP
-                    ql_shade_prepare_triangle(&prep, &stri, tp, tn);
-                    c = ql_shade_fast(&prep, &stri, pp, nn);
+                    affine_q16(v, det, x, y, &nn, &pp);
+                    fast_levels(&prep, v, pp, nn, w);
                     rc = ql_ref_shade_q(&sc, &g_mat, pp, nn);
-                    w[0] = refq(255.0 * c.r / 65536); w[1] = refq(255.0 * c.g / 65536); w[2] = refq(255.0 * c.b / 65536);
                     wr[0] = refq(255.0 * rc.r); wr[1] = refq(255.0 * rc.g); wr[2] = refq(255.0 * rc.b);
                     p = (uint8_t *)ql_band_pixel(&band, x, y);
                     for (ch = 0; ch < 3; ch++) {

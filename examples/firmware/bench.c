@@ -676,6 +676,25 @@ __attribute__((noinline)) void fw_prof_end(void) { __asm__ volatile("" ::: "memo
 static uint32_t pr_px[SB_W * PR_ROWS / 2];
 static uint16_t pr_depth[SB_W * PR_ROWS];
 static uint32_t pr_carry[PR_CARRY_WORDS];
+
+/* One profiled frame of dp: the vertex pass, then every band cleared and
+ * drawn with carried set-ups (no flush). */
+static void profile_frame(const ql_draw_params *dp)
+{
+    ql_draw_ctx ctx;
+    ql_band band;
+    ql_rgb black = { 0, 0, 0 };
+    int32_t y;
+    fw_prof_begin();
+    (void)ql_draw_begin(&ctx, dp, 240, 240, bv_verts, 2304, bv_tris, 4096);
+    ql_draw_set_carry(&ctx, pr_carry, PR_CARRY_WORDS);
+    for (y = 0; y < 240; y += PR_ROWS) {
+        ql_band_init(&band, QL_FMT_RGB565_BE, 240, 240, y, PR_ROWS, pr_px, pr_depth);
+        ql_band_clear(&band, black, QL_DEPTH_FAR);
+        (void)ql_draw_band(&ctx, &band);
+    }
+    fw_prof_end();
+}
 #endif
 /* Regions 5..: a Phong span rectangle; the sphere scene's Gouraud frames
  * (vertex pass, then every 16-row band cleared and drawn with carried
@@ -702,12 +721,8 @@ static void profile_raster(void)
         ql_mat4 model, view, proj;
         ql_scene scene;
         ql_draw_params dp;
-        ql_draw_ctx ctx;
-        ql_band band;
-        ql_rgb black = { 0, 0, 0 };
         static const ql_draw_params zero_dp;
         static ql_shade_prep prep;
-        int32_t y;
         int pr;
         qls_model_matrix(def, 0, 1, &model);
         qls_view_matrix(def, &view);
@@ -735,29 +750,13 @@ static void profile_raster(void)
             fw_printf("profile %d: sphere scene, Gouraud%s frame 240x240 (vertex pass + 15 bands of 16 "
                       "rows, carried set-ups: the example firmware's), 1 calls\n",
                       6 + pr, pr ? " (prepared, ql_shade_fast per vertex)" : "");
-            fw_prof_begin();
-            (void)ql_draw_begin(&ctx, &dp, 240, 240, bv_verts, 2304, bv_tris, 4096);
-            ql_draw_set_carry(&ctx, pr_carry, PR_CARRY_WORDS);
-            for (y = 0; y < 240; y += PR_ROWS) {
-                ql_band_init(&band, QL_FMT_RGB565_BE, 240, 240, y, PR_ROWS, pr_px, pr_depth);
-                ql_band_clear(&band, black, QL_DEPTH_FAR);
-                (void)ql_draw_band(&ctx, &band);
-            }
-            fw_prof_end();
+            profile_frame(&dp);
         }
         /* 8: the same frame, prepared Phong (the incremental spans) */
         dp.shading = QL_SHADE_PHONG;
         if (dp.prep) {
             fw_printf("profile 8: sphere scene, prepared Phong frame 240x240 (as 6), 1 calls\n");
-            fw_prof_begin();
-            (void)ql_draw_begin(&ctx, &dp, 240, 240, bv_verts, 2304, bv_tris, 4096);
-            ql_draw_set_carry(&ctx, pr_carry, PR_CARRY_WORDS);
-            for (y = 0; y < 240; y += PR_ROWS) {
-                ql_band_init(&band, QL_FMT_RGB565_BE, 240, 240, y, PR_ROWS, pr_px, pr_depth);
-                ql_band_clear(&band, black, QL_DEPTH_FAR);
-                (void)ql_draw_band(&ctx, &band);
-            }
-            fw_prof_end();
+            profile_frame(&dp);
         }
     }
 #endif

@@ -338,6 +338,24 @@ static void rnd_rvertex(qt_rng *r, unsigned mode, ql_raster_vertex *v)
     v->pos.z = rnd_coord(r, 1);
 }
 
+/* The digests' scene around lights l (a local viewer at (0, 0, 3)) and
+ * material (the sphere scene's). */
+static void digest_scene(ql_scene *sc, ql_material *m, const ql_light *l)
+{
+    sc->ambient.r = sc->ambient.g = sc->ambient.b = 6554;
+    sc->lights = l;
+    sc->viewer.z = 3 * 65536;
+    sc->local_viewer = 1;
+    m->diffuse.r = 52429;
+    m->diffuse.g = 19661;
+    m->diffuse.b = 13107;
+    m->specular.r = m->specular.g = m->specular.b = 65536;
+    m->ka = 65536;
+    m->kd = 58982;
+    m->ks = 39322;
+    m->shininess = 32;
+}
+
 static void raster_digest(qt_rng *r)
 {
     static const ql_format fmts[4] = { QL_FMT_RGB565, QL_FMT_RGB565_BE, QL_FMT_RGB888, QL_FMT_GRAY8 };
@@ -363,18 +381,7 @@ static void raster_digest(qt_rng *r)
     l[1].intensity.r = 52429;
     l[1].intensity.b = 26214;
     l[0].c1 = l[1].c1 = 65536;
-    sc.ambient.r = sc.ambient.g = sc.ambient.b = 6554;
-    sc.lights = l;
-    sc.viewer.z = 3 * 65536;
-    sc.local_viewer = 1;
-    m.diffuse.r = 52429;
-    m.diffuse.g = 19661;
-    m.diffuse.b = 13107;
-    m.specular.r = m.specular.g = m.specular.b = 65536;
-    m.ka = 65536;
-    m.kd = 58982;
-    m.ks = 39322;
-    m.shininess = 32;
+    digest_scene(&sc, &m, l);
     for (g = 0; g < 96; g++) {
         ql_band band;
         ql_raster_state st = zero_st;
@@ -501,18 +508,7 @@ static void raster_lerp_digest(qt_rng *r)
     l[1].intensity.r = 40000;
     l[1].intensity.g = l[1].intensity.b = 30000;
     l[0].c1 = l[1].c1 = 65536;
-    sc.ambient.r = sc.ambient.g = sc.ambient.b = 6554;
-    sc.lights = l;
-    sc.viewer.z = 3 * 65536;
-    sc.local_viewer = 1;
-    m.diffuse.r = 52429;
-    m.diffuse.g = 19661;
-    m.diffuse.b = 13107;
-    m.specular.r = m.specular.g = m.specular.b = 65536;
-    m.ka = 65536;
-    m.kd = 58982;
-    m.ks = 39322;
-    m.shininess = 32;
+    digest_scene(&sc, &m, l);
     for (g = 0; g < 48; g++) {
         ql_band band;
         ql_raster_state st = zero_st;
