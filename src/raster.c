@@ -2675,7 +2675,9 @@ static QL__NOINLINE void ql__pvec_set(ql__pvec *pv, const ql__geom *g, int32_t c
  *   length error 3 d^2 / 8 < 2.3e-5);
  * - interpolating the unit vectors instead of the vectors turns the
  *   direction by at most about theta rho / 4 (theta the largest angle,
- *   rho the relative spread of the lengths): required below 2^-11 rad,
+ *   rho the relative spread of the lengths): required below about 2^-11
+ *   rad (a review measured up to 5.5e-4 on accepted near-limit triangles,
+ *   with the Q1.14 rounding of the vertices' unit vectors),
  *   as D R^2 <= 2^-17 with D = 1 - min u_i.u_j ~ theta^2 / 2 and R the
  *   relative spread of |v|^2 ~ 2 rho.
  */
@@ -2758,7 +2760,8 @@ static QL__NOINLINE bool ql__pinc_lerp(int32_t c[3][3], int32_t u[3][3])
         return false;
     {
         /* D R^2 <= 2^-17: D28 ds^2 <= 2^11 smin^2, on smin >> 16 (in [2^11.8,
-         * 3 2^14): a, bb below 2^15, every product below 2^32) */
+         * 3 2^14]: a below 2^12, bb at most 3 2^14, every product below
+         * 2^32) */
         uint32_t a = (smax - smin) >> 16, bb = smin >> 16;
         uint32_t d = dmin >= (1 << 28) ? 0u : (uint32_t)((1 << 28) - dmin) >> 7; /* < 3 2^13 */
         return ((d * a) >> 12) * a <= (bb * bb) >> 8;
@@ -2853,6 +2856,16 @@ static QL__NOINLINE bool ql__pinc_setup(ql__tri *t, const ql_raster_vertex *cons
             ql__pinc_raw(org[i], s, c);
             ql__pvec_set(&t->u.pi.pv[i], &t->g, c);
         }
+    } else if (n == 1u) {
+        /* N alone (directional lights, a viewer at infinity): all or none */
+        ql__pinc_raw(0, s, c);
+        if (ql__pinc_lerp(c, u)) {
+            lm = QL__LERP_ALL;
+            ql__pvec_unit(&t->u.pi.pv[0], &t->g, u);
+        } else {
+            lm = QL__LERP_NONE;
+            ql__pvec_set(&t->u.pi.pv[0], &t->g, c);
+        }
     } else {
         ql__pinc_raw(0, s, c);
         if (ql__pinc_lerp(c, u)) {
@@ -2944,8 +2957,10 @@ QL_INLINE void ql__tri_bind(ql__tri *t, const ql__bandv *v, const ql_raster_stat
  * band's format, width, depth buffer, gamma and dither, which the buffer's
  * header keys), so the pixels are the same bits either way.  An entry
  * names its triangle by its number and its three vertex indices; the
- * buffer's header and every entry are checked before use, so a buffer the
- * caller wrote into draws afresh, never out of bounds.
+ * buffer's header and every entry's names and counts are checked before
+ * use, so a buffer the caller wrote into draws afresh (what no longer
+ * matches) or, where only plane values changed, draws other pixels inside
+ * its band: never out of bounds.
  */
 enum {
     QL__E_ID, QL__E_META, QL__E_VI, QL__E_X = QL__E_VI + 2, QL__E_Y = QL__E_X + 3,

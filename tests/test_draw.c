@@ -110,7 +110,11 @@ static const uint16_t *g_gamma;
  * bands bottom to top, each drawn twice (nothing carried), 6 with a carry
  * buffer, top to bottom, each band drawn twice, 7 with a carry buffer and
  * bands of changing heights (band_rows, 1, band_rows + 5, 3, ...) from
- * y0 = -3.  Sets *writes to the pixels written (of one drawing of each band). */
+ * y0 = -3, 8 with a carry buffer scribbled on between bands (random bits
+ * of random words, header and entries: other pixels may come out, never a
+ * write outside the band).  Sets *writes to the pixels written (of one
+ * drawing of each band). */
+static uint32_t g_scribble = 0x5C81BB1Eu;
 static uint8_t *render(const ql_draw_params *p, ql_format fmt, int dither, int band_rows,
                        int per_band, int w, int h, uint32_t *writes, int *guard_ok)
 {
@@ -133,7 +137,7 @@ static uint8_t *render(const ql_draw_params *p, ql_format fmt, int dither, int b
     memcpy((uint8_t *)(tris + nt), &(uint32_t){ GUARD }, 4);
     uint8_t *memo = malloc(QL_DRAW_MEMO_BYTES(nv) + 1);
     int carry = per_band >= 3, reverse = per_band == 5, twice = per_band == 5 || per_band == 6;
-    int mixed = per_band == 7;
+    int mixed = per_band == 7, scribble = per_band == 8;
     uint32_t carry_words = per_band == 4 ? QL_DRAW_CARRY_MIN : 65536u;
     uint32_t *craw = malloc(sizeof *craw * (carry_words + 2));
     craw[0] = craw[carry_words + 1] = GUARD;
@@ -192,6 +196,14 @@ static uint8_t *render(const ql_draw_params *p, ql_format fmt, int dither, int b
             n = ql_draw_band(&ctx, &b);
             if (rep == 0)
                 *writes += n;
+            if (scribble) {
+                int j;
+                for (j = 0; j < 4; j++) {
+                    g_scribble = g_scribble * 1103515245u + 12345u;
+                    /* the header (18 words) and the first entries, mostly */
+                    craw[1 + (g_scribble >> 8) % ((g_scribble & 1u) ? 64u : 2048u)] ^= 1u << (g_scribble >> 27);
+                }
+            }
         }
         memcpy(frame + (size_t)yb * w * bpp, px, (size_t)rows * w * bpp);
     }
@@ -372,6 +384,55 @@ static void test_carry_layouts(const ql_mesh *m, ql_vec3 eye)
  * set-up is only used for the same triangle (its slot and its vertex
  * indices), so the frame equals that of a context without a carry buffer.
  */
+/*
+ * Prepared Phong with triangles big enough for the lerp modes (the sphere
+ * at 400 x 400: most of its triangles are 32 pixels or more, crossing
+ * band edges), carried: equal to the full frame, set-ups reused; and with
+ * the carry buffer scribbled on between bands: no write outside the band
+ * (guards; the sanitizer build checks the reads).
+ */
+static void test_carry_lerp(const ql_mesh *m)
+{
+    static const ql_format fmts[2] = { QL_FMT_RGB565_BE, QL_FMT_RGB888 };
+    setup s;
+    ql_shade_prep prep;
+    ql_draw_params p;
+    int f, nl, k;
+    qt_case("carry: prepared Phong in its lerp modes (sphere at 400 x 400), carried == the full frame; "
+            "a scribbled-on carry buffer draws inside its bands");
+    for (nl = 1; nl <= 2; nl++) {
+        make_setup(&s, V3(0, 0, 3), 7000, 400, 400);
+        s.lights[1] = s.lights[0];
+        s.lights[1].position = V3(-2, 1, 3);
+        s.scene.light_count = (unsigned)nl;
+        make_params(&p, &s, m, QL_SHADE_PHONG);
+        if (!QT_CHECK(ql_shade_prepare(&prep, &s.scene, &s.mat), "not prepared"))
+            continue;
+        p.prep = &prep;
+        for (f = 0; f < 2; f++) {
+            uint32_t wf, wb;
+            int gok;
+            unsigned bpp = ql_format_bytes(fmts[f]);
+            uint8_t *full = render(&p, fmts[f], 0, 400, 0, 400, 400, &wf, &gok), *img;
+            img = render(&p, fmts[f], 0, 16, 3, 400, 400, &wb, &gok);
+            QT_CHECK(memcmp(img, full, (size_t)400 * 400 * bpp) == 0 && wb == wf && gok,
+                     "%d light(s), format %d: the carried frame differs (writes %u vs %u, guards %d)", nl,
+                     (int)fmts[f], wb, wf, gok);
+            QT_CHECK(g_carry_last.reused > 100u, "%d light(s), format %d: %u set-ups carried", nl, (int)fmts[f],
+                     g_carry_last.reused);
+            free(img);
+            for (k = 0; k < 4; k++) {
+                img = render(&p, fmts[f], 0, 16, 8, 400, 400, &wb, &gok);
+                QT_CHECK(gok, "%d light(s), format %d: a guard broken with a scribbled-on carry buffer", nl,
+                         (int)fmts[f]);
+                free(img);
+            }
+            free(full);
+        }
+    }
+    qt_end();
+}
+
 static void test_carry_mesh_change(void)
 {
     static ql_vec3 pos[QL_SPHERE_VERTICES(32, 16)], nrm[QL_SPHERE_VERTICES(32, 16)];
@@ -872,6 +933,7 @@ int main(void)
     test_bands("teapot", &ql_teapot, V3(0.5, 2.5, 7));
     test_carry_layouts(&sphere, V3(0, 0, 3));
     test_carry_mesh_change();
+    test_carry_lerp(&sphere);
     test_gouraud_prep("sphere 64x32", &sphere, V3(0, 0, 3));
     test_gouraud_prep("teapot", &ql_teapot, V3(0.5, 2.5, 7));
     test_bad_indices(&ql_teapot);
