@@ -183,7 +183,7 @@ QL_INLINE bool ql__small22(int32_t v)
 QL_INLINE ql__split ql__split16(int32_t v)
 {
     ql__split s;
-    s.h = (int16_t)((int32_t)(((uint32_t)v + 0x80000000u) >> 16) - 0x8000);   /* floor(v / 2^16) */
+    s.h = (int16_t)(v < 0 ? ~(~v >> 16) : v >> 16);   /* floor(v / 2^16): one arithmetic shift */
     s.l = (uint16_t)((uint32_t)v & 0xFFFFu);
     return s;
 }

@@ -18,10 +18,8 @@ QL_INLINE int32_t ql__scale_down(int32_t q, int sh)
         return (int32_t)((uint32_t)q << (-sh & 31));
     if (sh > 31)
         sh = 31;
-    {
-        uint32_t u = (uint32_t)q;   /* the logical shift with the sign bits filled in */
-        return (int32_t)((u >> sh) | ((0u - (u >> 31)) << (31 - sh) << 1));
-    }
+    /* ~q is not negative when q is: one arithmetic shift for the compilers */
+    return q < 0 ? ~(~q >> sh) : q >> sh;
 }
 
 /* x^n from the material's table, x in Q1.15 (any value; clamped). */

@@ -51,13 +51,12 @@
 #define QL__ALWAYS_INLINE static inline
 #endif
 
-/* floor(a / 2^s), 0 <= s <= 31, without shifting a negative value. */
+/* floor(a / 2^s), 0 <= s <= 31, without shifting a negative value: ~a is
+ * not negative when a is, and ~(~a >> s) = floor(a / 2^s).  GCC and clang
+ * make it one arithmetic shift (asrs, sar, sra) on every target here. */
 QL_INLINE int32_t ql__sar(int32_t a, unsigned s)
 {
-    /* the logical shift with the sign bits filled in: five Thumb-1
-     * instructions and no constants for a constant s */
-    uint32_t u = (uint32_t)a;
-    return (int32_t)((u >> s) | ((0u - (u >> 31)) << (31u - s) << 1));
+    return a < 0 ? ~(~a >> s) : a >> s;
 }
 QL_INLINE int32_t ql__fl16(int32_t a) { return ql__sar(a, 4); }
 
@@ -934,7 +933,6 @@ typedef struct {
     uint32_t c[3], g[3];      /* components 2^16 + 2^31 + 2^15 (c >> 16 = comp + 2^15, rounded) */
     uint32_t lo;              /* |v|^2 in [lo, 4 lo) keeps sh */
     unsigned sh, m;           /* |v|^2 2^sh in [2^30, 2^32); m = 16 - sh / 2 */
-    uint32_t sub;             /* 2^31 >> m */
 } ql__pspan;
 
 QL_INLINE void ql__pspan_start(ql__pspan *q, const ql__pvec *v, int32_t x)
@@ -947,7 +945,6 @@ QL_INLINE void ql__pspan_start(ql__pspan *q, const ql__pvec *v, int32_t x)
     q->sh = v->sh0;
     q->lo = 0x40000000u >> v->sh0;
     q->m = 16u - v->sh0 / 2u;
-    q->sub = 0x80000000u >> q->m;
 }
 
 /* The values at column 0 of row y (then stepped per row by ql__pvec_down). */
@@ -984,7 +981,7 @@ bool ql__pv_unit(ql__pspan *q, int32_t u[3])
     int32_t x = (int32_t)(q->c[0] >> 16) - 32768, y = (int32_t)(q->c[1] >> 16) - 32768;
     int32_t z = (int32_t)(q->c[2] >> 16) - 32768;
     uint32_t s = (uint32_t)x * (uint32_t)x + (uint32_t)y * (uint32_t)y + (uint32_t)z * (uint32_t)z;
-    uint32_t xs, f, t0, t1, y15, sub;
+    uint32_t xs, f, t0, t1, y15;
     unsigned i, m;
     if (s - q->lo >= 3u * q->lo) {
         if (s == 0)
@@ -992,7 +989,6 @@ bool ql__pv_unit(ql__pspan *q, int32_t u[3])
         q->sh = ql__clz32(s) & ~1u;
         q->lo = 0x40000000u >> q->sh;
         q->m = 16u - q->sh / 2u;
-        q->sub = 0x80000000u >> q->m;
     }
     xs = s << q->sh;                       /* [2^30, 2^32) */
     i = (unsigned)(xs >> 24) - 64u;
@@ -1001,11 +997,10 @@ bool ql__pv_unit(ql__pspan *q, int32_t u[3])
     t1 = ql__rsqrt_table[i + 1];
     y15 = (0x10000u + t0 - (((t0 - t1) * f) >> 16)) >> 1;
     m = q->m;
-    sub = q->sub;
     /* floor(comp y15 / 2^m): |comp y15| < 2^31 for components below 2^15 */
-    u[0] = (int32_t)((((uint32_t)x * y15 + 0x80000000u) >> m) - sub);
-    u[1] = (int32_t)((((uint32_t)y * y15 + 0x80000000u) >> m) - sub);
-    u[2] = (int32_t)((((uint32_t)z * y15 + 0x80000000u) >> m) - sub);
+    u[0] = ql__sar((int32_t)((uint32_t)x * y15), m);
+    u[1] = ql__sar((int32_t)((uint32_t)y * y15), m);
+    u[2] = ql__sar((int32_t)((uint32_t)z * y15), m);
     return true;
 }
 
