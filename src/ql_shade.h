@@ -54,20 +54,25 @@ QL_INLINE void ql__shade_light_c(const ql_shade_prep *p, const ql_prep_light *pl
 {
     int32_t nl15 = (int32_t)((uint32_t)nl >> 15);   /* nl > 0 */
     uint32_t S = 0;
-    int c;
     if (have_v) {
         /* R.V = 2 (N.L)(N.V) - L.V, formed as half of it in Q2.29. */
         int32_t half = (int32_t)((uint32_t)nl15 * (uint32_t)ql__scale_down(nv, 15) -
                                  (uint32_t)ql__scale_down(lv, 1));
         S = ql__spec_lookup(p, ql__scale_down(half, 14));
     }
-    for (c = 0; c < 3; c++) {
-        uint32_t a = (uint32_t)acc[c] + (uint32_t)pl->kd[c] * (uint32_t)nl15 +
-                     (((uint32_t)pl->ks[c] * S) >> 1);
-        if (cap && a > (1u << 28))
-            a = 1u << 28;           /* beyond 2.0 the result is 1 anyway */
-        acc[c] = (int32_t)a;
-    }
+    /* the three channels written out (compilers keep the loop otherwise) */
+#define QL__SHADE_CH(c)                                                        \
+    do {                                                                       \
+        uint32_t a = (uint32_t)acc[c] + (uint32_t)pl->kd[c] * (uint32_t)nl15 + \
+                     (((uint32_t)pl->ks[c] * S) >> 1);                         \
+        if (cap && a > (1u << 28))                                             \
+            a = 1u << 28;           /* beyond 2.0 the result is 1 anyway */    \
+        acc[c] = (int32_t)a;                                                   \
+    } while (0)
+    QL__SHADE_CH(0);
+    QL__SHADE_CH(1);
+    QL__SHADE_CH(2);
+#undef QL__SHADE_CH
 }
 
 QL_INLINE void ql__shade_light(const ql_shade_prep *p, const ql_prep_light *pl, int32_t acc[3],

@@ -1145,8 +1145,14 @@ QL__ALWAYS_INLINE void ql__span_pinc(ql__tri *t, int32_t y, int32_t xl, int32_t 
                 break;
             }
         }
-        for (i = 0; i < nv; i++)
-            ql__pspan_step(&q[i]);
+        /* (written out: nv <= QL__PV = 4, a constant in the specialised spans) */
+        ql__pspan_step(&q[0]);
+        if (nv > 1u)
+            ql__pspan_step(&q[1]);
+        if (nv > 2u)
+            ql__pspan_step(&q[2]);
+        if (nv > 3u)
+            ql__pspan_step(&q[3]);
     }
 }
 
