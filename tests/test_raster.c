@@ -913,6 +913,16 @@ static void test_colours(void)
     qt_end();
 }
 
+/* A prepared Phong state of scene sc and the test material. */
+static void phong_state(ql_raster_state *st, const ql_scene *sc, const ql_shade_prep *prep)
+{
+    memset(st, 0, sizeof *st);
+    st->shading = QL_SHADE_PHONG;
+    st->scene = sc;
+    st->material = &g_mat;
+    st->prep = prep;
+}
+
 /* The Q16 affine interpolants of v's normals and positions at the centre
  * of pixel (x, y) (det: the triangle's doubled signed area, non-zero). */
 static void affine_q16(const vtx v[3], double det, int x, int y, ql_vec3 *nn, ql_vec3 *pp)
@@ -983,11 +993,7 @@ static void test_phong_prep_layouts(void)
             int x, y;
             double det;
             ql_band_init(&band, QL_FMT_RGB888, SW, SH, 0, SH, pix, NULL);
-            memset(&st, 0, sizeof st);
-            st.shading = QL_SHADE_PHONG;
-            st.scene = &sc;
-            st.material = &g_mat;
-            st.prep = &prep;
+            phong_state(&st, &sc, &prep);
             for (k = 0; k < 3; k++) {
                 double th = (double)qt_u32(&r) / 4294967296.0 * 1.2, ph = (double)qt_u32(&r) / 4294967296.0 * 6.28;
                 v[k] = VR(&r, -100, SW * 16 + 100, -100, SH * 16 + 100);
@@ -1095,11 +1101,7 @@ static void test_phong_lerp_modes(void)
             d[1] = sin(th) * sin(ph);
             d[2] = cos(th);
             ql_band_init(&band, QL_FMT_RGB888, SW, SH, 0, SH, pix, NULL);
-            memset(&st, 0, sizeof st);
-            st.shading = QL_SHADE_PHONG;
-            st.scene = &sc;
-            st.material = &g_mat;
-            st.prep = &prep;
+            phong_state(&st, &sc, &prep);
             v[0] = VR(&r, 0, SW * 16 - side, 0, SH * 16 - side);
             v[1] = v[0];
             v[2] = v[0];
@@ -1167,11 +1169,7 @@ static void test_phong_lerp_modes(void)
              * mode (and no undefined operation: fuzz_raster found a clz(0)) */
             ql_raster_state st;
             vtx v[3];
-            memset(&st, 0, sizeof st);
-            st.shading = QL_SHADE_PHONG;
-            st.scene = &sc;
-            st.material = &g_mat;
-            st.prep = &prep;
+            phong_state(&st, &sc, &prep);
             for (k = 0; k < 3; k++) {
                 v[k] = V(k == 1 ? 600 : 0, k == 2 ? 600 : 0);
                 v[k].pos = lt[0].position;
