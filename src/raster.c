@@ -969,6 +969,15 @@ QL_INLINE void ql__pspan_step(ql__pspan *q)
     q->c[2] += q->g[2];
 }
 
+/* q's 14-bit components and their squared length. */
+QL__ALWAYS_INLINE uint32_t ql__pv_sq(const ql__pspan *q, int32_t *x, int32_t *y, int32_t *z)
+{
+    *x = (int32_t)(q->c[0] >> 16) - 32768;
+    *y = (int32_t)(q->c[1] >> 16) - 32768;
+    *z = (int32_t)(q->c[2] >> 16) - 32768;
+    return (uint32_t)*x * (uint32_t)*x + (uint32_t)*y * (uint32_t)*y + (uint32_t)*z * (uint32_t)*z;
+}
+
 /* The unit vector of q's components in Q1.15 (as ql_shade_fast's); false
  * for the zero vector. */
 #if QL__SPECIALISE
@@ -978,9 +987,8 @@ QL_INLINE
 #endif
 bool ql__pv_unit(ql__pspan *q, int32_t u[3])
 {
-    int32_t x = (int32_t)(q->c[0] >> 16) - 32768, y = (int32_t)(q->c[1] >> 16) - 32768;
-    int32_t z = (int32_t)(q->c[2] >> 16) - 32768;
-    uint32_t s = (uint32_t)x * (uint32_t)x + (uint32_t)y * (uint32_t)y + (uint32_t)z * (uint32_t)z;
+    int32_t x, y, z;
+    uint32_t s = ql__pv_sq(q, &x, &y, &z);
     uint32_t xs, f, t0, t1, y15;
     unsigned i, m;
     if (s - q->lo >= 3u * q->lo) {
@@ -1004,6 +1012,10 @@ bool ql__pv_unit(ql__pspan *q, int32_t u[3])
     return true;
 }
 
+/* 3 2^28 + 2^13: f = (3 - |v|^2) / 2 rounded to Q1.15 (the asm spans read
+ * it from the vector's state) */
+#define QL__LERP_K 0x30002000u
+
 /*
  * The unit vector of q's components when they interpolate unit vectors
  * (ql__pinc.lerp: Q1.14 at the vertices, no two of them more than about
@@ -1013,14 +1025,10 @@ bool ql__pv_unit(ql__pspan *q, int32_t u[3])
  * exponent.  The same arithmetic for any components (modulo 2^32), so any
  * input has a defined result.
  */
-/* 3 2^28 + 2^13: f = (3 - |v|^2) / 2 rounded to Q1.15 (the asm spans read
- * it from the vector's state) */
-#define QL__LERP_K 0x30002000u
 QL__ALWAYS_INLINE void ql__pv_lerp(const ql__pspan *q, int32_t u[3])
 {
-    int32_t x = (int32_t)(q->c[0] >> 16) - 32768, y = (int32_t)(q->c[1] >> 16) - 32768;
-    int32_t z = (int32_t)(q->c[2] >> 16) - 32768;
-    uint32_t s = (uint32_t)x * (uint32_t)x + (uint32_t)y * (uint32_t)y + (uint32_t)z * (uint32_t)z;
+    int32_t x, y, z;
+    uint32_t s = ql__pv_sq(q, &x, &y, &z);
     uint32_t f = (uint32_t)ql__sar((int32_t)(QL__LERP_K - s), 14); /* (3 - |v|^2) / 2, Q1.15 */
     u[0] = ql__sar((int32_t)((uint32_t)x * f), 14);
     u[1] = ql__sar((int32_t)((uint32_t)y * f), 14);
@@ -1032,9 +1040,10 @@ QL__ALWAYS_INLINE void ql__pv_lerp(const ql__pspan *q, int32_t u[3])
 #define QL__LERP_NONE 0
 #define QL__LERP_BUT_N 1
 #define QL__LERP_ALL 2
-#define QL__LERPS(mode, i) ((mode) == QL__LERP_ALL || ((mode) == QL__LERP_BUT_N && (i) != 0))
-/* the same as a mask of the vectors (bit i: pv[i]) */
+/* the mode's vectors as a mask (bit i: pv[i]); whether pv[i] is one */
 #define QL__LERP_MASK(mode) ((mode) == QL__LERP_ALL ? 0xFu : (mode) == QL__LERP_BUT_N ? 0xEu : 0u)
+#define QL__LERP_BIT(mask, i) ((((mask) >> (unsigned)(i)) & 1u) != 0)
+#define QL__LERPS(mode, i) QL__LERP_BIT(QL__LERP_MASK(mode), i)
 
 /* ql__pv_unit, or ql__pv_lerp (never zero) for interpolated unit vectors. */
 QL__ALWAYS_INLINE bool ql__pv_get(ql__pspan *q, int32_t u[3], bool lerp)
@@ -1062,7 +1071,7 @@ QL_INLINE bool ql__pv_view(const ql__tri *t, ql__pspan *q, int32_t uv[3], unsign
         uv[2] = t->u.pi.pcv[2];
         return true;
     }
-    return ql__pv_get(&q[t->u.pi.pvi], uv, ((lmask >> t->u.pi.pvi) & 1u) != 0);
+    return ql__pv_get(&q[t->u.pi.pvi], uv, QL__LERP_BIT(lmask, t->u.pi.pvi));
 }
 
 /*
@@ -1097,15 +1106,15 @@ QL__ALWAYS_INLINE void ql__span_pinc(ql__tri *t, int32_t y, int32_t xl, int32_t 
             acc[0] = p->ambient[0];
             acc[1] = p->ambient[1];
             acc[2] = p->ambient[2];
-            if (ql__pv_get(&q[0], un, (lmask & 1u) != 0)) {
+            if (ql__pv_get(&q[0], un, QL__LERP_BIT(lmask, 0))) {
                 for (i = 0; i < nl; i++) {
                     const int32_t *lv = ul;
                     int32_t nld;
                     if (pl) {
-                        if (!ql__pv_get(&q[2 + i], ul, ((lmask >> 2) & 1u) != 0))
+                        if (!ql__pv_get(&q[2 + i], ul, QL__LERP_BIT(lmask, 2)))
                             continue;
                     } else if (t->u.pi.pli[i] >= 0) {
-                        if (!ql__pv_get(&q[t->u.pi.pli[i]], ul, ((lmask >> t->u.pi.pli[i]) & 1u) != 0))
+                        if (!ql__pv_get(&q[t->u.pi.pli[i]], ul, QL__LERP_BIT(lmask, t->u.pi.pli[i])))
                             continue;
                     } else {
                         lv = t->u.pi.pcl[i];
@@ -1114,7 +1123,7 @@ QL__ALWAYS_INLINE void ql__span_pinc(ql__tri *t, int32_t y, int32_t xl, int32_t 
                     if (nld <= 0)
                         continue;
                     if (have_v < 0) {
-                        have_v = pl ? ql__pv_get(&q[1], uv, ((lmask >> 1) & 1u) != 0) : ql__pv_view(t, q, uv, lmask);
+                        have_v = pl ? ql__pv_get(&q[1], uv, QL__LERP_BIT(lmask, 1)) : ql__pv_view(t, q, uv, lmask);
                         if (have_v)
                             nvd = ql__dot15(un, uv);
                     }
@@ -1756,20 +1765,22 @@ QL__ALWAYS_INLINE void ql__pm0_init(ql__pm0 *b, const ql__tri *t, int32_t row)
     }
 QL__PM_DOWN_FN(ql__pm0_down, ql__pm0, 9u)
 
-/* ql__span_pinc(t, y, xl, xr, rowp, zp, 3, true, t's lerp mode) for the
- * RGB565 formats with the depth test, no dither or gamma: the same pixels
- * and depth, through the asm of the block (its zp set by the walk). */
-/* The span function of t's lerp mode and byte order (one walk serves the
- * three modes: the mode's function is picked once a walk). */
-typedef void (*ql__pm0_fn)(ql__pm0 *, int32_t, int32_t, uint8_t *);
-QL_INLINE ql__pm0_fn ql__pm0_pick(const ql__tri *t)
-{
-    switch (t->u.pi.lerp) {
-    case QL__LERP_ALL: return t->swap ? ql__pm0_run_l_s : ql__pm0_run_l;
-    case QL__LERP_BUT_N: return t->swap ? ql__pm0_run_m_s : ql__pm0_run_m;
-    default: return t->swap ? ql__pm0_run_s : ql__pm0_run;
+/* The asm span of t's lerp mode and byte order for block type T (RUN the
+ * functions' stem), picked once a walk: ql__span_pinc(t, y, xl, xr, rowp,
+ * zp, 3 or 4, true, t's lerp mode) for the RGB565 formats with the depth
+ * test, no dither or gamma, the same pixels and depth (the block's zp set
+ * by the walk). */
+#define QL__PM_PICK_FN(NAME, FN, T, RUN)                                       \
+    typedef void (*FN)(T *, int32_t, int32_t, uint8_t *);                      \
+    QL_INLINE FN NAME(const ql__tri *t)                                        \
+    {                                                                          \
+        switch (t->u.pi.lerp) {                                                \
+        case QL__LERP_ALL: return t->swap ? RUN##_l_s : RUN##_l;               \
+        case QL__LERP_BUT_N: return t->swap ? RUN##_m_s : RUN##_m;             \
+        default: return t->swap ? RUN##_s : RUN;                               \
+        }                                                                      \
     }
-}
+QL__PM_PICK_FN(ql__pm0_pick, ql__pm0_fn, ql__pm0, ql__pm0_run)
 
 /*
  * The same for two point lights and a local viewer (QL__K_PINC4: N, V =
@@ -2095,17 +2106,7 @@ QL__ALWAYS_INLINE void ql__pm4_init(ql__pm4 *b, const ql__tri *t, int32_t row)
 
 QL__PM_DOWN_FN(ql__pm4_down, ql__pm4, 12u)
 
-/* ql__span_pinc(t, y, xl, xr, rowp, zp, 4, true, t's lerp mode) under
- * ql__pm0_pick's conditions: the same pixels and depth. */
-typedef void (*ql__pm4_fn)(ql__pm4 *, int32_t, int32_t, uint8_t *);
-QL_INLINE ql__pm4_fn ql__pm4_pick(const ql__tri *t)
-{
-    switch (t->u.pi.lerp) {
-    case QL__LERP_ALL: return t->swap ? ql__pm4_run_l_s : ql__pm4_run_l;
-    case QL__LERP_BUT_N: return t->swap ? ql__pm4_run_m_s : ql__pm4_run_m;
-    default: return t->swap ? ql__pm4_run_s : ql__pm4_run;
-    }
-}
+QL__PM_PICK_FN(ql__pm4_pick, ql__pm4_fn, ql__pm4, ql__pm4_run)
 #endif
 
 /* The row walk of one triangle: two edges, the middle row where the short
@@ -2687,7 +2688,7 @@ static QL__NOINLINE void ql__pvec_set(ql__pvec *pv, const ql__geom *g, int32_t c
 #define QL__LERP_MIN_E (-17)
 static QL__NOINLINE bool ql__pinc_lerp(int32_t c[3][3], int32_t u[3][3])
 {
-    uint32_t m = 0, sq[3], smin, smax, bias;
+    uint32_t m = 0, sq[3], smin, smax;
     int32_t x[3][3], dmin;
     unsigned k, b;
     for (k = 0; k < 3; k++)
@@ -2695,16 +2696,13 @@ static QL__NOINLINE bool ql__pinc_lerp(int32_t c[3][3], int32_t u[3][3])
     if (m == 0)
         return false;
     b = 32u - ql__clz32(m);
-    /* components to 15 bits, shared: floor(c / 2^(b - 15)) as an unsigned
-     * shift of c + 2^31 (vectors below 2^14 in Q16 are never tried) */
+    /* components to 15 bits, shared: floor(c / 2^(b - 15)) (vectors below
+     * 2^14 in Q16 are never tried) */
     if (b < 15u)
         return false;
     b -= 15u;
-    bias = 0x80000000u >> b;
     for (k = 0; k < 3; k++) {
-        int32_t x0 = (int32_t)((((uint32_t)c[k][0] + 0x80000000u) >> b) - bias);
-        int32_t x1 = (int32_t)((((uint32_t)c[k][1] + 0x80000000u) >> b) - bias);
-        int32_t x2 = (int32_t)((((uint32_t)c[k][2] + 0x80000000u) >> b) - bias);
+        int32_t x0 = ql__sar(c[k][0], b), x1 = ql__sar(c[k][1], b), x2 = ql__sar(c[k][2], b);
         x[k][0] = x0;
         x[k][1] = x1;
         x[k][2] = x2;
@@ -2733,19 +2731,18 @@ static QL__NOINLINE bool ql__pinc_lerp(int32_t c[3][3], int32_t u[3][3])
         /* 1 / |x| from ql__pv_unit's seed (2^14 / sqrt(xs / 2^32) here),
          * xs = |x|^2 2^sh in [2^30, 2^32) (|x|^2 >= 2^27.8 here); |u|
          * within about 2^-14 of 1, which the Newton step corrects with the
-         * rest; |x| y14 <= 2^(30 - sh / 2); rounded as floor(v / 2^r + 1/2)
-         * by the unsigned shift of v + 2^31 */
+         * rest; |x| y14 <= 2^(30 - sh / 2), rounded to 2^r */
         unsigned sh = sq[k] >= 0x40000000u ? 0u : sq[k] >= 0x10000000u ? 2u : 4u, r = 16u - sh / 2u;
-        uint32_t xs = sq[k] << sh, t0, t1, f, y14, off = 0x80000000u + (1u << (r - 1u));
-        uint32_t sub = 0x80000000u >> r;
+        uint32_t xs = sq[k] << sh, t0, t1, f, y14;
+        int32_t half = 1 << (r - 1u);
         unsigned i = (unsigned)(xs >> 24) - 64u;
         f = (xs >> 8) & 0xFFFFu;
         t0 = ql__rsqrt_table[i];
         t1 = ql__rsqrt_table[i + 1];
         y14 = (0x10000u + t0 - (((t0 - t1) * f) >> 16)) >> 2;
-        u[k][0] = (int32_t)((((uint32_t)x[k][0] * y14 + off) >> r) - sub);
-        u[k][1] = (int32_t)((((uint32_t)x[k][1] * y14 + off) >> r) - sub);
-        u[k][2] = (int32_t)((((uint32_t)x[k][2] * y14 + off) >> r) - sub);
+        u[k][0] = ql__sar((int32_t)((uint32_t)x[k][0] * y14) + half, r);
+        u[k][1] = ql__sar((int32_t)((uint32_t)x[k][1] * y14) + half, r);
+        u[k][2] = ql__sar((int32_t)((uint32_t)x[k][2] * y14) + half, r);
     }
     {
         int32_t d0 = (int32_t)((uint32_t)u[0][0] * (uint32_t)u[1][0] + (uint32_t)u[0][1] * (uint32_t)u[1][1] +
@@ -2780,10 +2777,6 @@ static QL__NOINLINE void ql__pvec_unit(ql__pvec *pv, const ql__geom *g, int32_t 
     pv->lo0 = QL__LERP_K;     /* (QL__PM0_LERP's constant) */
 }
 
-/* Whether the incremental Phong spans serve this triangle (prepared scene,
- * Phong's R.V, at most QL__PV per-pixel vectors); sets their planes, as
- * interpolated unit vectors (ql__pinc_lerp) for every vector but N when
- * those all qualify, and for N too when it qualifies as well. */
 /* Vector k's values at the three vertices (Q16): the normals (o NULL) or
  * o - P, saturating. */
 static void ql__pinc_raw(const ql_vec3 *o, const ql_raster_vertex *const s[3], int32_t c[3][3])
@@ -2802,6 +2795,10 @@ static void ql__pinc_raw(const ql_vec3 *o, const ql_raster_vertex *const s[3], i
     }
 }
 
+/* Whether the incremental Phong spans serve this triangle (prepared scene,
+ * Phong's R.V, at most QL__PV per-pixel vectors); sets their planes, as
+ * interpolated unit vectors (ql__pinc_lerp) for every vector but N when
+ * those all qualify, and for N too when it qualifies as well. */
 static QL__NOINLINE bool ql__pinc_setup(ql__tri *t, const ql_raster_vertex *const s[3])
 {
     const ql_shade_prep *p = t->st->prep;
@@ -2857,22 +2854,14 @@ static QL__NOINLINE bool ql__pinc_setup(ql__tri *t, const ql_raster_vertex *cons
             ql__pinc_raw(org[i], s, c);
             ql__pvec_set(&t->u.pi.pv[i], &t->g, c);
         }
-    } else if (n == 1u) {
-        /* N alone (directional lights, a viewer at infinity): all or none */
-        ql__pinc_raw(0, s, c);
-        if (ql__pinc_lerp(c, u)) {
-            lm = QL__LERP_ALL;
-            ql__pvec_unit(&t->u.pi.pv[0], &t->g, u);
-        } else {
-            lm = QL__LERP_NONE;
-            ql__pvec_set(&t->u.pi.pv[0], &t->g, c);
-        }
     } else {
         ql__pinc_raw(0, s, c);
         if (ql__pinc_lerp(c, u)) {
             lm = QL__LERP_ALL;
             ql__pvec_unit(&t->u.pi.pv[0], &t->g, u);
         } else {
+            if (n == 1u)
+                lm = QL__LERP_NONE;  /* N alone (no local viewer, no point light) */
             ql__pvec_set(&t->u.pi.pv[0], &t->g, c);
         }
     }
