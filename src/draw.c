@@ -12,6 +12,8 @@
 #include "ql_raster.h"
 
 #define QL__GUARD_FIX ((ql_fix)QL_DRAW_GUARD * QL_FIX_ONE)
+/* The largest screen coordinate (subpixels) of a clipped vertex. */
+#define QL__GUARD_SUB ((int32_t)1 << 25)
 
 /* Shortest sub-run of kept triangles (2^QL__SUB_MIN) the vertex pass makes. */
 #ifndef QL__SUB_MIN
@@ -330,8 +332,13 @@ static void ql__clip_vertex(const ql_draw_ctx *c, const ql_clip_vertex *cv,
 {
     ql_screen_pos s = ql_viewport_map(&c->vp, cv->pos);
     ql_draw_vertex t = { 0 };
-    t.x = s.x;
-    t.y = s.y;
+    /* Inside the guard band a vertex lies below 2^25 subpixels (64 screens
+     * out on the largest screen; tests/test_mat.c measures the clipped
+     * scenes' largest); only rounding near w = 0 with huge clip coordinates
+     * puts one beyond, and it is clamped there, so ql__raster_tri_guard
+     * draws every clipped piece. */
+    t.x = s.x < -QL__GUARD_SUB ? -QL__GUARD_SUB : s.x > QL__GUARD_SUB ? QL__GUARD_SUB : s.x;
+    t.y = s.y < -QL__GUARD_SUB ? -QL__GUARD_SUB : s.y > QL__GUARD_SUB ? QL__GUARD_SUB : s.y;
     t.z = (uint16_t)s.depth;
     t.a.x = ql__bary(cv->b, d[0].a.x, d[1].a.x, d[2].a.x);
     t.a.y = ql__bary(cv->b, d[0].a.y, d[1].a.y, d[2].a.y);
@@ -342,16 +349,30 @@ static void ql__clip_vertex(const ql_draw_ctx *c, const ql_clip_vertex *cv,
     ql__to_raster(c->p.shading, &t, r);
 }
 
+/* One band's drawing state, set up once per band: what the triangle loops
+ * read, in one place (few live registers on Thumb-1). */
+typedef struct {
+    ql_raster_vertex      rv[3];    /* zeroed once per band; first: short offsets */
+    const ql_draw_ctx    *c;
+    const ql_draw_vertex *v;        /* the vertex buffer (NULL: per-band work) */
+    const ql_index       *idx;      /* the mesh's indices */
+    uint32_t              nt, nv;   /* triangles, vertices that may be read */
+    uint32_t              u0, u1;   /* the band's screen rows [u0, u1) */
+    ql__bandv             bv;
+    ql_raster_state       st;
+} ql__band_job;
+
 /* A triangle with a vertex outside a clip plane: recompute its vertices
- * from the mesh, clip, and draw the polygon as a fan. */
+ * from the mesh, clip, and draw the polygon as a fan (through the band's
+ * raster vertices). */
 /* Kept out of line: its polygon buffers stay off the common path's stack. */
-static QL_NOINLINE uint32_t ql__draw_clipped(const ql_draw_ctx *c, const ql__bandv *bv, ql_raster_state *st,
-                                 const uint32_t vi[3])
+static QL_NOINLINE uint32_t ql__draw_clipped(ql__band_job *j, const uint32_t vi[3])
 {
+    const ql_draw_ctx *c = j->c;
     ql_draw_vertex d[3];
     ql_vec4 q[3];
     ql_clip_vertex poly[QL_CLIP_MAX_VERTS];
-    ql_raster_vertex r0 = { 0 }, r1 = { 0 }, r2 = { 0 };
+    ql_raster_vertex *r0 = &j->rv[0], *r1 = &j->rv[1], *r2 = &j->rv[2], *rt;
     unsigned n, k;
     uint32_t px = 0;
     for (k = 0; k < 3; k++) {
@@ -363,16 +384,16 @@ static QL_NOINLINE uint32_t ql__draw_clipped(const ql_draw_ctx *c, const ql__ban
     for (k = 0; k < 3; k++)
         ql__vattr(c, vi[k], &d[k]);
     if (c->p.shading == QL_SHADE_FLAT)
-        st->flat_color = ql__flat_color(c, d[0].a, d[1].a, d[2].a);
+        j->st.flat_color = ql__flat_color(c, d[0].a, d[1].a, d[2].a);
     n = ql_clip_triangle(q, QL_CLIP_ALL, QL__GUARD_FIX, poly);
     if (n < 3)
         return 0;
-    ql__clip_vertex(c, &poly[0], d, &r0);
-    ql__clip_vertex(c, &poly[1], d, &r1);
+    ql__clip_vertex(c, &poly[0], d, r0);
+    ql__clip_vertex(c, &poly[1], d, r1);
     for (k = 2; k < n; k++) {
-        ql__clip_vertex(c, &poly[k], d, &r2);
-        px += ql__raster_tri_view(bv, st, &r0, &r1, &r2);
-        r1 = r2;
+        ql__clip_vertex(c, &poly[k], d, r2);
+        px += ql__raster_tri_guard(&j->bv, &j->st, r0, r1, r2);
+        rt = r1; r1 = r2; r2 = rt;      /* the fan: the last vertex is the next one's second */
     }
     return px;
 }
@@ -675,18 +696,6 @@ static unsigned ql__band_side(const ql_draw_ctx *c, const ql_vec3 *pp, int32_t y
     return 0;
 }
 
-/* One band's drawing state, set up once per band: what the triangle loops
- * read, in one place (few live registers on Thumb-1). */
-typedef struct {
-    ql_raster_vertex      rv[3];    /* zeroed once per band; first: short offsets */
-    const ql_draw_ctx    *c;
-    const ql_draw_vertex *v;        /* the vertex buffer (NULL: per-band work) */
-    const ql_index       *idx;      /* the mesh's indices */
-    uint32_t              nt, nv;   /* triangles, vertices that may be read */
-    uint32_t              u0, u1;   /* the band's screen rows [u0, u1) */
-    ql__bandv             bv;
-    ql_raster_state       st;
-} ql__band_job;
 
 /* A triangle whose vertices are all inside the clip planes. */
 static uint32_t ql__draw_tri(ql__band_job *j, const ql_draw_vertex *a, const ql_draw_vertex *b,
@@ -698,7 +707,7 @@ static uint32_t ql__draw_tri(ql__band_job *j, const ql_draw_vertex *a, const ql_
     ql__to_raster(sh, a, &j->rv[0]);
     ql__to_raster(sh, b, &j->rv[1]);
     ql__to_raster(sh, d, &j->rv[2]);
-    return ql__raster_tri_view(&j->bv, &j->st, &j->rv[0], &j->rv[1], &j->rv[2]);
+    return ql__raster_tri_guard(&j->bv, &j->st, &j->rv[0], &j->rv[1], &j->rv[2]);
 }
 
 /* Vertex vi through the per-band cache (attributes too when attr). */
@@ -749,7 +758,7 @@ static uint32_t ql__draw_kept(ql__band_job *j, const ql_index *ix, uint32_t k)
     if (pa->clip | pb->clip | pd->clip) {
         uint32_t vi[3];
         vi[0] = a; vi[1] = b; vi[2] = d;
-        return ql__draw_clipped(j->c, &j->bv, &j->st, vi);
+        return ql__draw_clipped(j, vi);
     }
     return 0;
 }
@@ -851,7 +860,7 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
     if (!ql__band_view(band, &j.bv))
         return 0;
     {
-        ql_raster_vertex zero = { 0 };
+        static const ql_raster_vertex zero;     /* (a const table: no copy on the stack) */
         j.rv[0] = j.rv[1] = j.rv[2] = zero;
     }
     j.c = ctx;
@@ -901,7 +910,7 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
             for (k = 0; k < 3; k++)
                 d[k] = *ql__cached(ctx, vi[k], false);
             if (d[0].clip | d[1].clip | d[2].clip) {
-                px += ql__draw_clipped(ctx, &j.bv, &j.st, vi);
+                px += ql__draw_clipped(&j, vi);
                 continue;
             }
             if (!ql__keep(&d[0], &d[1], &d[2], false, (ctx->p.flags & QL_DRAW_NO_CULL) != 0))
@@ -914,7 +923,7 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
         for (k = 0; k < 3; k++)
             ql__vpos(ctx, vi[k], 0, &d[k]);
         if (d[0].clip | d[1].clip | d[2].clip) {
-            px += ql__draw_clipped(ctx, &j.bv, &j.st, vi);
+            px += ql__draw_clipped(&j, vi);
             continue;
         }
         if (!ql__keep(&d[0], &d[1], &d[2], false, (ctx->p.flags & QL_DRAW_NO_CULL) != 0))

@@ -46,6 +46,18 @@ uint32_t ql__raster_tri_view(const ql__bandv *v, const ql_raster_state *st,
                              const ql_raster_vertex *v2);
 
 /*
+ * ql__raster_tri_view for the draw call's triangles, which lie inside the
+ * guard band: below 2^25 subpixels (|x|, |y| <= QL_DRAW_GUARD w in clip
+ * space; draw.c clamps a clipped vertex there), so it leaves out the
+ * clipping of huge triangles and its stack.  The same pixels as
+ * ql__raster_tri_view for every triangle with coordinates below 2^26; one
+ * beyond is not drawn (0).
+ */
+uint32_t ql__raster_tri_guard(const ql__bandv *v, const ql_raster_state *st,
+                              const ql_raster_vertex *v0, const ql_raster_vertex *v1,
+                              const ql_raster_vertex *v2);
+
+/*
  * Carried set-ups (raster.c).  A carry buffer is uint32_t words: a header,
  * then two halves; each band reads the set-ups the band above it stored
  * in one half (in triangle order) and stores, in the other, those of its

@@ -3695,8 +3695,8 @@ static QL__NOINLINE unsigned ql__clip_poly(const ql_raster_vertex *const p[3], q
     return n;                   /* four passes: the result is in out */
 }
 
-static uint32_t ql__tri_clip(const ql__bandv *v, const ql_raster_state *st,
-                             const ql_raster_vertex *const p[3], int want)
+QL__ALWAYS_INLINE uint32_t ql__tri_clip(const ql__bandv *v, const ql_raster_state *st,
+                                  const ql_raster_vertex *const p[3], int want)
 {
     ql_raster_vertex q[QL__CLIP_MAX];
     unsigned n = ql__clip_poly(p, q), i;
@@ -3715,21 +3715,25 @@ unsigned ql__raster_config(void)
 }
 
 
-uint32_t ql__raster_tri_view(const ql__bandv *pv, const ql_raster_state *st,
-                             const ql_raster_vertex *v0, const ql_raster_vertex *v1,
-                             const ql_raster_vertex *v2)
+/* The bounding magnitude of a triangle's screen coordinates and the
+ * winding it must have (-1 front only, 0 either). */
+static uint32_t ql__tri_big(const ql_raster_state *st, const ql_raster_vertex *v0,
+                            const ql_raster_vertex *v1, const ql_raster_vertex *v2, int *want)
+{
+    /* Front = negative orientation (counter-clockwise on a y-down screen). */
+    *want = st->cull_back ? -1 : 0;
+    return ql__uabs(v0->x) | ql__uabs(v0->y) | ql__uabs(v1->x) | ql__uabs(v1->y) |
+           ql__uabs(v2->x) | ql__uabs(v2->y);
+}
+
+/* A triangle with a coordinate of 2^26 subpixels or more: its exact
+ * winding, then the pieces of ql__tri_clip.  Out of line: the draw call's
+ * triangles never come here (ql__raster_tri_guard). */
+static QL__NOINLINE uint32_t ql__tri_huge(const ql__bandv *pv, const ql_raster_state *st,
+                                          const ql_raster_vertex *v0, const ql_raster_vertex *v1,
+                                          const ql_raster_vertex *v2, int want)
 {
     const ql_raster_vertex *p[3];
-    uint32_t big;
-    int want;
-    if (pv->r0 >= pv->r1 || (unsigned)st->shading > (unsigned)QL_SHADE_PHONG)
-        return 0;
-    big = ql__uabs(v0->x) | ql__uabs(v0->y) | ql__uabs(v1->x) | ql__uabs(v1->y) |
-          ql__uabs(v2->x) | ql__uabs(v2->y);
-    /* Front = negative orientation (counter-clockwise on a y-down screen). */
-    want = st->cull_back ? -1 : 0;
-    if (big < (uint32_t)QL__EXACT)
-        return ql__tri_exact(pv, st, v0, v1, v2, want, true);
     p[0] = v0;
     p[1] = v1;
     p[2] = v2;
@@ -3752,6 +3756,34 @@ uint32_t ql__raster_tri_view(const ql__bandv *pv, const ql_raster_state *st,
         want = sign;
     }
     return ql__tri_clip(pv, st, p, want);
+}
+
+uint32_t ql__raster_tri_view(const ql__bandv *pv, const ql_raster_state *st,
+                             const ql_raster_vertex *v0, const ql_raster_vertex *v1,
+                             const ql_raster_vertex *v2)
+{
+    int want;
+    uint32_t big;
+    if (pv->r0 >= pv->r1 || (unsigned)st->shading > (unsigned)QL_SHADE_PHONG)
+        return 0;
+    big = ql__tri_big(st, v0, v1, v2, &want);
+    if (big < (uint32_t)QL__EXACT)
+        return ql__tri_exact(pv, st, v0, v1, v2, want, true);
+    return ql__tri_huge(pv, st, v0, v1, v2, want);
+}
+
+uint32_t ql__raster_tri_guard(const ql__bandv *pv, const ql_raster_state *st,
+                              const ql_raster_vertex *v0, const ql_raster_vertex *v1,
+                              const ql_raster_vertex *v2)
+{
+    int want;
+    uint32_t big;
+    if (pv->r0 >= pv->r1 || (unsigned)st->shading > (unsigned)QL_SHADE_PHONG)
+        return 0;
+    big = ql__tri_big(st, v0, v1, v2, &want);
+    if (big < (uint32_t)QL__EXACT)
+        return ql__tri_exact(pv, st, v0, v1, v2, want, true);
+    return 0;   /* not a guard-band triangle (see ql_raster.h) */
 }
 
 uint32_t ql_raster_triangle(const ql_band *band, const ql_raster_state *st,

@@ -423,6 +423,7 @@ static void test_clip(void)
 {
     qt_rng r = { SEED + 4 };
     int n, counts[10] = {0};
+    uint32_t guard_n = 0, guard_max = 0;
     qt_case("clip: near plane (0..3 vertices behind), every plane, barycentric consistency");
     {
         ql_vec4 t[3];
@@ -451,6 +452,23 @@ static void test_clip(void)
             t[i] = eye_to_clip(qt_range(&r, -5 * 65536, 5 * 65536) / 65536.0,
                                qt_range(&r, -5 * 65536, 5 * 65536) / 65536.0,
                                qt_range(&r, -30 * 65536, 5 * 65536) / 65536.0);
+        {
+            /* The draw call's clipping (draw.c: every plane, its guard
+             * band) on the largest screen: scene vertices stay below 2^25
+             * subpixels, so the draw call never needs the raster's clipping
+             * of huge triangles (it clamps a vertex beyond, which only
+             * rounding near w = 0 with huge clip coordinates makes). */
+            unsigned kd = ql_clip_triangle(t, QL_CLIP_ALL, (ql_fix)QL_DRAW_GUARD * QL_FIX_ONE, o);
+            for (i = 0; i < kd; i++) {
+                ql_viewport vp = { QL_SCREEN_MAX, QL_SCREEN_MAX };
+                ql_screen_pos s = ql_viewport_map(&vp, o[i].pos);
+                uint32_t ax = s.x < 0 ? 0u - (uint32_t)s.x : (uint32_t)s.x;
+                uint32_t ay = s.y < 0 ? 0u - (uint32_t)s.y : (uint32_t)s.y;
+                if (ax > guard_max) guard_max = ax;
+                if (ay > guard_max) guard_max = ay;
+                guard_n++;
+            }
+        }
         k = ql_clip_triangle(t, planes, g, o);
         bad += k == 1 || k == 2 || k > QL_CLIP_MAX_VERTS || (planes == QL_CLIP_NEAR && k > 4);
         counts[k < 10 ? k : 9]++;
@@ -490,6 +508,9 @@ static void test_clip(void)
     printf("  polygon sizes over random triangles: 0:%d 3:%d 4:%d 5:%d 6:%d 7:%d 8+:%d\n",
            counts[0], counts[3], counts[4], counts[5], counts[6], counts[7], counts[8] + counts[9]);
     QT_CHECK(counts[0] > 0 && counts[3] > 0 && counts[4] > 0 && counts[5] > 0, "cases exercised");
+    printf("  draw-call clipping, %u vertices on a %d x %d screen: largest |x|, |y| %u subpixels (bound 2^25 = %u)\n",
+           guard_n, QL_SCREEN_MAX, QL_SCREEN_MAX, guard_max, 1u << 25);
+    QT_CHECK(guard_n > 10000 && guard_max < (1u << 25), "draw-call clipping inside 2^25 subpixels");
     {
         /* Shared edge: two triangles sharing an edge crossing the plane get identical cut points. */
         ql_vec4 a = eye_to_clip(0.3, 0.2, 1.0), b = eye_to_clip(-0.4, 0.1, -3.0);
