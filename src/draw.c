@@ -303,18 +303,18 @@ static QL_NOINLINE ql_rgb ql__flat_color(const ql_draw_ctx *c, ql_vec3 p0, ql_ve
     return ql_shade(c->p.scene, c->p.material, centre, n);
 }
 
-static ql_raster_state ql__state(const ql_draw_ctx *c)
+/* The raster state of the context's draw call into *st. */
+static void ql__state(const ql_draw_ctx *c, ql_raster_state *st)
 {
     static const ql_raster_state zero;  /* fields added later start neutral */
-    ql_raster_state st = zero;
-    st.shading = c->p.shading;
-    st.depth_test = !(c->p.flags & QL_DRAW_NO_DEPTH);
-    st.cull_back = !(c->p.flags & QL_DRAW_NO_CULL);
-    st.flat_color.r = st.flat_color.g = st.flat_color.b = 0;
-    st.scene = c->p.scene;
-    st.material = c->p.material;
-    st.prep = c->p.shading == QL_SHADE_PHONG ? c->p.prep : 0;
-    return st;
+    *st = zero;
+    st->shading = c->p.shading;
+    st->depth_test = !(c->p.flags & QL_DRAW_NO_DEPTH);
+    st->cull_back = !(c->p.flags & QL_DRAW_NO_CULL);
+    st->flat_color.r = st->flat_color.g = st->flat_color.b = 0;
+    st->scene = c->p.scene;
+    st->material = c->p.material;
+    st->prep = c->p.shading == QL_SHADE_PHONG ? c->p.prep : 0;
 }
 
 /* b0 a0 + b1 a1 + b2 a2, exact then rounded once. */
@@ -855,7 +855,7 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
     y1 = ql__adds(band->y0, band->rows);
     if (y1 <= 0 || y0 >= ctx->vp.height)
         return 0;
-    j.st = ql__state(ctx);
+    ql__state(ctx, &j.st);
     /* The band is validated once here, not per triangle. */
     if (!ql__band_view(band, &j.bv))
         return 0;

@@ -3194,6 +3194,72 @@ QL__ALWAYS_INLINE uint32_t ql__tri_run(ql__tri *t, ql__walk *w, const ql_raster_
  * itself, not a piece of a clipped one (only a whole triangle's set-up is
  * carried to the band below: v->cid names one triangle).
  */
+/* The Gouraud planes in general (RGB888, GRAY8, gamma, or channels to
+ * clamp): levels << 16, or I << 8 for the gamma table (out of line: its
+ * per-vertex values stay off the walk's stack). */
+static QL__NOINLINE void ql__gouraud_any(ql__tri *t, const ql__bandv *v, const ql_raster_vertex *const s[3])
+{
+    int32_t c[3][3];
+    bool gray = v->fmt == QL_FMT_GRAY8;
+    unsigned k;
+    t->lev[0] = t->lev[1] = t->lev[2] = 255u;
+    if (v->bpp == 2)
+        t->lev[0] = t->lev[2] = 31u, t->lev[1] = 63u;
+    for (k = 0; k < 3; k++) {
+        uint32_t r = ql__chan(s[k]->color.r), g = ql__chan(s[k]->color.g),
+                 b = ql__chan(s[k]->color.b);
+        if (gray) {
+            uint32_t l = ql__luma(r, g, b);
+            c[k][0] = (int32_t)(v->gamma ? 256u * l : 255u * l);
+            c[k][1] = c[k][2] = 0;
+        } else if (v->gamma) {
+            c[k][0] = (int32_t)(256u * r);
+            c[k][1] = (int32_t)(256u * g);
+            c[k][2] = (int32_t)(256u * b);
+        } else {
+            c[k][0] = (int32_t)(t->lev[0] * r);
+            c[k][1] = (int32_t)(t->lev[1] * g);
+            c[k][2] = (int32_t)(t->lev[2] * b);
+        }
+    }
+    for (k = 0; k < (gray ? 1u : 3u); k++)
+        ql__plane_small(&t->u.ch[k], &t->g, c[0][k], c[1][k], c[2][k]);
+    t->grb = (t->u.ch[0].gx5 << 16) + t->u.ch[2].gx5;
+    t->ggw = t->u.ch[1].gx << 10;
+}
+
+/* ql__carry_put for the sorted vertices s (out of line: their coordinate
+ * copies stay off the walk's stack). */
+static QL__NOINLINE void ql__carry_put_s(const ql__bandv *v, const ql__tri *t, const ql_raster_vertex *const s[3],
+                                         bool longleft, bool lean, unsigned shading)
+{
+    int32_t sx[3], sy[3];
+    unsigned k;
+    for (k = 0; k < 3; k++) {
+        sx[k] = s[k]->x;
+        sy[k] = s[k]->y;
+    }
+    ql__carry_put(v, t, sx, sy, longleft, lean, shading);
+}
+
+/* ql_shade_prepare_triangle for the vertices' clamped positions and
+ * normals (out of line: its copies stay off the walk's stack). */
+static QL__NOINLINE void ql__stri_setup(const ql_shade_prep *prep, ql_shade_tri *stri,
+                                        const ql_raster_vertex *const s[3])
+{
+    ql_vec3 pv[3], nv[3];
+    unsigned k;
+    for (k = 0; k < 3; k++) {
+        pv[k].x = ql__pclamp(s[k]->pos.x, 0);
+        pv[k].y = ql__pclamp(s[k]->pos.y, 0);
+        pv[k].z = ql__pclamp(s[k]->pos.z, 0);
+        nv[k].x = ql__pclamp(s[k]->normal.x, 0);
+        nv[k].y = ql__pclamp(s[k]->normal.y, 0);
+        nv[k].z = ql__pclamp(s[k]->normal.z, 0);
+    }
+    ql_shade_prepare_triangle(prep, stri, pv, nv);
+}
+
 static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
                               const ql_raster_vertex *p0, const ql_raster_vertex *p1,
                               const ql_raster_vertex *p2, int want, bool whole)
@@ -3289,8 +3355,6 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
 
     switch (st->shading) {
     case QL_SHADE_GOURAUD: {
-        int32_t c[3][3];
-        bool gray = v->fmt == QL_FMT_GRAY8;
         uint32_t any = 0;
         for (k = 0; k < 3; k++)
             any |= (uint32_t)s[k]->color.r | (uint32_t)s[k]->color.g | (uint32_t)s[k]->color.b;
@@ -3308,30 +3372,7 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
             t.lev[0] = t.lev[2] = 31u, t.lev[1] = 63u;
             break;
         }
-        t.lev[0] = t.lev[1] = t.lev[2] = 255u;
-        if (v->bpp == 2)
-            t.lev[0] = t.lev[2] = 31u, t.lev[1] = 63u;
-        for (k = 0; k < 3; k++) {
-            uint32_t r = ql__chan(s[k]->color.r), g = ql__chan(s[k]->color.g),
-                     b = ql__chan(s[k]->color.b);
-            if (gray) {
-                uint32_t l = ql__luma(r, g, b);
-                c[k][0] = (int32_t)(v->gamma ? 256u * l : 255u * l);
-                c[k][1] = c[k][2] = 0;
-            } else if (v->gamma) {
-                c[k][0] = (int32_t)(256u * r);
-                c[k][1] = (int32_t)(256u * g);
-                c[k][2] = (int32_t)(256u * b);
-            } else {
-                c[k][0] = (int32_t)(t.lev[0] * r);
-                c[k][1] = (int32_t)(t.lev[1] * g);
-                c[k][2] = (int32_t)(t.lev[2] * b);
-            }
-        }
-        for (k = 0; k < (gray ? 1u : 3u); k++)
-            ql__plane_small(&t.u.ch[k], &t.g, c[0][k], c[1][k], c[2][k]);
-        t.grb = (t.u.ch[0].gx5 << 16) + t.u.ch[2].gx5;
-        t.ggw = t.u.ch[1].gx << 10;
+        ql__gouraud_any(&t, v, s);
         break;
     }
     case QL_SHADE_PHONG: {
@@ -3341,18 +3382,8 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
             t.pinc = true;
             break;
         }
-        if (t.fast) {
-            ql_vec3 pv[3], nv[3];
-            for (k = 0; k < 3; k++) {
-                pv[k].x = ql__pclamp(s[k]->pos.x, 0);
-                pv[k].y = ql__pclamp(s[k]->pos.y, 0);
-                pv[k].z = ql__pclamp(s[k]->pos.z, 0);
-                nv[k].x = ql__pclamp(s[k]->normal.x, 0);
-                nv[k].y = ql__pclamp(s[k]->normal.y, 0);
-                nv[k].z = ql__pclamp(s[k]->normal.z, 0);
-            }
-            ql_shade_prepare_triangle(st->prep, &t.stri, pv, nv);
-        }
+        if (t.fast)
+            ql__stri_setup(st->prep, &t.stri, s);
         t.fbn = ql__fbits(ql__v3(&s[0]->normal), ql__v3(&s[1]->normal), ql__v3(&s[2]->normal));
         t.fbp = ql__fbits(ql__v3(&s[0]->pos), ql__v3(&s[1]->pos), ql__v3(&s[2]->pos));
         for (k = 0; k < 3; k++) {
@@ -3380,12 +3411,7 @@ static uint32_t ql__tri_exact(const ql__bandv *v, const ql_raster_state *st,
     w.yb = ybot;
     if (whole && v->cy && v->cid != QL__NOCARRY && rb < ql__rowc(ybot) && rb < v->h &&
         (st->shading != QL_SHADE_FLAT || !v->dither)) {
-        int32_t sx[3], sy[3];
-        for (k = 0; k < 3; k++) {
-            sx[k] = s[k]->x;
-            sy[k] = s[k]->y;
-        }
-        ql__carry_put(v, &t, sx, sy, w.longleft, lean, st->shading);
+        ql__carry_put_s(v, &t, s, w.longleft, lean, (unsigned)st->shading);
     }
     return ql__tri_run(&t, &w, st, x0, ytop, ra, rm, rb, lean);
 }
