@@ -3784,9 +3784,11 @@ static QL__NOINLINE uint32_t ql__tri_huge(const ql__bandv *pv, const ql_raster_s
     return ql__tri_clip(pv, st, p, want);
 }
 
-uint32_t ql__raster_tri_view(const ql__bandv *pv, const ql_raster_state *st,
-                             const ql_raster_vertex *v0, const ql_raster_vertex *v1,
-                             const ql_raster_vertex *v2)
+/* ql__raster_tri_view, or ql__raster_tri_guard with guard (no clipping of
+ * huge triangles: not drawn). */
+QL__ALWAYS_INLINE uint32_t ql__tri_view(const ql__bandv *pv, const ql_raster_state *st,
+                                        const ql_raster_vertex *v0, const ql_raster_vertex *v1,
+                                        const ql_raster_vertex *v2, bool guard)
 {
     int want;
     uint32_t big;
@@ -3795,21 +3797,21 @@ uint32_t ql__raster_tri_view(const ql__bandv *pv, const ql_raster_state *st,
     big = ql__tri_big(st, v0, v1, v2, &want);
     if (big < (uint32_t)QL__EXACT)
         return ql__tri_exact(pv, st, v0, v1, v2, want, true);
-    return ql__tri_huge(pv, st, v0, v1, v2, want);
+    return guard ? 0u : ql__tri_huge(pv, st, v0, v1, v2, want);
+}
+
+uint32_t ql__raster_tri_view(const ql__bandv *pv, const ql_raster_state *st,
+                             const ql_raster_vertex *v0, const ql_raster_vertex *v1,
+                             const ql_raster_vertex *v2)
+{
+    return ql__tri_view(pv, st, v0, v1, v2, false);
 }
 
 uint32_t ql__raster_tri_guard(const ql__bandv *pv, const ql_raster_state *st,
                               const ql_raster_vertex *v0, const ql_raster_vertex *v1,
                               const ql_raster_vertex *v2)
 {
-    int want;
-    uint32_t big;
-    if (pv->r0 >= pv->r1 || (unsigned)st->shading > (unsigned)QL_SHADE_PHONG)
-        return 0;
-    big = ql__tri_big(st, v0, v1, v2, &want);
-    if (big < (uint32_t)QL__EXACT)
-        return ql__tri_exact(pv, st, v0, v1, v2, want, true);
-    return 0;   /* not a guard-band triangle (see ql_raster.h) */
+    return ql__tri_view(pv, st, v0, v1, v2, true);   /* not a guard-band triangle: 0 (ql_raster.h) */
 }
 
 uint32_t ql_raster_triangle(const ql_band *band, const ql_raster_state *st,
