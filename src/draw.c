@@ -464,6 +464,8 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
     ctx->tris_visible = ctx->tris_clipped = 0;
     ctx->memo = 0;
     ctx->memo_bytes = 0;
+    ctx->memo_rows = false;
+    ctx->memo_shift = 0;
     ctx->cache = 0;
     ctx->cache_tags = 0;
     ctx->cache_mask = 0;
@@ -647,13 +649,15 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
 
 /* Division-free test: 1 when the vertex projects at least 2 rows above
  * band row y0, 2 when at least 2 rows below row y1, 0 otherwise (or w <= 0). */
-static unsigned ql__band_side(const ql_draw_ctx *c, const ql_vec3 *pp, int32_t y0, int32_t y1)
+/* The clip-space y and w of the vertex at *pp (the rows ql__vpos
+ * computes, the same bits); false when they tell nothing of its screen row
+ * (w <= 0, or a saturated value). */
+static bool ql__vertex_yw(const ql_draw_ctx *c, const ql_vec3 *pp, ql_fix *yc_out, ql_fix *w_out)
 {
     ql_vec3 p = *pp;
     const ql_mat4 *m = &c->mvp;
     int32_t t[2];
     ql_fix yc, w;
-    int32_t H = c->vp.height;
     /* rows 1 and 3 (y and w), the split of p shared */
     if (QL__TINY_ROWS && c->mvp_tiny && ql__xform_rows(c->mvp_split + 4, 2, 8, pp, t)) {
         yc = t[0];
@@ -663,7 +667,16 @@ static unsigned ql__band_side(const ql_draw_ctx *c, const ql_vec3 *pp, int32_t y
         yc = ql__row4(m->m[1], p.x, p.y, p.z, fast);
         w = ql__row4(m->m[3], p.x, p.y, p.z, fast);
     }
-    if (w <= 0 || yc == QL_FIX_MAX || yc == QL_FIX_MIN || w == QL_FIX_MAX)
+    *yc_out = yc;
+    *w_out = w;
+    return !(w <= 0 || yc == QL_FIX_MAX || yc == QL_FIX_MIN || w == QL_FIX_MAX);
+}
+
+static unsigned ql__band_side(const ql_draw_ctx *c, const ql_vec3 *pp, int32_t y0, int32_t y1)
+{
+    ql_fix yc, w;
+    int32_t H = c->vp.height;
+    if (!ql__vertex_yw(c, pp, &yc, &w))
         return 0;
     /* screen row sy = (1 - yc/w) H / 2:  sy < K  <=>  (w - yc) H - 2 K w < 0. */
     {
@@ -838,12 +851,62 @@ static inline unsigned ql__memo_side(const ql_draw_ctx *c, uint8_t *memo, uint32
     return code - 1u;
 }
 
+/*
+ * The row memo (ql_draw_set_memo with a byte a vertex).  A vertex's entry:
+ * 0 not yet known, 1 no row (w <= 0 or saturated: never above or below a
+ * band), else 2 + s with s = min(floor(R / g), 253), R = (1 - y/w) H / 2
+ * the vertex's screen row (a real number; ql__band_side compares the same
+ * R) and g = 2^memo_shift rows.  Negative R counts as s = 0.  So R lies in
+ * [s g, (s + 1) g) for s < 253 (below g for s = 0) and at or beyond 253 g
+ * for s = 253.  A vertex is above band rows [y0, y1) with two rows to
+ * spare (R < y0 - 2) when (s + 1) g <= y0 - 2, and below (R >= y1 + 2)
+ * when s g >= y1 + 2: what ql__band_side would say, or nothing.
+ */
+static QL_NOINLINE unsigned ql__rows_fill(const ql_draw_ctx *c, uint8_t *memo, uint32_t v)
+{
+    ql_fix yc, w;
+    unsigned code = 1u, k;
+    if (ql__vertex_yw(c, &c->p.mesh->positions[v], &yc, &w)) {
+        /* R / g = t H / (2 w g), t = w - y (below 2^32); both sides below 2^48 */
+        int64_t t = (int64_t)w - yc;
+        uint32_t q = 0;
+        if (t > 0) {
+            uint32_t g2 = 2u << c->memo_shift;
+            uint64_t n = ql__umul64((uint32_t)t, (uint32_t)c->vp.height);
+            uint64_t d = ql__umul64((uint32_t)w, g2);   /* (32-bit products: no 64-bit helper) */
+            if (n >= ql__umul64((uint32_t)w, 253u * g2)) {
+                q = 253u;
+            } else {
+                /* floor(n / d) < 253: eight restoring steps */
+                uint64_t dk = d << 7;
+                for (k = 0; k < 8; k++, dk >>= 1) {
+                    q <<= 1;
+                    if (n >= dk) {
+                        n -= dk;
+                        q |= 1u;
+                    }
+                }
+            }
+        }
+        code = 2u + q;
+    }
+    memo[v] = (uint8_t)code;
+    return code;
+}
+
+/* The row memo's entry of vertex v, filled on a miss. */
+static inline unsigned ql__rows_code(const ql_draw_ctx *c, uint8_t *memo, uint32_t v)
+{
+    unsigned code = memo[v];
+    return code ? code : ql__rows_fill(c, memo, v);
+}
+
 uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
 {
     const ql_mesh *mesh;
     ql__band_job j;
     uint8_t *memo;
-    uint32_t t, px = 0, nv, ntri;
+    uint32_t t, px = 0, nv, ntri, ca = 0, cb = 0;
     int32_t y0, y1;
     if (!ql__band_ok(ctx, band) || !ctx->visible || band->rows < 1)
         return 0;
@@ -878,10 +941,17 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
     }
     /* Per-band vertex work. */
     memo = ctx->memo;
-    if (memo) {
+    if (memo && !ctx->memo_rows) {
         uint32_t b;
         for (b = 0; b < ctx->memo_bytes; b++)
             memo[b] = 0;
+    }
+    if (memo && ctx->memo_rows) {
+        /* The band's limits on row-memo entries: above when every entry
+         * lies in [2, ca], below when every one is at least cb. */
+        int32_t g = (int32_t)1 << ctx->memo_shift;
+        ca = y0 - 2 >= g ? (uint32_t)((y0 - 2) >> ctx->memo_shift) + 1u : 1u;
+        cb = (((uint32_t)y1 + 1u + (uint32_t)g) >> ctx->memo_shift) + 2u;   /* ceil((y1 + 2) / g) + 2; y1 >= 1 */
     }
     ntri = ctx->triangle_count < mesh->triangle_count ? ctx->triangle_count : mesh->triangle_count;
     for (t = 0; t < ntri; t++) {
@@ -892,7 +962,16 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
         vi[0] = ix[0]; vi[1] = ix[1]; vi[2] = ix[2];
         if (vi[0] >= nv || vi[1] >= nv || vi[2] >= nv)
             continue;
-        if (memo) {
+        if (memo && ctx->memo_rows) {
+            unsigned c0 = ql__rows_code(ctx, memo, vi[0]), c1 = ql__rows_code(ctx, memo, vi[1]);
+            unsigned c2 = ql__rows_code(ctx, memo, vi[2]);
+            unsigned lo = c0 < c1 ? c0 : c1, hi = c0 ^ c1 ^ lo;
+            if (c2 < lo) lo = c2;
+            if (c2 > hi) hi = c2;
+            if ((lo >= 2u && hi <= ca) || lo >= cb)
+                continue;               /* wholly above or below the band */
+            side = 0;
+        } else if (memo) {
             side = ql__memo_side(ctx, memo, vi[0], y0, y1);
             if (side)
                 side &= ql__memo_side(ctx, memo, vi[1], y0, y1);
@@ -962,6 +1041,8 @@ void ql_draw_set_memo(ql_draw_ctx *ctx, uint8_t *memo, uint32_t bytes)
 {
     if (!ctx)
         return;
+    ctx->memo_rows = false;
+    ctx->memo_shift = 0;
     if (!memo || bytes < QL_DRAW_MEMO_BYTES(ctx->vertex_count) || ctx->verts) {
         ctx->memo = 0;
         ctx->memo_bytes = 0;
@@ -969,6 +1050,19 @@ void ql_draw_set_memo(ql_draw_ctx *ctx, uint8_t *memo, uint32_t bytes)
     }
     ctx->memo = memo;
     ctx->memo_bytes = QL_DRAW_MEMO_BYTES(ctx->vertex_count);
+    if (ctx->vertex_count && bytes >= QL_DRAW_MEMO_ROWS_BYTES(ctx->vertex_count)) {
+        /* a byte a vertex, kept for the frame: cleared once, here; rows in
+         * steps of g = 2^memo_shift, 253 g >= height + 4 */
+        uint32_t b;
+        unsigned sh = 0;
+        while ((253u << sh) < (uint32_t)ctx->vp.height + 4u)
+            sh++;
+        ctx->memo_rows = true;
+        ctx->memo_shift = (uint8_t)sh;
+        ctx->memo_bytes = ctx->vertex_count;
+        for (b = 0; b < ctx->memo_bytes; b++)
+            memo[b] = 0;
+    }
 }
 
 void ql_draw_set_cache(ql_draw_ctx *ctx, ql_draw_vertex *slots, uint32_t *tags, uint32_t count)

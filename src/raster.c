@@ -3743,8 +3743,8 @@ unsigned ql__raster_config(void)
 
 /* The bounding magnitude of a triangle's screen coordinates and the
  * winding it must have (-1 front only, 0 either). */
-static uint32_t ql__tri_big(const ql_raster_state *st, const ql_raster_vertex *v0,
-                            const ql_raster_vertex *v1, const ql_raster_vertex *v2, int *want)
+QL__ALWAYS_INLINE uint32_t ql__tri_big(const ql_raster_state *st, const ql_raster_vertex *v0,
+                              const ql_raster_vertex *v1, const ql_raster_vertex *v2, int *want)
 {
     /* Front = negative orientation (counter-clockwise on a y-down screen). */
     *want = st->cull_back ? -1 : 0;

@@ -112,8 +112,10 @@ static const uint16_t *g_gamma;
  * bands of changing heights (band_rows, 1, band_rows + 5, 3, ...) from
  * y0 = -3, 8 with a carry buffer scribbled on between bands (random bits
  * of random words, header and entries: other pixels may come out, never a
- * write outside the band).  Sets *writes to the pixels written (of one
- * drawing of each band). */
+ * write outside the band), 9 per-band work with the row memo (a byte a
+ * vertex) and the cache, 10 the row memo alone with the bands bottom to top,
+ * each drawn twice.  Sets *writes to the pixels written (of one drawing of
+ * each band). */
 static uint32_t g_scribble = 0x5C81BB1Eu;
 static uint8_t *render(const ql_draw_params *p, ql_format fmt, int dither, int band_rows,
                        int per_band, int w, int h, uint32_t *writes, int *guard_ok)
@@ -135,8 +137,11 @@ static uint8_t *render(const ql_draw_params *p, ql_format fmt, int dither, int b
     memset(verts, 0x77, sizeof *verts * nv);
     memcpy((uint8_t *)(verts + nv), &(uint32_t){ GUARD }, 4);
     memcpy((uint8_t *)(tris + nt), &(uint32_t){ GUARD }, 4);
-    uint8_t *memo = malloc(QL_DRAW_MEMO_BYTES(nv) + 1);
-    int carry = per_band >= 3, reverse = per_band == 5, twice = per_band == 5 || per_band == 6;
+    int rows_memo = per_band == 9 || per_band == 10;
+    size_t memo_n = rows_memo ? QL_DRAW_MEMO_ROWS_BYTES(nv) : QL_DRAW_MEMO_BYTES(nv);
+    uint8_t *memo = malloc(memo_n + 1);
+    int carry = per_band >= 3 && per_band <= 8, reverse = per_band == 5 || per_band == 10;
+    int twice = per_band == 5 || per_band == 6 || per_band == 10;
     int mixed = per_band == 7, scribble = per_band == 8;
     uint32_t carry_words = per_band == 4 ? QL_DRAW_CARRY_MIN : 65536u;
     uint32_t *craw = malloc(sizeof *craw * (carry_words + 2));
@@ -152,11 +157,14 @@ static uint8_t *render(const ql_draw_params *p, ql_format fmt, int dither, int b
     uint32_t *tags = malloc(sizeof *tags * 17);
     memset(&cache[16], 0x5A, sizeof cache[16]);
     tags[16] = GUARD;
-    memo[QL_DRAW_MEMO_BYTES(nv)] = 0xA5;
-    if (per_band == 2) {
-        ql_draw_set_memo(&ctx, memo, QL_DRAW_MEMO_BYTES(nv));
-        ql_draw_set_cache(&ctx, cache, tags, 16);
+    memo[memo_n] = 0xA5;
+    if (per_band == 2 || rows_memo) {
+        ql_draw_set_memo(&ctx, memo, (uint32_t)memo_n);
+        if (rows_memo && !QT_CHECK(ctx.memo_rows && ctx.memo == memo, "the row memo was taken"))
+            rows_memo = 0;
     }
+    if (per_band == 2 || per_band == 9)
+        ql_draw_set_cache(&ctx, cache, tags, 16);
     if (carry)
         ql_draw_set_carry(&ctx, craw + 1, carry_words);
     if (mixed) {
@@ -221,7 +229,7 @@ static uint8_t *render(const ql_draw_params *p, ql_format fmt, int dither, int b
         uint8_t pat[sizeof(ql_draw_vertex)];
         memset(pat, 0x5A, sizeof pat);
         *guard_ok = vraw[8] == GUARD && traw[0] == GUARD && g1 == GUARD && g2 == GUARD &&
-                    memo[QL_DRAW_MEMO_BYTES(nv)] == 0xA5 && tags[16] == GUARD &&
+                    memo[memo_n] == 0xA5 && tags[16] == GUARD &&
                     memcmp(&cache[16], pat, sizeof pat) == 0 && craw[0] == GUARD &&
                     craw[carry_words + 1] == GUARD;
     }
@@ -240,11 +248,13 @@ static void test_bands(const char *name, const ql_mesh *m, ql_vec3 eye)
 {
     static const ql_format fmts[] = { QL_FMT_RGB565, QL_FMT_RGB565_BE, QL_FMT_RGB888, QL_FMT_GRAY8 };
     static const int heights[] = { 1, 7, 16, 53 };
-    static const char *const pb_name[6] = {
+    static const char *const pb_name[8] = {
         "vertex buffer", "per-band work", "per-band work with memo and cache",
         "vertex buffer, carried set-ups", "vertex buffer, smallest carry buffer",
-        "vertex buffer, carry buffer, bands bottom to top and twice"
+        "vertex buffer, carry buffer, bands bottom to top and twice",
+        "per-band work with the row memo and cache", "per-band work, row memo, bands bottom to top and twice"
     };
+    static const int pb_mode[8] = { 0, 1, 2, 3, 4, 5, 9, 10 };
     ql_draw_carry_figures before = g_carry;
     uint32_t reused_sh[5] = { 0, 0, 0, 0, 0 };
     setup s;
@@ -272,8 +282,8 @@ static void test_bands(const char *name, const ql_mesh *m, ql_vec3 eye)
                 QT_CHECK(wfull > 500 && covered > 500, "the mesh is drawn (%u writes)", wfull);
                 for (hi = 0; hi < 4; hi++) {
                     int pb;
-                    for (pb = 0; pb < 6; pb++) {
-                        uint8_t *img = render(&p, fmts[f], d, heights[hi], pb, W, H, &w2, &gok);
+                    for (pb = 0; pb < 8; pb++) {
+                        uint8_t *img = render(&p, fmts[f], d, heights[hi], pb_mode[pb], W, H, &w2, &gok);
                         QT_CHECK(memcmp(img, full, (size_t)W * H * bpp) == 0,
                                  "shading %d format %d dither %d: %d-row bands (%s) differ from the full frame",
                                  sh, f, d, heights[hi], pb_name[pb]);
@@ -428,6 +438,43 @@ static void test_carry_lerp(const ql_mesh *m)
                 free(img);
             }
             free(full);
+        }
+    }
+    qt_end();
+}
+
+/* The row memo: its step on tall screens (one row up to 253, then powers
+ * of two), the 2-bit memo when the buffer is smaller, and tall frames of
+ * per-band work with it equal to the vertex buffer's. */
+static void test_rows_memo(const ql_mesh *m)
+{
+    static const int heights[3] = { 240, 600, 1100 };
+    static const unsigned shifts[3] = { 0, 2, 3 };
+    static uint8_t memo[QL_DRAW_MEMO_ROWS_BYTES(QL_SPHERE_VERTICES(64, 32))];
+    setup s;
+    ql_draw_params p;
+    ql_draw_ctx ctx;
+    int i, mode;
+    qt_case("row memo: steps of a row (up to 253 rows) or a power of two; per-band work with it == the vertex buffer on tall screens");
+    for (i = 0; i < 3; i++) {
+        make_setup(&s, V3(0, 0, 3), 5000, 120, heights[i]);
+        make_params(&p, &s, m, QL_SHADE_GOURAUD);
+        QT_CHECK(ql_draw_begin(&ctx, &p, 120, heights[i], NULL, 0, NULL, 0) == QL_DRAW_OK, "begin");
+        ql_draw_set_memo(&ctx, memo, QL_DRAW_MEMO_ROWS_BYTES(m->vertex_count));
+        QT_CHECK(ctx.memo_rows && ctx.memo_shift == shifts[i], "height %d: rows memo %d, shift %u (want %u)",
+                 heights[i], ctx.memo_rows, ctx.memo_shift, shifts[i]);
+        ql_draw_set_memo(&ctx, memo, QL_DRAW_MEMO_ROWS_BYTES(m->vertex_count) - 1u);
+        QT_CHECK(!ctx.memo_rows && ctx.memo == memo, "height %d: a byte short takes the 2-bit memo", heights[i]);
+        for (mode = 0; mode < 2; mode++) {
+            uint32_t wf, wb;
+            int gok, gok2;
+            uint8_t *full = render(&p, QL_FMT_RGB565, 0, heights[i], 0, 120, heights[i], &wf, &gok);
+            uint8_t *img = render(&p, QL_FMT_RGB565, 0, mode ? 7 : 16, mode ? 10 : 9, 120, heights[i], &wb, &gok2);
+            QT_CHECK(wf > 1000 && wb == wf && gok && gok2 && memcmp(img, full, (size_t)120 * heights[i] * 2) == 0,
+                     "height %d, %s: the frame differs (writes %u vs %u)", heights[i],
+                     mode ? "7-row bands bottom to top, twice" : "16-row bands with the cache", wb, wf);
+            free(full);
+            free(img);
         }
     }
     qt_end();
@@ -858,7 +905,11 @@ static void test_wild(void)
             dith = (n >> 7) & 1;
         }
         a = render(&p, fmt, dith, 5, 3 + ((n >> 4) & 1), 48, 40, &w1, &g1);
-        b = render(&p, fmt, dith, 40, 1 + (n & 1), 48, 40, &w2, &g2);
+        {
+            /* per-band work: plain, memo and cache, row memo and cache, row memo */
+            static const int pbm[4] = { 1, 2, 9, 10 };
+            b = render(&p, fmt, dith, 40, pbm[(n & 1) | ((n >> 7) & 2)], 48, 40, &w2, &g2);
+        }
         size_t bytes = (size_t)48 * 40 * ql_format_bytes(fmt);
         if (!QT_CHECK(g1 && g2 && w1 == w2 && memcmp(a, b, bytes) == 0,
                       "case %d: guards %d %d, writes %u %u, images %s", n, g1, g2, w1, w2,
@@ -934,6 +985,7 @@ int main(void)
     test_carry_layouts(&sphere, V3(0, 0, 3));
     test_carry_mesh_change();
     test_carry_lerp(&sphere);
+    test_rows_memo(&sphere);
     test_gouraud_prep("sphere 64x32", &sphere, V3(0, 0, 3));
     test_gouraud_prep("teapot", &ql_teapot, V3(0.5, 2.5, 7));
     test_bad_indices(&ql_teapot);

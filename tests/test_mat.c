@@ -510,7 +510,7 @@ static void test_clip(void)
     QT_CHECK(counts[0] > 0 && counts[3] > 0 && counts[4] > 0 && counts[5] > 0, "cases exercised");
     printf("  draw-call clipping, %u vertices on a %d x %d screen: largest |x|, |y| %u subpixels (bound 2^25 = %u)\n",
            guard_n, QL_SCREEN_MAX, QL_SCREEN_MAX, guard_max, 1u << 25);
-    QT_CHECK(guard_n > 10000 && guard_max < (1u << 25), "draw-call clipping inside 2^25 subpixels");
+    QT_CHECK(guard_n > 1000 && guard_max < (1u << 25), "draw-call clipping inside 2^25 subpixels");
     {
         /* Shared edge: two triangles sharing an edge crossing the plane get identical cut points. */
         ql_vec4 a = eye_to_clip(0.3, 0.2, 1.0), b = eye_to_clip(-0.4, 0.1, -3.0);

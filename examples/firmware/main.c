@@ -18,7 +18,7 @@
  * Configurations (the make file sets them per machine):
  *   FW_BAND_ROWS 8, FW_VERTEX_BUFFER 0: 16 KB RAM (microbit): 7.5 KB of
  *     band buffers, meshes const in flash, vertex work redone per band
- *     (with the draw call's 2-bit memo and a 64-slot vertex cache, 3 KB);
+ *     (with the draw call's row memo and a 32-slot vertex cache, 3.3 KB);
  *   FW_BAND_ROWS 16, FW_VERTEX_BUFFER 1: the per-frame vertex buffer.
  * The draw call promises the same pixels either way, so every platform
  * and configuration must print the same CRCs; the same file built for the
@@ -78,12 +78,17 @@ static ql_draw_tri tris[FW_MAX_TRIANGLES];
 static uint32_t carry[FW_CARRY_WORDS];
 #endif
 #else
-/* Per-band vertex work: a 2-bit-a-vertex memo (576 B) and a 64-slot
- * vertex cache (2.5 KB) kept across the bands of a frame. */
+/* Per-band vertex work: the row memo (a byte a vertex: each vertex's
+ * screen row, worked out once a frame; 2,112 B for meshes up to 2,112
+ * vertices, the teapot's 2,082 and the sphere's 1,986) and a 32-slot
+ * vertex cache (1.25 KB), both kept across the bands of a frame.  (64
+ * slots would save 1% of a frame but leave the 16 KB part too little
+ * stack: a draw call and its callers take up to 2.7 KB.) */
 #ifndef FW_CACHE_SLOTS
-#define FW_CACHE_SLOTS 64u
+#define FW_CACHE_SLOTS 32u
 #endif
-static uint8_t memo[QL_DRAW_MEMO_BYTES(FW_MAX_VERTICES)];
+#define FW_MEMO_VERTICES 2112u
+static uint8_t memo[QL_DRAW_MEMO_ROWS_BYTES(FW_MEMO_VERTICES)];
 static ql_draw_vertex cache_slots[FW_CACHE_SLOTS];
 static uint32_t cache_tags[FW_CACHE_SLOTS];
 #endif
@@ -97,6 +102,7 @@ typedef struct {
     uint64_t    flush_ticks;
     int         measure_stack;
     uint32_t    stack_max;
+    uint32_t    stack_total;    /* the deepest stack below the top of RAM (the draw call's callers too) */
 } app_state;
 
 static app_state app;
@@ -156,7 +162,7 @@ static void bus_delay(void *user, uint32_t ms)
 #if defined(__GNUC__) && defined(QL_FW)
 /* Paint the stack below the caller with a pattern, run ql_draw_band, and
  * find the deepest word it touched. */
-extern uint32_t _ebss[];
+extern uint32_t _ebss[], _estack[];
 #define PAINT 0xA5C3A5C3u
 static uint32_t *stack_pointer(void)
 {
@@ -169,10 +175,11 @@ static uint32_t *stack_pointer(void)
     return (uint32_t *)sp;
 }
 
-__attribute__((noinline)) static uint32_t draw_band_measured(const ql_draw_ctx *c, const ql_band *b)
+__attribute__((noinline)) static uint32_t draw_band_measured(const ql_draw_ctx *c, const ql_band *b,
+                                                             uint32_t *total)
 {
     /* leave 16 words below our own frame untouched */
-    uint32_t *top = stack_pointer() - 16, *lo = _ebss + 16, *p;
+    uint32_t *top = stack_pointer() - 16, *lo = _ebss + 16, *p, d;
     if (top - lo > 4096)
         lo = top - 4096;                /* 16 KB is plenty for a draw call */
     for (p = lo; p < top; p++)
@@ -181,7 +188,9 @@ __attribute__((noinline)) static uint32_t draw_band_measured(const ql_draw_ctx *
     for (p = lo; p < top && *p == PAINT; p++)
         ;
     /* bytes below this function's frame used by ql_draw_band and its callees */
-    return (uint32_t)((uintptr_t)top - (uintptr_t)p) + 64u;
+    d = (uint32_t)((uintptr_t)top - (uintptr_t)p) + 64u;
+    *total = (uint32_t)((uintptr_t)_estack - (uintptr_t)top) + d;
+    return d;
 }
 #endif
 
@@ -190,9 +199,11 @@ static void render(void *user, const ql_band *band)
     app_state *a = user;
 #if defined(__GNUC__) && defined(QL_FW)
     if (a->measure_stack) {
-        uint32_t d = draw_band_measured(&a->draw, band);
+        uint32_t total, d = draw_band_measured(&a->draw, band, &total);
         if (d > a->stack_max)
             a->stack_max = d;
+        if (total > a->stack_total)
+            a->stack_total = total;
         return;
     }
 #endif
@@ -275,7 +286,7 @@ static int frame(const char *name, qls_scene_id id, const ql_mesh *mesh, unsigne
         app.pixel_bytes = 0;
         app.flush_ticks = 0;
         app.measure_stack = pass;
-        app.stack_max = 0;
+        app.stack_max = app.stack_total = 0;
         t0 = now();
 #if FW_VERTEX_BUFFER
         rc = ql_draw_begin(&app.draw, &dp, W, H, verts, FW_MAX_VERTICES, tris, FW_MAX_TRIANGLES);
@@ -320,9 +331,9 @@ static int frame(const char *name, qls_scene_id id, const ql_mesh *mesh, unsigne
         }
 #ifdef QL_FW
         if (pass == 1)
-            OUT("@ stack.%s.%s %lu0\nstack %s.%s: deepest ql_draw_band %lu bytes\n", name,
-                sname, (unsigned long)app.stack_max, name, sname,
-                (unsigned long)app.stack_max);
+            OUT("@ stack.%s.%s %lu0\nstack %s.%s: deepest ql_draw_band %lu bytes, %lu with its callers\n",
+                name, sname, (unsigned long)app.stack_max, name, sname,
+                (unsigned long)app.stack_max, (unsigned long)app.stack_total);
 #else
         break;
 #endif

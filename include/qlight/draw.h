@@ -132,8 +132,10 @@ typedef struct {
     bool            mvp_small, model_small;   /* internal: fast exact transform rows */
     bool            mvp_tiny, model_tiny;     /* internal: 32-bit-only rows (elements < 64) */
     ql_split16      mvp_split[16], model_split[12];   /* internal */
-    uint8_t        *memo;         /* per-band work: 2 bits a vertex, or NULL */
+    uint8_t        *memo;         /* per-band work: 2 bits a vertex (or a byte: memo_rows), or NULL */
     uint32_t        memo_bytes;
+    bool            memo_rows;    /* internal: memo keeps each vertex's screen row for the frame */
+    uint8_t         memo_shift;   /* internal: rows per memo step, log2 */
     ql_draw_vertex *cache;        /* per-band work: vertex cache, or NULL */
     uint32_t       *cache_tags;   /* vertex number + 1 per slot (0 = empty) */
     uint32_t        cache_mask;   /* slots - 1 */
@@ -187,14 +189,26 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band);
 
 /* Bytes of the per-band memo for a mesh of n vertices (2 bits a vertex). */
 #define QL_DRAW_MEMO_BYTES(n) (((n) + 3u) / 4u)
+/* Bytes of the frame-long row memo for a mesh of n vertices (a byte a vertex). */
+#define QL_DRAW_MEMO_ROWS_BYTES(n) (n)
 
 /**
- * Give per-band vertex work a small scratch buffer (2 bits a vertex:
- * QL_DRAW_MEMO_BYTES(vertex_count) bytes, 500 for the 64 x 32 sphere) in
- * which each band remembers which vertices lie wholly above or below it,
- * so the band test runs once per vertex instead of once per triangle
- * corner.  Optional (NULL or too small: none); same pixels either way.
- * Call after ql_draw_begin; the buffer must stay valid while drawing.
+ * Give per-band vertex work a small scratch buffer in which the bands
+ * remember which vertices lie wholly above or below them, so a band tests
+ * each vertex once instead of once per triangle corner.  Two sizes:
+ *  - QL_DRAW_MEMO_BYTES(vertex_count) bytes (2 bits a vertex, 497 for the
+ *    64 x 32 sphere): each band works its vertices out again;
+ *  - QL_DRAW_MEMO_ROWS_BYTES(vertex_count) bytes or more (a byte a vertex,
+ *    1,986 for the sphere): each vertex's screen row (in steps of one row
+ *    up to 253 rows, of a power of two rows on taller screens) is worked
+ *    out once a frame, by the first band that needs it, and every band
+ *    then sorts a triangle out with three byte compares.  The mesh's
+ *    positions must not change during the frame (as for the vertex cache).
+ * Optional (NULL or too small: none); the same pixels either way (a
+ * vertex is only ever taken for above or below a band with two rows to
+ * spare).  Call after ql_draw_begin (which forgets it; ql_draw_set_memo
+ * clears the buffer); the buffer must stay valid while drawing, and
+ * ql_draw_band writes to it.
  */
 void ql_draw_set_memo(ql_draw_ctx *ctx, uint8_t *memo, uint32_t bytes);
 
