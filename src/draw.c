@@ -901,11 +901,36 @@ static inline unsigned ql__rows_code(const ql_draw_ctx *c, uint8_t *memo, uint32
     return code ? code : ql__rows_fill(c, memo, v);
 }
 
+/* The row memo's entry of run r of QL_DRAW_MEMO_RUN triangles (two bytes
+ * after the vertices' entries: the least and the greatest entry of the
+ * vertices of its drawable triangles; a run with none reads as above
+ * every band, 255 and 0), filled on a miss from the first ntri triangles
+ * of vertices below nv: the bounds of every triangle in it. */
+static QL_NOINLINE void ql__rows_run(const ql_draw_ctx *c, uint8_t *memo, uint8_t *run, uint32_t r,
+                                     uint32_t ntri, uint32_t nv)
+{
+    const ql_index *ix = c->p.mesh->indices;
+    uint32_t t = r * QL_DRAW_MEMO_RUN, te = ntri - t < QL_DRAW_MEMO_RUN ? ntri : t + QL_DRAW_MEMO_RUN;
+    unsigned lo = 255u, hi = 0u, k;
+    for (; t < te; t++) {
+        const ql_index *p = ix + 3u * t;
+        if (p[0] >= nv || p[1] >= nv || p[2] >= nv)
+            continue;
+        for (k = 0; k < 3; k++) {
+            unsigned code = ql__rows_code(c, memo, p[k]);
+            if (code < lo) lo = code;
+            if (code > hi) hi = code;
+        }
+    }
+    run[0] = (uint8_t)lo;
+    run[1] = (uint8_t)hi;
+}
+
 uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
 {
     const ql_mesh *mesh;
     ql__band_job j;
-    uint8_t *memo;
+    uint8_t *memo, *runs = 0;
     uint32_t t, px = 0, nv, ntri, ca = 0, cb = 0;
     int32_t y0, y1;
     if (!ql__band_ok(ctx, band) || !ctx->visible || band->rows < 1)
@@ -952,6 +977,7 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
         int32_t g = (int32_t)1 << ctx->memo_shift;
         ca = y0 - 2 >= g ? (uint32_t)((y0 - 2) >> ctx->memo_shift) + 1u : 1u;
         cb = (((uint32_t)y1 + 1u + (uint32_t)g) >> ctx->memo_shift) + 2u;   /* ceil((y1 + 2) / g) + 2; y1 >= 1 */
+        runs = memo + ctx->vertex_count;
     }
     ntri = ctx->triangle_count < mesh->triangle_count ? ctx->triangle_count : mesh->triangle_count;
     for (t = 0; t < ntri; t++) {
@@ -959,6 +985,16 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
         uint32_t vi[3];
         ql_draw_vertex d[3];
         unsigned k, side = 3u;
+        if (runs && (t & (QL_DRAW_MEMO_RUN - 1u)) == 0) {
+            /* a run of triangles wholly above or below the band: pass it over */
+            uint8_t *run = runs + 2u * (t / QL_DRAW_MEMO_RUN);
+            if (run[0] == 0)
+                ql__rows_run(ctx, memo, run, t / QL_DRAW_MEMO_RUN, ntri, nv);
+            if ((run[0] >= 2u && run[1] <= ca) || run[0] >= cb) {
+                t += QL_DRAW_MEMO_RUN - 1u;
+                continue;
+            }
+        }
         vi[0] = ix[0]; vi[1] = ix[1]; vi[2] = ix[2];
         if (vi[0] >= nv || vi[1] >= nv || vi[2] >= nv)
             continue;
@@ -1050,16 +1086,16 @@ void ql_draw_set_memo(ql_draw_ctx *ctx, uint8_t *memo, uint32_t bytes)
     }
     ctx->memo = memo;
     ctx->memo_bytes = QL_DRAW_MEMO_BYTES(ctx->vertex_count);
-    if (ctx->vertex_count && bytes >= QL_DRAW_MEMO_ROWS_BYTES(ctx->vertex_count)) {
-        /* a byte a vertex, kept for the frame: cleared once, here; rows in
-         * steps of g = 2^memo_shift, 253 g >= height + 4 */
+    if (ctx->vertex_count && bytes >= QL_DRAW_MEMO_ROWS_BYTES(ctx->vertex_count, ctx->triangle_count)) {
+        /* a byte a vertex and two a run, kept for the frame: cleared once,
+         * here; rows in steps of g = 2^memo_shift, 253 g >= height + 4 */
         uint32_t b;
         unsigned sh = 0;
         while ((253u << sh) < (uint32_t)ctx->vp.height + 4u)
             sh++;
         ctx->memo_rows = true;
         ctx->memo_shift = (uint8_t)sh;
-        ctx->memo_bytes = ctx->vertex_count;
+        ctx->memo_bytes = QL_DRAW_MEMO_ROWS_BYTES(ctx->vertex_count, ctx->triangle_count);
         for (b = 0; b < ctx->memo_bytes; b++)
             memo[b] = 0;
     }

@@ -138,7 +138,7 @@ static uint8_t *render(const ql_draw_params *p, ql_format fmt, int dither, int b
     memcpy((uint8_t *)(verts + nv), &(uint32_t){ GUARD }, 4);
     memcpy((uint8_t *)(tris + nt), &(uint32_t){ GUARD }, 4);
     int rows_memo = per_band == 9 || per_band == 10;
-    size_t memo_n = rows_memo ? QL_DRAW_MEMO_ROWS_BYTES(nv) : QL_DRAW_MEMO_BYTES(nv);
+    size_t memo_n = rows_memo ? QL_DRAW_MEMO_ROWS_BYTES(nv, nt) : QL_DRAW_MEMO_BYTES(nv);
     uint8_t *memo = malloc(memo_n + 1);
     int carry = per_band >= 3 && per_band <= 8, reverse = per_band == 5 || per_band == 10;
     int twice = per_band == 5 || per_band == 6 || per_band == 10;
@@ -450,7 +450,7 @@ static void test_rows_memo(const ql_mesh *m)
 {
     static const int heights[3] = { 240, 600, 1100 };
     static const unsigned shifts[3] = { 0, 2, 3 };
-    static uint8_t memo[QL_DRAW_MEMO_ROWS_BYTES(QL_SPHERE_VERTICES(64, 32))];
+    static uint8_t memo[QL_DRAW_MEMO_ROWS_BYTES(QL_SPHERE_VERTICES(64, 32), QL_SPHERE_TRIANGLES(64, 32))];
     setup s;
     ql_draw_params p;
     ql_draw_ctx ctx;
@@ -460,10 +460,10 @@ static void test_rows_memo(const ql_mesh *m)
         make_setup(&s, V3(0, 0, 3), 5000, 120, heights[i]);
         make_params(&p, &s, m, QL_SHADE_GOURAUD);
         QT_CHECK(ql_draw_begin(&ctx, &p, 120, heights[i], NULL, 0, NULL, 0) == QL_DRAW_OK, "begin");
-        ql_draw_set_memo(&ctx, memo, QL_DRAW_MEMO_ROWS_BYTES(m->vertex_count));
+        ql_draw_set_memo(&ctx, memo, QL_DRAW_MEMO_ROWS_BYTES(m->vertex_count, m->triangle_count));
         QT_CHECK(ctx.memo_rows && ctx.memo_shift == shifts[i], "height %d: rows memo %d, shift %u (want %u)",
                  heights[i], ctx.memo_rows, ctx.memo_shift, shifts[i]);
-        ql_draw_set_memo(&ctx, memo, QL_DRAW_MEMO_ROWS_BYTES(m->vertex_count) - 1u);
+        ql_draw_set_memo(&ctx, memo, QL_DRAW_MEMO_ROWS_BYTES(m->vertex_count, m->triangle_count) - 1u);
         QT_CHECK(!ctx.memo_rows && ctx.memo == memo, "height %d: a byte short takes the 2-bit memo", heights[i]);
         for (mode = 0; mode < 2; mode++) {
             uint32_t wf, wb;

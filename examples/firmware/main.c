@@ -18,7 +18,7 @@
  * Configurations (the make file sets them per machine):
  *   FW_BAND_ROWS 8, FW_VERTEX_BUFFER 0: 16 KB RAM (microbit): 7.5 KB of
  *     band buffers, meshes const in flash, vertex work redone per band
- *     (with the draw call's row memo and a 32-slot vertex cache, 3.3 KB);
+ *     (with the draw call's row memo and a 32-slot vertex cache, 3.8 KB);
  *   FW_BAND_ROWS 16, FW_VERTEX_BUFFER 1: the per-frame vertex buffer.
  * The draw call promises the same pixels either way, so every platform
  * and configuration must print the same CRCs; the same file built for the
@@ -78,9 +78,10 @@ static ql_draw_tri tris[FW_MAX_TRIANGLES];
 static uint32_t carry[FW_CARRY_WORDS];
 #endif
 #else
-/* Per-band vertex work: the row memo (a byte a vertex: each vertex's
- * screen row, worked out once a frame; 2,112 B for meshes up to 2,112
- * vertices, the teapot's 2,082 and the sphere's 1,986) and a 32-slot
+/* Per-band vertex work: the row memo (a byte a vertex and two a run of 16
+ * triangles: each vertex's screen row and each run's rows, worked out once
+ * a frame; 2,624 B for meshes up to 2,112 vertices and 4,096 triangles, the
+ * teapot's 2,082 and 4,032, the sphere's 1,986 and 3,968) and a 32-slot
  * vertex cache (1.25 KB), both kept across the bands of a frame.  (64
  * slots would save 1% of a frame but leave the 16 KB part too little
  * stack: a draw call and its callers take up to 2.7 KB.) */
@@ -88,7 +89,7 @@ static uint32_t carry[FW_CARRY_WORDS];
 #define FW_CACHE_SLOTS 32u
 #endif
 #define FW_MEMO_VERTICES 2112u
-static uint8_t memo[QL_DRAW_MEMO_ROWS_BYTES(FW_MEMO_VERTICES)];
+static uint8_t memo[QL_DRAW_MEMO_ROWS_BYTES(FW_MEMO_VERTICES, FW_MAX_TRIANGLES)];
 static ql_draw_vertex cache_slots[FW_CACHE_SLOTS];
 static uint32_t cache_tags[FW_CACHE_SLOTS];
 #endif

@@ -189,8 +189,10 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band);
 
 /* Bytes of the per-band memo for a mesh of n vertices (2 bits a vertex). */
 #define QL_DRAW_MEMO_BYTES(n) (((n) + 3u) / 4u)
-/* Bytes of the frame-long row memo for a mesh of n vertices (a byte a vertex). */
-#define QL_DRAW_MEMO_ROWS_BYTES(n) (n)
+/* Bytes of the frame-long row memo for a mesh of nv vertices and nt
+ * triangles: a byte a vertex and two a run of QL_DRAW_MEMO_RUN triangles. */
+#define QL_DRAW_MEMO_RUN 16u
+#define QL_DRAW_MEMO_ROWS_BYTES(nv, nt) ((nv) + 2u * (((nt) + QL_DRAW_MEMO_RUN - 1u) / QL_DRAW_MEMO_RUN))
 
 /**
  * Give per-band vertex work a small scratch buffer in which the bands
@@ -198,12 +200,14 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band);
  * each vertex once instead of once per triangle corner.  Two sizes:
  *  - QL_DRAW_MEMO_BYTES(vertex_count) bytes (2 bits a vertex, 497 for the
  *    64 x 32 sphere): each band works its vertices out again;
- *  - QL_DRAW_MEMO_ROWS_BYTES(vertex_count) bytes or more (a byte a vertex,
- *    1,986 for the sphere): each vertex's screen row (in steps of one row
- *    up to 253 rows, of a power of two rows on taller screens) is worked
- *    out once a frame, by the first band that needs it, and every band
- *    then sorts a triangle out with three byte compares.  The mesh's
- *    positions must not change during the frame (as for the vertex cache).
+ *  - QL_DRAW_MEMO_ROWS_BYTES(vertex_count, triangle_count) bytes or more
+ *    (a byte a vertex and two a run of 16 triangles: 2,482 for the sphere):
+ *    each vertex's screen row (in steps of one row up to 253 rows, of a
+ *    power of two rows on taller screens) and each run's range of rows are
+ *    worked out once a frame, by the first band that needs them; a band
+ *    then passes over the runs that cannot reach it and sorts the other
+ *    triangles out with three byte compares.  The mesh's positions and
+ *    indices must not change during the frame (as for the vertex cache).
  * Optional (NULL or too small: none); the same pixels either way (a
  * vertex is only ever taken for above or below a band with two rows to
  * spare).  Call after ql_draw_begin (which forgets it; ql_draw_set_memo
