@@ -107,9 +107,9 @@ static bool ql__xform_t(const ql__split *m, unsigned rows, const ql_vec3 *pp, in
     return ql__xform_rows(m, rows, 4, pp, out);
 }
 
-static void ql__vpos(const ql_draw_ctx *c, uint32_t vi, ql_vec4 *clip, ql_draw_vertex *out)
+/* The clip-space position of *pp and its outcode (out->clip). */
+static inline void ql__vpos_clip(const ql_draw_ctx *c, const ql_vec3 *pp, ql_vec4 *qo, ql_draw_vertex *out)
 {
-    const ql_vec3 *pp = &c->p.mesh->positions[vi];
     int32_t t[4];
     ql_vec4 q;
     if (QL__TINY_ROWS && c->mvp_tiny && ql__xform_t(c->mvp_split, 4, pp, t)) {
@@ -126,6 +126,13 @@ static void ql__vpos(const ql_draw_ctx *c, uint32_t vi, ql_vec4 *clip, ql_draw_v
         q.w = ql__row4(c->mvp.m[3], p.x, p.y, p.z, fast);
     }
     out->clip = (uint8_t)ql__outcode(q);
+    *qo = q;
+}
+
+static void ql__vpos(const ql_draw_ctx *c, uint32_t vi, ql_vec4 *clip, ql_draw_vertex *out)
+{
+    ql_vec4 q;
+    ql__vpos_clip(c, &c->p.mesh->positions[vi], &q, out);
     if (out->clip == 0) {
         ql_screen_pos s = ql_viewport_map(&c->vp, q);
         out->x = s.x;
@@ -650,26 +657,19 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
 /* Division-free test: 1 when the vertex projects at least 2 rows above
  * band row y0, 2 when at least 2 rows below row y1, 0 otherwise (or w <= 0). */
 /* The clip-space y and w of the vertex at *pp (the rows ql__vpos
- * computes, the same bits); false when they tell nothing of its screen row
- * (w <= 0, or a saturated value). */
+ * computes, the same bits); false when they do not place its triangles
+ * (w <= 0, a saturated value, or outside a clip plane: a clipped
+ * triangle's pieces are made in clip space, where Q16 rounding near a
+ * small w moves them by many rows, so the band tests leave such triangles
+ * to every band, as the per-frame vertex pass does). */
 static bool ql__vertex_yw(const ql_draw_ctx *c, const ql_vec3 *pp, ql_fix *yc_out, ql_fix *w_out)
 {
-    ql_vec3 p = *pp;
-    const ql_mat4 *m = &c->mvp;
-    int32_t t[2];
-    ql_fix yc, w;
-    /* rows 1 and 3 (y and w), the split of p shared */
-    if (QL__TINY_ROWS && c->mvp_tiny && ql__xform_rows(c->mvp_split + 4, 2, 8, pp, t)) {
-        yc = t[0];
-        w = t[1];
-    } else {
-        bool fast = c->mvp_small && ql__p_small(p);
-        yc = ql__row4(m->m[1], p.x, p.y, p.z, fast);
-        w = ql__row4(m->m[3], p.x, p.y, p.z, fast);
-    }
-    *yc_out = yc;
-    *w_out = w;
-    return !(w <= 0 || yc == QL_FIX_MAX || yc == QL_FIX_MIN || w == QL_FIX_MAX);
+    ql_vec4 q;
+    ql_draw_vertex d;
+    ql__vpos_clip(c, pp, &q, &d);
+    *yc_out = q.y;
+    *w_out = q.w;
+    return d.clip == 0 && !(q.w <= 0 || q.y == QL_FIX_MAX || q.y == QL_FIX_MIN || q.w == QL_FIX_MAX);
 }
 
 static unsigned ql__band_side(const ql_draw_ctx *c, const ql_vec3 *pp, int32_t y0, int32_t y1)
@@ -964,7 +964,13 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band)
             j.bv.cy = ql__carry_band(ctx->carry, ctx->carry_words, ctx, &j.bv, (unsigned)j.st.shading);
         return ql__band_buffered(&j);
     }
-    /* Per-band vertex work. */
+    /* Per-band vertex work.  The band tests take the band's rows clamped
+     * to [-4, height + 4] (rows off the screen are never drawn; 2 (y +- 2)
+     * then stays far inside int32). */
+    if (y0 < -4)
+        y0 = -4;
+    if (y1 > ctx->vp.height + 4)
+        y1 = ctx->vp.height + 4;
     memo = ctx->memo;
     if (memo && !ctx->memo_rows) {
         uint32_t b;

@@ -480,6 +480,110 @@ static void test_rows_memo(const ql_mesh *m)
     qt_end();
 }
 
+/* Triangles with a vertex just in front of a near plane at a small w: their
+ * clipped pieces are made in clip space, where a rounding step moves a
+ * piece by many rows on a tall screen, so per-band work (every memo) must
+ * not sort them out by their vertices' rows (found in review: per-band
+ * work missed pixels of these three).  Also a band of INT32_MAX rows
+ * through every band test (its row limits once overflowed). */
+static uint32_t one_tri_draw(const ql_draw_params *p, int w, int h, int rows, int mode, uint16_t *img)
+{
+    static ql_draw_vertex v[3];
+    static ql_draw_tri t[8];
+    static uint8_t memo[64];
+    static uint16_t px[16 * 8], dp[16 * 8];
+    ql_draw_ctx c;
+    uint32_t n = 0;
+    int y;
+    if (mode == 0)
+        (void)ql_draw_begin(&c, p, w, h, v, 3, t, 8);
+    else
+        (void)ql_draw_begin(&c, p, w, h, NULL, 0, NULL, 0);
+    if (mode == 2)
+        ql_draw_set_memo(&c, memo, QL_DRAW_MEMO_BYTES(3));
+    if (mode == 3)
+        ql_draw_set_memo(&c, memo, QL_DRAW_MEMO_ROWS_BYTES(3, 1));
+    for (y = 0; y < h; y += rows) {
+        ql_band b;
+        ql_rgb k = { 0, 0, 0 };
+        int r = h - y < rows ? h - y : rows;
+        ql_band_init(&b, QL_FMT_RGB565, w, h, y, r, px, dp);
+        ql_band_clear(&b, k, QL_DEPTH_FAR);
+        n += ql_draw_band(&c, &b);
+        memcpy(img + (size_t)y * w, px, sizeof(uint16_t) * (size_t)w * r);
+    }
+    return n;
+}
+
+static void test_near_small_w(void)
+{
+    static const struct { int h; int32_t c; ql_vec3 v[3]; } cases[] = {
+        { 1000, 40, { { 3, 9, 16 }, { -367, 246, 431 }, { -20, 108, 189 } } },
+        { 1000, 40, { { -7, -13, 17 }, { -182, -421, 546 }, { 726, -783, 1017 } } },
+        { 32767, 1310, { { -199, -155, 314 }, { 5738, -9387, 19003 }, { -24469, -15264, 30896 } } },
+    };
+    static ql_vec3 pos[3], nrm[3];
+    static ql_index idx[3] = { 0, 1, 2 };
+    ql_mesh m = { pos, nrm, idx, 3, 1 };
+    ql_mat4 pp;
+    ql_draw_params p;
+    ql_scene sc;
+    ql_material mat;
+    unsigned i, mode;
+    qt_case("per-band work: triangles clipped at a small w, and bands of saturated heights, as the vertex buffer draws them");
+    memset(&sc, 0, sizeof sc);
+    memset(&mat, 0, sizeof mat);
+    sc.ambient.r = sc.ambient.g = sc.ambient.b = QL_FIX_ONE;
+    mat.diffuse.r = mat.diffuse.g = mat.diffuse.b = QL_FIX_ONE;
+    mat.ka = QL_FIX_ONE;
+    for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        int h = cases[i].h;
+        uint16_t *ref = calloc((size_t)16 * h, 2), *img = calloc((size_t)16 * h, 2);
+        uint32_t n0, n;
+        memcpy(pos, cases[i].v, sizeof pos);
+        ql_mat4_identity(&pp);
+        pp.m[2][2] = 65536; pp.m[2][3] = -cases[i].c; pp.m[3][2] = 65536; pp.m[3][3] = 0;
+        memset(&p, 0, sizeof p);
+        p.mesh = &m; p.proj = &pp; p.scene = &sc; p.material = &mat;
+        p.shading = QL_SHADE_FLAT; p.flags = QL_DRAW_NO_CULL; p.bound_radius = -1;
+        n0 = one_tri_draw(&p, 16, h, 8, 0, ref);
+        QT_CHECK(n0 > 0, "case %u: the vertex buffer draws the piece (%u)", i, n0);
+        for (mode = 1; mode < 4; mode++) {
+            n = one_tri_draw(&p, 16, h, 8, (int)mode, img);
+            QT_CHECK(n == n0 && memcmp(img, ref, (size_t)16 * h * 2) == 0,
+                     "case %u, per-band work %s: %u writes, vertex buffer %u", i,
+                     mode == 1 ? "without a memo" : mode == 2 ? "with the 2-bit memo" : "with the row memo", n, n0);
+        }
+        free(ref);
+        free(img);
+    }
+    {
+        /* saturated band heights: every band test, no overflow (UBSan) */
+        static ql_vec3 tp[3] = { { 0, 0, 0 }, { 65536, 0, 0 }, { 0, 65536, 0 } };
+        static ql_index ti[3] = { 0, 2, 1 };
+        static uint16_t px[8 * 8], dp[8 * 8];
+        static uint8_t memo[16];
+        ql_mesh tm = { tp, nrm, ti, 3, 1 };
+        ql_draw_ctx c;
+        ql_band b;
+        uint32_t want = 0, got;
+        memset(&p, 0, sizeof p);
+        p.mesh = &tm; p.scene = &sc; p.material = &mat;
+        p.shading = QL_SHADE_FLAT; p.flags = QL_DRAW_NO_CULL; p.bound_radius = -1;
+        for (mode = 0; mode < 3; mode++) {
+            (void)ql_draw_begin(&c, &p, 8, 8, NULL, 0, NULL, 0);
+            if (mode == 1) ql_draw_set_memo(&c, memo, QL_DRAW_MEMO_BYTES(3));
+            if (mode == 2) ql_draw_set_memo(&c, memo, QL_DRAW_MEMO_ROWS_BYTES(3, 1));
+            ql_band_init(&b, QL_FMT_RGB565, 8, 8, 0, 8, px, dp);
+            if (mode == 0) want = ql_draw_band(&c, &b);
+            b.rows = INT32_MAX;
+            got = ql_draw_band(&c, &b);
+            QT_CHECK(got == want && want > 0, "mode %u: a band of INT32_MAX rows: %u writes (want %u)", mode, got, want);
+        }
+    }
+    qt_end();
+}
+
 static void test_carry_mesh_change(void)
 {
     static ql_vec3 pos[QL_SPHERE_VERTICES(32, 16)], nrm[QL_SPHERE_VERTICES(32, 16)];
@@ -986,6 +1090,7 @@ int main(void)
     test_carry_mesh_change();
     test_carry_lerp(&sphere);
     test_rows_memo(&sphere);
+    test_near_small_w();
     test_gouraud_prep("sphere 64x32", &sphere, V3(0, 0, 3));
     test_gouraud_prep("teapot", &ql_teapot, V3(0.5, 2.5, 7));
     test_bad_indices(&ql_teapot);

@@ -210,7 +210,8 @@ uint32_t ql_draw_band(const ql_draw_ctx *ctx, const ql_band *band);
  *    indices must not change during the frame (as for the vertex cache).
  * Optional (NULL or too small: none); the same pixels either way (a
  * vertex is only ever taken for above or below a band with two rows to
- * spare).  Call after ql_draw_begin (which forgets it; ql_draw_set_memo
+ * spare, and only when it lies inside every clip plane: a clipped
+ * triangle is drawn on every band).  Call after ql_draw_begin (which forgets it; ql_draw_set_memo
  * clears the buffer); the buffer must stay valid while drawing, and
  * ql_draw_band writes to it.
  */
