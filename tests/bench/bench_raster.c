@@ -44,7 +44,8 @@
  * --profile-phong-sphere N: render N frames of the Phong sphere at 240x240
  * (RGB565 BE, ql_shade) and nothing else, for `make bench-raster-profile`
  * (callgrind); --profile-prepared-sphere N the same with params.prep
- * (ql_shade_fast); --profile-gouraud-teapot N the Gouraud teapot at 320x240
+ * (ql_shade_fast); --profile-gouraud-sphere N the Gouraud sphere;
+ * --profile-gouraud-teapot N the Gouraud teapot at 320x240
  * (--profile-prepared-gouraud-teapot N: with params.prep).  --quick: fewer, shorter samples.
  *
  * Nothing here asserts on time; not part of `make test`.
@@ -721,13 +722,15 @@ int main(int argc, char **argv)
             return profile("sphere", 240, 240, MODE_PHONG_PREP, strtol(argv[++i], NULL, 10));
         else if (strcmp(argv[i], "--profile-prepared-teapot") == 0 && i + 1 < argc)
             return profile("teapot", 320, 240, MODE_PHONG_PREP, strtol(argv[++i], NULL, 10));
+        else if (strcmp(argv[i], "--profile-gouraud-sphere") == 0 && i + 1 < argc)
+            return profile("sphere", 240, 240, MODE_GOURAUD, strtol(argv[++i], NULL, 10));
         else if (strcmp(argv[i], "--profile-gouraud-teapot") == 0 && i + 1 < argc)
             return profile("teapot", 320, 240, MODE_GOURAUD, strtol(argv[++i], NULL, 10));
         else if (strcmp(argv[i], "--profile-prepared-gouraud-teapot") == 0 && i + 1 < argc)
             return profile("teapot", 320, 240, MODE_GOURAUD_PREP, strtol(argv[++i], NULL, 10));
         else {
             fprintf(stderr, "usage: %s [--stack FILE] [--quick] [--profile-phong-sphere N] "
-                    "[--profile-prepared-sphere N] [--profile-gouraud-teapot N] "
+                    "[--profile-prepared-sphere N] [--profile-gouraud-sphere N] [--profile-gouraud-teapot N] "
                     "[--profile-prepared-gouraud-teapot N]\n",
                     argv[0]);
             return 2;

@@ -90,9 +90,13 @@ printf 'root:x:0:\nspi:x:123:\ngpio:x:124:\n' > "$I/etc/group"
 (cd "$I" && find . | busybox cpio -o -H newc 2>/dev/null | gzip -1 > "$OUT/initramfs.gz") || die "cpio failed"
 
 ACCEL=tcg
+# One virtual CPU (QLVM_SMP to change it): with two, a clean-clone CI run on
+# a 2-core host once hung in the guest (CPU 0's timer wakeups stopped, RCU
+# stall, init soft-locked on CPU 1 until the 240 s timeout); one CPU passed
+# every run, under two host busy loops too (18-19 s).
 echo "linux-vm: booting (qemu $ACCEL, spidev.bufsiz=$BUFSIZ)"
 tb=$(date +%s)
-timeout 240 qemu-system-x86_64 -M q35 -accel $ACCEL -cpu max -smp 2 -m 768 -nographic -no-reboot \
+timeout 240 qemu-system-x86_64 -M q35 -accel $ACCEL -cpu max -smp ${QLVM_SMP:-1} -m 768 -nographic -no-reboot \
   -kernel "$VMLINUZ" -initrd "$OUT/initramfs.gz" \
   -append "console=ttyS0 quiet loglevel=4 panic=-1 rdinit=/init spidev.bufsiz=$BUFSIZ" > "$OUT/vm.log" 2>&1
 qrc=$?
