@@ -110,15 +110,18 @@ static int parse_int(const char *flag, const char *val, long lo, long hi, long *
 static int parse_size(const char *val, int *w, int *h)
 {
     char *end;
+    const char *hs;
     long a, b;
     errno = 0;
     a = strtol(val, &end, 10);
     if (end == val || (*end != 'x' && *end != 'X'))
         goto bad;
-    val = end + 1;
-    b = strtol(val, &end, 10);
-    if (end == val || *end != 0 || errno != 0)
+    hs = end + 1;
+    b = strtol(hs, &end, 10);
+    if (end == hs || *end != 0)
         goto bad;
+    if (errno != 0)     /* beyond long */
+        return usage_error("--size: '%s' is out of range (width and height 1..%d)", val, MAX_SIZE);
     if (a < 1 || b < 1 || a > MAX_SIZE || b > MAX_SIZE)
         return usage_error("--size: %ldx%ld is out of range (width and height 1..%d)", a, b,
                            MAX_SIZE);
