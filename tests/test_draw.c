@@ -710,7 +710,8 @@ static void test_bad_indices(const ql_mesh *m)
         for (k = 0; k < 3; k++)
             ib[3 * t + k] = m->indices[3 * t + k];
         if (corrupt) {
-            ib[3 * t + qt_u32(&r) % 3u] = (ql_index)(m->vertex_count + qt_u32(&r) % (65536u - m->vertex_count));
+            ql_index wrong = (ql_index)(m->vertex_count + qt_u32(&r) % (65536u - m->vertex_count));
+            ib[3 * t + qt_u32(&r) % 3u] = wrong;
             nbad++;
         } else {
             for (k = 0; k < 3; k++) ig[3 * ng + k] = m->indices[3 * t + k];
@@ -929,8 +930,13 @@ static void test_rejection(const ql_mesh *m)
         setup s;
         ql_draw_params p;
         ql_draw_ctx c1, c2;
-        ql_vec3 eye = V3(qt_range(&r, -6000, 6000) / 1000.0, qt_range(&r, -6000, 6000) / 1000.0, qt_range(&r, -6000, 6000) / 1000.0);
-        ql_vec3 tgt = V3(qt_range(&r, -8000, 8000) / 1000.0, qt_range(&r, -8000, 8000) / 1000.0, qt_range(&r, -8000, 8000) / 1000.0);
+        /* drawn last coordinate first (gcc's argument order, kept) */
+        double ez = qt_range(&r, -6000, 6000) / 1000.0, ey = qt_range(&r, -6000, 6000) / 1000.0;
+        double ex = qt_range(&r, -6000, 6000) / 1000.0;
+        double tz = qt_range(&r, -8000, 8000) / 1000.0, ty = qt_range(&r, -8000, 8000) / 1000.0;
+        double tx = qt_range(&r, -8000, 8000) / 1000.0;
+        ql_vec3 eye = V3(ex, ey, ez);
+        ql_vec3 tgt = V3(tx, ty, tz);
         uint8_t px[W * 3 * 8];
         uint16_t dp[W * 8];
         uint32_t w1 = 0, w2 = 0;

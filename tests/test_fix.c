@@ -147,8 +147,10 @@ static void test_mul(void)
     stat_init(&s);
     for (i = 0; i < qt_scaled(200000); i++) {
         unsigned sh = qt_u32(&r) % 16u;
-        int32_t a = (int32_t)((((qt_u32(&r) >> (16 + qt_u32(&r) % 16u)) | 1u)) << sh);
-        int32_t b = (int32_t)((((qt_u32(&r) >> (16 + qt_u32(&r) % 16u)) | 1u)) << (15 - sh));
+        uint32_t ua = qt_u32(&r), sa = 16 + qt_u32(&r) % 16u;
+        uint32_t ub = qt_u32(&r), sb = 16 + qt_u32(&r) % 16u;
+        int32_t a = (int32_t)(((ua >> sa) | 1u) << sh);
+        int32_t b = (int32_t)(((ub >> sb) | 1u) << (15 - sh));
         if (qt_u32(&r) & 1u)
             a = -a;
         if (qt_u32(&r) & 1u)
@@ -185,8 +187,10 @@ static void test_mul(void)
 
     qt_case("mul: random, magnitudes over all exponents");
     stat_init(&s);
-    for (i = 0; i < n; i++)
-        check_mul(&s, rnd_fix(&r), rnd_fix(&r));
+    for (i = 0; i < n; i++) {
+        ql_fix b = rnd_fix(&r), a = rnd_fix(&r);
+        check_mul(&s, a, b);
+    }
     report("mul", &s, 0.5);
     qt_end();
 }
@@ -273,7 +277,8 @@ static void test_div(void)
     qt_case("div: saturation edges (|a/b| around 2^15 -+ 2^-17)");
     stat_init(&s);
     for (i = 0; i < qt_scaled(200000); i++) {
-        uint64_t ub = 1u + qt_u32(&r) % (1u << (1u + qt_u32(&r) % 16u));
+        uint32_t num = qt_u32(&r), bits = 1u + qt_u32(&r) % 16u;
+        uint64_t ub = 1u + num % (1u << bits);
         int side;
         for (side = 0; side < 2; side++) {
             /* Smallest |a| with |a| 2^17 >= (2^32 -+ 1) |b|. */
@@ -296,8 +301,10 @@ static void test_div(void)
 
     qt_case("div: random, magnitudes over all exponents");
     stat_init(&s);
-    for (i = 0; i < n; i++)
-        check_div(&s, rnd_fix(&r), rnd_fix(&r));
+    for (i = 0; i < n; i++) {
+        ql_fix b = rnd_fix(&r), a = rnd_fix(&r);
+        check_div(&s, a, b);
+    }
     report("div", &s, 0.5);
     qt_end();
 }
@@ -488,11 +495,15 @@ static void test_simple(void)
                 check_simple(edges[i], edges[j], edges[k]);
     for (small = -70000; small <= 70000; small++)
         check_simple(small, small / 3, -small);
-    for (i = 0; i < qt_scaled(2000000); i++)
-        check_simple(rnd_fix(&r), rnd_fix(&r), rnd_fix(&r));
-    for (i = 0; i < qt_scaled(200000); i++)
-        check_simple(qt_range(&r, -QL_FIX_ONE, QL_FIX_ONE), qt_range(&r, -QL_FIX_ONE, 0),
-                     qt_range(&r, 0, QL_FIX_ONE));
+    for (i = 0; i < qt_scaled(2000000); i++) {
+        ql_fix c = rnd_fix(&r), b = rnd_fix(&r), a = rnd_fix(&r);
+        check_simple(a, b, c);
+    }
+    for (i = 0; i < qt_scaled(200000); i++) {
+        ql_fix c = qt_range(&r, 0, QL_FIX_ONE), b = qt_range(&r, -QL_FIX_ONE, 0);
+        ql_fix a = qt_range(&r, -QL_FIX_ONE, QL_FIX_ONE);
+        check_simple(a, b, c);
+    }
     QT_CHECK(ql_fix_round(QL_FIX_HALF) == 1, "round(0.5) = 1");
     QT_CHECK(ql_fix_round(-QL_FIX_HALF) == -1, "round(-0.5) = -1");
     QT_CHECK(ql_fix_round(QL_FIX_HALF - 1) == 0, "round(0.5 - LSB) = 0");

@@ -102,6 +102,26 @@ static void test_trig(void)
     qt_end();
 }
 
+/* A viewport of 1..max pixels each way (width drawn first). */
+static ql_viewport rnd_viewport(qt_rng *r, int32_t max)
+{
+    ql_viewport vp;
+    vp.width = qt_range(r, 1, max);
+    vp.height = qt_range(r, 1, max);
+    return vp;
+}
+
+/* A clip-space point inside the view volume of w (x, y, z drawn in order). */
+static ql_vec4 rnd_clip_in(qt_rng *r, ql_fix w)
+{
+    ql_vec4 c;
+    c.x = qt_range(r, -w, w);
+    c.y = qt_range(r, -w, w);
+    c.z = qt_range(r, -w, w);
+    c.w = w;
+    return c;
+}
+
 static void rnd_mat(qt_rng *r, ql_mat4 *m, int wild)
 {
     int i, j;
@@ -118,9 +138,10 @@ static void test_mul_transform(void)
     for (wild = 0; wild < 2; wild++)
         for (n = 0; n < (int)qt_scaled(20000); n++) {
             ql_mat4 a, b, c, c2;
-            ql_vec3 p = { wild ? rnd_fix(&r) : qt_range(&r, -8 * 65536, 8 * 65536),
-                          wild ? rnd_fix(&r) : qt_range(&r, -8 * 65536, 8 * 65536),
-                          wild ? rnd_fix(&r) : qt_range(&r, -8 * 65536, 8 * 65536) };
+            ql_vec3 p;
+            p.x = wild ? rnd_fix(&r) : qt_range(&r, -8 * 65536, 8 * 65536);
+            p.y = wild ? rnd_fix(&r) : qt_range(&r, -8 * 65536, 8 * 65536);
+            p.z = wild ? rnd_fix(&r) : qt_range(&r, -8 * 65536, 8 * 65536);
             ql_vec4 t;
             ql_vec3 tp;
             int bad = 0;
@@ -337,8 +358,13 @@ static void test_normal_matrix(void)
     for (n = 0; n < (int)qt_scaled(20000); n++) {
         ql_mat4 s, rx, ry, t, m;
         ql_mat3 nm;
-        ql_vec3 sc = { qt_range(&r, 6554, 4 << 16), qt_range(&r, 6554, 4 << 16), qt_range(&r, 6554, 4 << 16) };
-        ql_vec3 tr = { qt_range(&r, -65536, 65536), 0, qt_range(&r, -65536, 65536) };
+        ql_vec3 sc, tr;
+        sc.x = qt_range(&r, 6554, 4 << 16);
+        sc.y = qt_range(&r, 6554, 4 << 16);
+        sc.z = qt_range(&r, 6554, 4 << 16);
+        tr.x = qt_range(&r, -65536, 65536);
+        tr.y = 0;
+        tr.z = qt_range(&r, -65536, 65536);
         double a[3][3], it[3][3];
         int i, j;
         if (n % 4 == 3) { sc.y = -sc.y; flips++; }
@@ -576,7 +602,7 @@ static void test_viewport_exact(void)
     int n;
     qt_case("viewport: bit-exact against the documented integer algorithm (fast and general paths)");
     for (n = 0; n < (int)qt_scaled(300000); n++) {
-        ql_viewport vp = { qt_range(&r, 1, 32767), qt_range(&r, 1, 32767) };
+        ql_viewport vp = rnd_viewport(&r, 32767);
         ql_vec4 c;
         ql_screen_pos s;
         int32_t nx, ny;
@@ -669,7 +695,7 @@ static void test_viewport_recip(void)
                 cv[nc++] = cv[i] == INT32_MIN ? INT32_MAX : -cv[i];
             cv[nc - 1] = INT32_MIN;
             for (i = 0; i < nc; i++) {
-                ql_viewport vp = { qt_range(&r, 1, 32767), qt_range(&r, 1, 32767) };
+                ql_viewport vp = rnd_viewport(&r, 32767);
                 ql_vec4 c;
                 ql_screen_pos s;
                 int32_t nx, ny, wx, wy;
@@ -707,9 +733,9 @@ static void test_viewport(void)
     int n;
     qt_case("viewport: divide and mapping vs double (1/16 px + 2^-16 NDC)");
     for (n = 0; n < (int)qt_scaled(200000); n++) {
-        ql_viewport vp = { qt_range(&r, 1, 2048), qt_range(&r, 1, 2048) };
+        ql_viewport vp = rnd_viewport(&r, 2048);
         ql_fix w = qt_range(&r, 256, 100 << 16);
-        ql_vec4 c = { qt_range(&r, -w, w), qt_range(&r, -w, w), qt_range(&r, -w, w), w };
+        ql_vec4 c = rnd_clip_in(&r, w);
         ql_screen_pos s = ql_viewport_map(&vp, c);
         double ex = ((double)c.x / w + 1) * vp.width / 2 * 16, ey = (1 - (double)c.y / w) * vp.height / 2 * 16;
         double ed = ((double)c.z / w + 1) / 2 * 65535;

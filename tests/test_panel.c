@@ -464,7 +464,10 @@ static void test_chunking(void)
                 switch (qt_range(&rng, 0, 3)) {
                 case 0: len = 0; break;
                 case 1: len = (size_t)qt_range(&rng, 1, 16); break;
-                case 2: len = bufs[b] * (size_t)qt_range(&rng, 0, 2) + (size_t)qt_range(&rng, 0, 1); break;
+                case 2:
+                    len = bufs[b] * (size_t)qt_range(&rng, 0, 2);
+                    len += (size_t)qt_range(&rng, 0, 1);
+                    break;
                 default: len = (size_t)qt_range(&rng, 0, 20000); break;
                 }
                 if (bufs[b] == 1 && len > 3000) len = 3000;

@@ -371,8 +371,14 @@ static int32_t rcoord(qt_rng *r, int32_t lim)
     case 0: return INT32_MIN + (int32_t)(qt_u32(r) % 4);
     case 1: return INT32_MAX - (int32_t)(qt_u32(r) % 4);
     case 2: return (int32_t)qt_u32(r);
-    case 3: return (qt_u32(r) & 1 ? 1 : -1) * ((1 << 26) + qt_range(r, -40, 40));
-    case 4: return (qt_u32(r) & 1 ? 1 : -1) * ((1 << 25) + qt_range(r, -40, 40));
+    case 3: {
+        int32_t sg = qt_u32(r) & 1 ? 1 : -1;
+        return sg * ((1 << 26) + qt_range(r, -40, 40));
+    }
+    case 4: {
+        int32_t sg = qt_u32(r) & 1 ? 1 : -1;
+        return sg * ((1 << 25) + qt_range(r, -40, 40));
+    }
     case 5: return qt_range(r, -(1 << 20), 1 << 20);
     default: return qt_range(r, -16 * 8, 16 * (lim + 8));
     }
@@ -782,8 +788,10 @@ static void test_colours(void)
                 ql_raster_state st;
                 vtx v[3];
                 int k, x, y, bad = 0, lit = 0;
-                ql_rgb c = { (ql_fix)(qt_u32(&r) % 65537), (ql_fix)(qt_u32(&r) % 65537),
-                             (ql_fix)(qt_u32(&r) % 65537) };
+                ql_rgb c;
+                c.r = (ql_fix)(qt_u32(&r) % 65537);
+                c.g = (ql_fix)(qt_u32(&r) % 65537);
+                c.b = (ql_fix)(qt_u32(&r) % 65537);
                 ql_band_init(&band, fmts[fi], SW, SH, 0, SH, pix, zb);
                 band.dither = opt == 1;
                 band.gamma = opt == 2 ? ql_gamma_srgb : NULL;

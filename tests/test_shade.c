@@ -117,7 +117,8 @@ static ql_fix rlogc(qt_rng *r)
 {
     if ((qt_u32(r) & 3u) == 0)
         return 0;
-    return ql_ref_q(ldexp(1.0 + rnd_unit(r), (int)(qt_u32(r) % 18u) - 16));
+    int e = (int)(qt_u32(r) % 18u) - 16;   /* drawn first: gcc's argument order, kept */
+    return ql_ref_q(ldexp(1.0 + rnd_unit(r), e));
 }
 
 static void gen_case(qt_rng *r, tcase *t, int flags)
@@ -128,7 +129,10 @@ static void gen_case(qt_rng *r, tcase *t, int flags)
     memset(t, 0, sizeof *t);
     gen_material(r, &t->m);
     t->point = rcoord_in(r, C);
-    t->normal = qvec(rdir(r), 0.05 + 4.95 * rnd_unit(r));
+    {
+        double len = 0.05 + 4.95 * rnd_unit(r);   /* drawn before the direction (as gcc did) */
+        t->normal = qvec(rdir(r), len);
+    }
     t->scene.ambient = rcolour(r, 1);
     t->scene.lights = t->lights;
     t->scene.light_count = n;
@@ -560,7 +564,8 @@ static void defined_results(void)
         t.m.diffuse.r = rnd_wild(&r); t.m.diffuse.g = rnd_wild(&r); t.m.diffuse.b = rnd_wild(&r);
         t.m.specular.r = rnd_wild(&r); t.m.specular.g = rnd_wild(&r); t.m.specular.b = rnd_wild(&r);
         t.m.ka = rnd_wild(&r); t.m.kd = rnd_wild(&r); t.m.ks = rnd_wild(&r);
-        t.m.shininess = qt_u32(&r) >> (qt_u32(&r) % 32u);
+        t.m.shininess = qt_u32(&r);
+        t.m.shininess >>= qt_u32(&r) % 32u;
         t.point.x = rnd_wild(&r); t.point.y = rnd_wild(&r); t.point.z = rnd_wild(&r);
         t.normal.x = rnd_wild(&r); t.normal.y = rnd_wild(&r); t.normal.z = rnd_wild(&r);
         t.scene.ambient.r = rnd_wild(&r); t.scene.ambient.g = rnd_wild(&r);
@@ -583,7 +588,8 @@ static void defined_results(void)
             l->spot_direction.x = rnd_wild(&r); l->spot_direction.y = rnd_wild(&r);
             l->spot_direction.z = rnd_wild(&r);
             l->spot_cos_cutoff = rnd_wild(&r);
-            l->spot_exponent = qt_u32(&r) >> (qt_u32(&r) % 32u);
+            l->spot_exponent = qt_u32(&r);
+            l->spot_exponent >>= qt_u32(&r) % 32u;
         }
         got = ql_shade(&t.scene, &t.m, t.point, t.normal);
         if (!QT_CHECK(got.r >= 0 && got.r <= QL_FIX_ONE && got.g >= 0 && got.g <= QL_FIX_ONE &&

@@ -39,18 +39,28 @@ static void random_world(qt_rng *r, world *w, unsigned max_n)
         l->type = (qt_u32(r) & 1) ? QL_LIGHT_POINT : QL_LIGHT_DIRECTIONAL;
         double a = uni(r, 0, 6.283), b = uni(r, -1.2, 1.2), d = uni(r, 2, 10);
         l->position = (ql_vec3){ fx(d * cos(a) * cos(b)), fx(d * sin(b)), fx(d * sin(a) * cos(b)) };
-        l->intensity = (ql_rgb){ fx(uni(r, 0, 1.5)), fx(uni(r, 0, 1.5)), fx(uni(r, 0, 1.5)) };
+        l->intensity.r = fx(uni(r, 0, 1.5));
+        l->intensity.g = fx(uni(r, 0, 1.5));
+        l->intensity.b = fx(uni(r, 0, 1.5));
         l->c1 = (qt_u32(r) & 1) ? fx(uni(r, 0, 2)) : 0;
     }
     w->sc.lights = w->lights;
     w->sc.light_count = nl;
-    w->sc.ambient = (ql_rgb){ fx(uni(r, 0, 0.3)), fx(uni(r, 0, 0.3)), fx(uni(r, 0, 0.3)) };
+    w->sc.ambient.r = fx(uni(r, 0, 0.3));
+    w->sc.ambient.g = fx(uni(r, 0, 0.3));
+    w->sc.ambient.b = fx(uni(r, 0, 0.3));
     w->sc.local_viewer = (int)(qt_u32(r) & 1);
     double a = uni(r, 0, 6.283), d = uni(r, 3, 10);
-    w->sc.viewer = (ql_vec3){ fx(d * cos(a)), fx(uni(r, -2, 2)), fx(d * sin(a)) };
+    w->sc.viewer.x = fx(d * cos(a));
+    w->sc.viewer.y = fx(uni(r, -2, 2));
+    w->sc.viewer.z = fx(d * sin(a));
     w->sc.specular_model = (qt_u32(r) & 1) ? QL_SPECULAR_BLINN : QL_SPECULAR_PHONG;
-    w->m.diffuse = (ql_rgb){ fx(uni(r, 0, 1)), fx(uni(r, 0, 1)), fx(uni(r, 0, 1)) };
-    w->m.specular = (ql_rgb){ fx(uni(r, 0, 1)), fx(uni(r, 0, 1)), fx(uni(r, 0, 1)) };
+    w->m.diffuse.r = fx(uni(r, 0, 1));
+    w->m.diffuse.g = fx(uni(r, 0, 1));
+    w->m.diffuse.b = fx(uni(r, 0, 1));
+    w->m.specular.r = fx(uni(r, 0, 1));
+    w->m.specular.g = fx(uni(r, 0, 1));
+    w->m.specular.b = fx(uni(r, 0, 1));
     w->m.ka = fx(uni(r, 0, 1));
     w->m.kd = fx(uni(r, 0, 1));
     w->m.ks = fx(uni(r, 0, 1));
@@ -76,10 +86,15 @@ int main(void)
         double c[3] = { uni(&rng, -1, 1), uni(&rng, -1, 1), uni(&rng, -1, 1) };
         double s = uni(&rng, 0.02, 0.3);
         ql_vec3 P[3], N[3];
-        double base[3] = { uni(&rng, -1, 1), uni(&rng, -1, 1), uni(&rng, -1, 1) };
+        double base[3];
+        base[0] = uni(&rng, -1, 1);
+        base[1] = uni(&rng, -1, 1);
+        base[2] = uni(&rng, -1, 1);
         double bl = sqrt(base[0] * base[0] + base[1] * base[1] + base[2] * base[2]) + 1e-9;
         for (int k = 0; k < 3; k++) {
-            P[k] = (ql_vec3){ fx(c[0] + s * uni(&rng, -1, 1)), fx(c[1] + s * uni(&rng, -1, 1)), fx(c[2] + s * uni(&rng, -1, 1)) };
+            P[k].x = fx(c[0] + s * uni(&rng, -1, 1));
+            P[k].y = fx(c[1] + s * uni(&rng, -1, 1));
+            P[k].z = fx(c[2] + s * uni(&rng, -1, 1));
             double len = uni(&rng, 0.8, 1.25);
             double nx = base[0] / bl + uni(&rng, -0.1, 0.1), ny = base[1] / bl + uni(&rng, -0.1, 0.1), nz = base[2] / bl + uni(&rng, -0.1, 0.1);
             double nn = sqrt(nx * nx + ny * ny + nz * nz);
@@ -153,8 +168,13 @@ int main(void)
             for (unsigned k = 0; k < sizeof tri.sh_l; k++) tri.sh_l[k] = (int8_t)(qt_u32(&rng) % 256);
             tri.sh_n = (int8_t)(qt_u32(&rng) % 256);
             tri.sh_v = (int8_t)(qt_u32(&rng) % 256);
-            ql_vec3 p = { (ql_fix)qt_u32(&rng), (ql_fix)qt_u32(&rng), (ql_fix)qt_u32(&rng) };
-            ql_vec3 nrm = { (ql_fix)qt_u32(&rng), (ql_fix)qt_u32(&rng), (ql_fix)qt_u32(&rng) };
+            ql_vec3 p, nrm;
+            p.x = (ql_fix)qt_u32(&rng);
+            p.y = (ql_fix)qt_u32(&rng);
+            p.z = (ql_fix)qt_u32(&rng);
+            nrm.x = (ql_fix)qt_u32(&rng);
+            nrm.y = (ql_fix)qt_u32(&rng);
+            nrm.z = (ql_fix)qt_u32(&rng);
             ql_rgb c = ql_shade_fast(&prep, (i & 1) ? &tri : NULL, p, nrm);
             if (c.r < 0 || c.r > QL_FIX_ONE || c.g < 0 || c.g > QL_FIX_ONE || c.b < 0 || c.b > QL_FIX_ONE)
                 bad++;

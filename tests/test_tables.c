@@ -79,7 +79,11 @@ static void test_tables(void)
 }
 
 /* A 32-bit pattern with its magnitude spread over all exponents. */
-static uint32_t rnd_u32(qt_rng *r) { return qt_u32(r) >> (qt_u32(r) % 32u); }
+static uint32_t rnd_u32(qt_rng *r)
+{
+    uint32_t v = qt_u32(r);
+    return v >> (qt_u32(r) % 32u);
+}
 
 static const uint32_t uedges[] = {0u, 1u, 2u, 0x7FFFu, 0x8000u, 0xFFFFu, 0x10000u, 0x10001u,
                                   0x7FFFFFFFu, 0x80000000u, 0x80000001u, 0xFFFF0000u,
@@ -230,9 +234,9 @@ static void test_v30(void)
         long double L, e;
         int32_t c[3], vv[3];
         unsigned k;
-        v.x = (int32_t)((qt_u32(&r) >> (qt_u32(&r) % 32u)) ^ ((qt_u32(&r) & 1u) ? 0xFFFFFFFFu : 0));
-        v.y = (int32_t)((qt_u32(&r) >> (qt_u32(&r) % 32u)) ^ ((qt_u32(&r) & 1u) ? 0xFFFFFFFFu : 0));
-        v.z = (int32_t)((qt_u32(&r) >> (qt_u32(&r) % 32u)) ^ ((qt_u32(&r) & 1u) ? 0xFFFFFFFFu : 0));
+        v.x = (int32_t)(rnd_u32(&r) ^ ((qt_u32(&r) & 1u) ? 0xFFFFFFFFu : 0));
+        v.y = (int32_t)(rnd_u32(&r) ^ ((qt_u32(&r) & 1u) ? 0xFFFFFFFFu : 0));
+        v.z = (int32_t)(rnd_u32(&r) ^ ((qt_u32(&r) & 1u) ? 0xFFFFFFFFu : 0));
         if (!ql__normalize30(v, &u, &len)) {
             QT_CHECK(v.x == 0 && v.y == 0 && v.z == 0 && u.x == 0 && u.y == 0 && u.z == 0,
                      "normalize30 refused a non-zero vector");
@@ -279,8 +283,10 @@ static void test_v30(void)
         int32_t x30 = (int32_t)(qt_u32(&r) % 0x40000001u);
         unsigned nn = qt_u32(&r) % 256u;
         long double x, want, e;
-        if ((i & 3) == 0) /* bias to the steep part near 1 */
-            x30 = 0x40000000 - (int32_t)(qt_u32(&r) % (1u << (qt_u32(&r) % 24u)));
+        if ((i & 3) == 0) { /* bias to the steep part near 1 */
+            uint32_t u = qt_u32(&r);
+            x30 = 0x40000000 - (int32_t)(u % (1u << (qt_u32(&r) % 24u)));
+        }
         x = (long double)x30 / 1073741824.0L;
         want = nn ? 65536.0L * powl(x, (long double)nn) : 65536.0L;
         e = fabsl((long double)ql__pow30(x30, nn) - want);

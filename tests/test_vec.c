@@ -55,7 +55,8 @@ static ql_ref_vec3 rnd_dir(qt_rng *r)
 static ql_vec3 rnd_vec_scaled(qt_rng *r)
 {
     ql_ref_vec3 d = rnd_dir(r);
-    double mag = ldexp(1.0 + rnd_unit(r), (int)(qt_u32(r) % 31u)); /* [1, 2^31) LSB */
+    int e = (int)(qt_u32(r) % 31u);      /* drawn first: gcc's argument order, kept */
+    double mag = ldexp(1.0 + rnd_unit(r), e); /* [1, 2^31) LSB */
     ql_vec3 v;
     v.x = ql_ref_q(d.x * mag / 65536.0);
     v.y = ql_ref_q(d.y * mag / 65536.0);
@@ -181,9 +182,13 @@ static void test_normalize(void)
     qt_case("normalize: tiny random vectors (components in [-64, 64] LSB)");
     s.cases = 0;
     s.maxerr = 0;
-    for (i = 0; i < qt_scaled(300000); i++)
-        check_norm(&s, (ql_vec3){qt_range(&r, -64, 64), qt_range(&r, -64, 64),
-                                 qt_range(&r, -64, 64)});
+    for (i = 0; i < qt_scaled(300000); i++) {
+        ql_vec3 v;
+        v.x = qt_range(&r, -64, 64);
+        v.y = qt_range(&r, -64, 64);
+        v.z = qt_range(&r, -64, 64);
+        check_norm(&s, v);
+    }
     nreport("tiny", &s);
     qt_end();
 }
@@ -332,7 +337,8 @@ static void test_reflect(void)
     }
     /* Wild inputs: defined (sanitizers watch), no bound. */
     for (i = 0; i < qt_scaled(200000); i++) {
-        ql_vec3 got = ql_vec3_reflect(rnd_vec_mixed(&r), rnd_vec_mixed(&r));
+        ql_vec3 rn = rnd_vec_mixed(&r), rv = rnd_vec_mixed(&r);   /* gcc's argument order, kept */
+        ql_vec3 got = ql_vec3_reflect(rv, rn);
         (void)got;
     }
     qt_end();
