@@ -230,12 +230,17 @@ static void run_def(const char *scene, const qls_scene_def *def, qls_shading sha
              "(fill rule or culling differ)", union_mismatch);
     if (def) {
         printf("%-7s %-7s near-plane clipping: %ld pixels of clipped triangles (not compared), "
-               "the double pipeline covers %ld of them\n", scene, qlsim_shading_name(shading),
-               clipped, clipped_ref);
+               "the double pipeline covers %ld of them; covered by one pipeline only: %ld\n",
+               scene, qlsim_shading_name(shading), clipped, clipped_ref, union_mismatch);
         QT_CHECK(clipped > 100, "only %ld pixels of clipped triangles: the camera test is empty",
                  clipped);
         QT_CHECK(clipped_ref >= (long)(0.99 * (double)clipped),
                  "double pipeline covers %ld of %ld clipped pixels", clipped_ref, clipped);
+        /* and the other way: what the double pipeline draws of the clipped
+         * triangles, the fixed one draws too (a fan triangle built from the
+         * wrong polygon vertices leaves hundreds of pixels to one side) */
+        QT_CHECK(union_mismatch <= 20 + clipped / 500, "the pipelines cover different pixels at %ld "
+                 "places (bound %ld)", union_mismatch, 20 + clipped / 500);
     } else {
         QT_CHECK(clipped == 0, "%ld pixels from clipped triangles (not reproduced)", clipped);
     }
@@ -397,5 +402,7 @@ int main(void)
     close.eye.z = QL_FIX_RATIO(22, 10);
     close.znear = QL_FIX_RATIO(13, 10);
     run_def("sphere", &close, QLS_SHADE_PHONG, 0, 1);
+    run_def("sphere", &close, QLS_SHADE_GOURAUD, 0, 1);
+    run_def("sphere", &close, QLS_SHADE_FLAT, 0, 1);
     return qt_summary();
 }
