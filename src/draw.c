@@ -369,18 +369,36 @@ typedef struct {
     ql_raster_state       st;
 } ql__band_job;
 
+/* Fan triangle k (2 <= k < n) of the clipped polygon of the clip-space
+ * vertices q with attributes d: its vertices 0, k - 1 and k into the
+ * band's raster vertices.  Returns n, the polygon's vertex count (nothing
+ * written when k >= n).  The polygon lives in this frame alone, so the
+ * raster call that draws the triangle does not stack on it; each fan
+ * triangle clips again (clipping is exact and deterministic: the same
+ * polygon every time), which only triangles crossing a clip plane pay. */
+static QL_NOINLINE unsigned ql__clip_fan(ql__band_job *j, const ql_vec4 q[3], const ql_draw_vertex d[3],
+                                         unsigned k)
+{
+    ql_clip_vertex poly[QL_CLIP_MAX_VERTS];
+    unsigned n = ql_clip_triangle(q, QL_CLIP_ALL, QL__GUARD_FIX, poly);
+    if (k < n) {
+        ql__clip_vertex(j->c, &poly[0], d, &j->rv[0]);
+        ql__clip_vertex(j->c, &poly[k - 1], d, &j->rv[1]);
+        ql__clip_vertex(j->c, &poly[k], d, &j->rv[2]);
+    }
+    return n;
+}
+
 /* A triangle with a vertex outside a clip plane: recompute its vertices
  * from the mesh, clip, and draw the polygon as a fan (through the band's
  * raster vertices). */
-/* Kept out of line: its polygon buffers stay off the common path's stack. */
+/* Kept out of line: its vertices stay off the common path's stack. */
 static QL_NOINLINE uint32_t ql__draw_clipped(ql__band_job *j, const uint32_t vi[3])
 {
     const ql_draw_ctx *c = j->c;
     ql_draw_vertex d[3];
     ql_vec4 q[3];
-    ql_clip_vertex poly[QL_CLIP_MAX_VERTS];
-    ql_raster_vertex *r0 = &j->rv[0], *r1 = &j->rv[1], *r2 = &j->rv[2], *rt;
-    unsigned n, k;
+    unsigned k;
     uint32_t px = 0;
     for (k = 0; k < 3; k++) {
         ql__vpos(c, vi[k], &q[k], &d[k]);
@@ -392,16 +410,8 @@ static QL_NOINLINE uint32_t ql__draw_clipped(ql__band_job *j, const uint32_t vi[
         ql__vattr(c, vi[k], &d[k]);
     if (c->p.shading == QL_SHADE_FLAT)
         j->st.flat_color = ql__flat_color(c, d[0].a, d[1].a, d[2].a);
-    n = ql_clip_triangle(q, QL_CLIP_ALL, QL__GUARD_FIX, poly);
-    if (n < 3)
-        return 0;
-    ql__clip_vertex(c, &poly[0], d, r0);
-    ql__clip_vertex(c, &poly[1], d, r1);
-    for (k = 2; k < n; k++) {
-        ql__clip_vertex(c, &poly[k], d, r2);
-        px += ql__raster_tri_guard(&j->bv, &j->st, r0, r1, r2);
-        rt = r1; r1 = r2; r2 = rt;      /* the fan: the last vertex is the next one's second */
-    }
+    for (k = 2; k < ql__clip_fan(j, q, d, k); k++)
+        px += ql__raster_tri_guard(&j->bv, &j->st, &j->rv[0], &j->rv[1], &j->rv[2]);
     return px;
 }
 
