@@ -75,6 +75,26 @@ if render "turntable" 20 20 --scene torus --size 20x20 --frames 3 -o "$tmp/spin-
   if cmp -s "$tmp/spin-00.ppm" "$tmp/spin-01.ppm"; then bad "turntable: frames 0 and 1 are identical"
   else ok "turntable: frames differ"; fi
 fi
+# an image on stdout carries nothing else: the status lines go to stderr
+stdout_image() {  # name W H COMMENT args...  (COMMENT: the header's comment line)
+  local name=$1 w=$2 h=$3 comment=$4; shift 4
+  if ! "$SIM" "$@" > "$tmp/stdout.ppm" 2> "$tmp/stderr"; then
+    bad "$name: $SIM $* failed: $(cat "$tmp/stderr")"; return 1
+  fi
+  check_ppm "$name: stdout" "$tmp/stdout.ppm" "$w" "$h"
+  local size want=$(( $(printf 'P6\n# %s\n%d %d\n255\n' "$comment" "$w" "$h" | wc -c) + w * h * 3 ))
+  size=$(wc -c < "$tmp/stdout.ppm")
+  if [ "$size" -eq "$want" ]; then ok "$name: stdout holds the image only ($size bytes)"
+  else bad "$name: stdout holds $size bytes, the image $want: $(grep -a wrote "$tmp/stdout.ppm")"; fi
+}
+stdout_image "-o -" 16 12 qlight-sim --scene cube --size 16x12 -o -
+if stdout_image "--diff -" 16 12 "qlight-sim |fixed - reference|" --scene sphere --size 16x12 \
+     --diff - -o "$tmp/dimg.ppm"; then
+  check_ppm "--diff -: image" "$tmp/dimg.ppm" 16 12
+  if grep -q 'PSNR' "$tmp/stderr"; then ok "--diff -: statistics on stderr"
+  else bad "--diff -: no statistics on stderr: $(cat "$tmp/stderr")"; fi
+fi
+
 # an OBJ file (quads, CRLF line ends, no normals) drawn in the teapot's frame
 printf 'v -1 -1 -1\r\nv 1 -1 -1\r\nv 1 1 -1\r\nv -1 1 -1\r\nv -1 -1 1\r\nv 1 -1 1\r\nv 1 1 1\r\nv -1 1 1\r\nf 1 4 3 2\r\nf 5 6 7 8\r\nf 1 2 6 5\r\nf 3 4 8 7\r\nf 2 3 7 6\r\nf 1 5 8 4\r\n' > "$tmp/cube.obj"
 render "obj cube" 40 30 --obj "$tmp/cube.obj" --size 40x30 --shading flat -o "$tmp/o.ppm" &&
@@ -113,6 +133,7 @@ expect_err 2 "--band-lines: '0' is not a whole number in 1..32767" --band-lines 
 expect_err 2 "--frames: 'many' is not a whole number in 1..100000" --frames many
 expect_err 2 "--frames 4: -o must be a pattern with one frame number conversion" --frames 4 -o "$tmp/x.ppm"
 expect_err 2 "--size needs a value" --size
+expect_err 2 "-o - and --diff -: only one image can go to stdout" -o - --diff -
 expect_err 2 "unknown option '--bogus'" --bogus
 expect_err 2 "unexpected argument 'teapot'" teapot
 expect_err 1 "cannot create: No such file or directory" --size 8x8 -o /nonexistent-dir/x/y.ppm

@@ -233,6 +233,8 @@ static int parse_args(int argc, char **argv, options *o)
             return usage_error("--frames %ld: --diff must be a pattern with one frame number "
                                "conversion, e.g. --diff out/diff-%%03d.ppm", o->frames);
     }
+    if (o->out && o->diff && strcmp(o->out, "-") == 0 && strcmp(o->diff, "-") == 0)
+        return usage_error("-o - and --diff -: only one image can go to stdout");
     return 0;
 }
 
@@ -287,9 +289,12 @@ int main(int argc, char **argv)
     long frames, k;
     int rc = parse_args(argc, argv, &o), status = 0;
     double t0;
+    FILE *info;     /* the "wrote ..." lines: stderr when stdout carries an image */
 
     if (rc)
         return rc;
+    info = (o.out && strcmp(o.out, "-") == 0) || (o.diff && strcmp(o.diff, "-") == 0) ? stderr
+                                                                                       : stdout;
     if (qlsim_job_init(&job, o.scene, o.obj, err, sizeof err) != 0) {
         fprintf(stderr, PROG ": %s\n", err);
         return 1;
@@ -357,7 +362,7 @@ int main(int argc, char **argv)
             goto done;
         }
         if (strcmp(path, "-") != 0)
-            printf("wrote %s: %s %dx%d %s %s%s%s%s in %.1f ms\n", path, o.obj ? o.obj : job.def->name,
+            fprintf(info, "wrote %s: %s %dx%d %s %s%s%s%s in %.1f ms\n", path, o.obj ? o.obj : job.def->name,
                    job.width, job.height, qlsim_shading_name(job.shading),
                    qlsim_format_name(job.format), job.dither ? " dithered" : "",
                    job.prepared && !o.reference ? " prepared" : "",
@@ -405,20 +410,20 @@ int main(int argc, char **argv)
             }
             if (n > 0) {
                 double mse = sse / (3.0 * (double)n), mses = same ? sses / (3.0 * (double)same) : 0;
-                printf("wrote %s: |fixed - reference| over %ld covered pixels: max %d, mean %.4f, "
+                fprintf(info, "wrote %s: |fixed - reference| over %ld covered pixels: max %d, mean %.4f, "
                        "PSNR %.2f dB\n", path, n, maxd, sum / (3.0 * (double)n),
                        mse > 0 ? 10.0 * log10(255.0 * 255.0 / mse) : HUGE_VAL);
-                printf("  same triangle at %ld pixels: max %d, mean %.4f, PSNR %.2f dB; "
+                fprintf(info, "  same triangle at %ld pixels: max %d, mean %.4f, PSNR %.2f dB; "
                        "triangle differs at %ld\n", same, maxs,
                        same ? sums / (3.0 * (double)same) : 0.0,
                        mses > 0 ? 10.0 * log10(255.0 * 255.0 / mses) : HUGE_VAL, n - same);
             } else {
-                printf("wrote %s: no pixel covered by both pipelines\n", path);
+                fprintf(info, "wrote %s: no pixel covered by both pipelines\n", path);
             }
         }
     }
     if (frames > 1)
-        printf("%ld frames in %.1f ms\n", frames, (now_sec() - t0) * 1e3);
+        fprintf(info, "%ld frames in %.1f ms\n", frames, (now_sec() - t0) * 1e3);
 done:
     free(img);
     free(ref);
