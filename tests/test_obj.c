@@ -143,6 +143,19 @@ static void test_bad(void)
         { "v 0 0 0\n", "bad.obj: no faces" },
         { "vn 0 0 1 1\n", "bad.obj:1: vn has more than 3 coordinates" },
         { "v 0 0 1e999\n", "bad.obj:1: v: number out of range" },
+        /* indices beyond long: out of range, quoted as written (no -LONG_MIN) */
+        { "v 0 0 0\nv 1 0 0\nv 1 1 1\nf 1 2 -9223372036854775808\n",
+          "bad.obj:4: face index -9223372036854775808 out of range (3 defined so far)" },
+        { "v 0 0 0\nv 1 0 0\nv 1 1 1\nf 1 2 -9223372036854775809\n",
+          "bad.obj:4: face index -9223372036854775809 out of range" },
+        { "v 0 0 0\nv 1 0 0\nv 1 1 1\nf 1 2 99999999999999999999\n",
+          "bad.obj:4: face index 99999999999999999999 out of range" },
+        { "v 0 0 0\nv 1 0 0\nv 1 1 1\nvn 0 0 1\nf 1//1 2//1 3//-99999999999999999999\n",
+          "bad.obj:5: face normal index -99999999999999999999 out of range" },
+        { "v 0 0 0\nv 1 0 0\nv 1 1 1\nvn 0 0 1\nf 1//1 2//1 3//-9223372036854775808\n",
+          "bad.obj:5: face normal index -9223372036854775808 out of range (1 defined so far)" },
+        { "v 0 0 0\nv 1 0 0\nv 1 1 1\nf 1/99999999999999999999 2 3\n",
+          "bad.obj:4: face texture index 99999999999999999999 out of range" },
     };
     size_t i;
     char err[256];

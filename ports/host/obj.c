@@ -93,27 +93,44 @@ static int parse_numbers(ctx *c, char **p, double out[3], int want, const char *
     return n;
 }
 
-/* Resolve a 1-based or negative OBJ index against count items so far. */
-static int resolve(ctx *c, long i, size_t count, const char *what, long *out)
+/* Resolve a 1-based or negative OBJ index against count items so far;
+ * txt/len is the index as written (for the message). */
+static int resolve(ctx *c, long i, const char *txt, int len, size_t count, const char *what,
+                   long *out)
 {
     if (i == 0)
         return fail(c, "%s index 0 (OBJ indices start at 1)", what);
     if (i > 0) {
         if ((size_t)i > count)
-            return fail(c, "%s index %ld out of range (%zu defined so far)", what, i, count);
+            return fail(c, "%s index %.*s out of range (%zu defined so far)", what, len, txt, count);
         *out = i - 1;
     } else {
-        if ((size_t)(-i) > count)
-            return fail(c, "%s index %ld out of range (%zu defined so far)", what, i, count);
+        /* -(i + 1) cannot overflow, even for LONG_MIN */
+        if ((unsigned long)-(i + 1) >= count)
+            return fail(c, "%s index %.*s out of range (%zu defined so far)", what, len, txt, count);
         *out = (long)count + i;
     }
     return 0;
 }
 
+/* One index of a face corner at p: 0 and *end set, 1 when there is no
+ * number, 2 when it does not fit a long (*end still set past its digits). */
+static int parse_index(const char *p, char **end, long *out)
+{
+    errno = 0;
+    *out = strtol(p, end, 10);
+    if (*end == p)
+        return 1;
+    return errno == ERANGE ? 2 : 0;
+}
+
 static int parse_corner(ctx *c, const char *tok, size_t len, size_t nv, size_t nn, corner *out)
 {
+    static const char *const part[3] = { "face", "face texture", "face normal" };
     char buf[96];
     char *p, *end;
+    const char *txt[3] = { NULL, NULL, NULL };
+    int tlen[3] = { 0, 0, 0 }, range[3] = { 0, 0, 0 }, k;
     long vi, ti = 0, ni = 0;
     int have_n = 0;
     if (len >= sizeof buf)
@@ -121,35 +138,40 @@ static int parse_corner(ctx *c, const char *tok, size_t len, size_t nv, size_t n
     memcpy(buf, tok, len);
     buf[len] = 0;
     p = buf;
-    errno = 0;
-    vi = strtol(p, &end, 10);
-    if (end == p || errno)
+    if ((range[0] = parse_index(p, &end, &vi)) == 1)
         return fail(c, "bad face vertex '%s' (want v, v/vt, v//vn or v/vt/vn)", buf);
+    txt[0] = p;
+    tlen[0] = (int)(end - p);
     p = end;
     if (*p == '/') {
         p++;
         if (*p != '/') {
-            ti = strtol(p, &end, 10);
-            if (end == p)
+            if ((range[1] = parse_index(p, &end, &ti)) == 1)
                 return fail(c, "bad face vertex '%s' (want v, v/vt, v//vn or v/vt/vn)", buf);
+            txt[1] = p;
+            tlen[1] = (int)(end - p);
             p = end;
         }
         if (*p == '/') {
             p++;
-            ni = strtol(p, &end, 10);
-            if (end == p)
+            if ((range[2] = parse_index(p, &end, &ni)) == 1)
                 return fail(c, "bad face vertex '%s' (want v, v/vt, v//vn or v/vt/vn)", buf);
+            txt[2] = p;
+            tlen[2] = (int)(end - p);
             p = end;
             have_n = 1;
         }
     }
     if (*p)
         return fail(c, "bad face vertex '%s' (want v, v/vt, v//vn or v/vt/vn)", buf);
-    (void)ti;   /* texture coordinates are ignored (their range is not checked) */
-    if (resolve(c, vi, nv, "face", &out->v))
+    for (k = 0; k < 3; k++)
+        if (range[k])
+            return fail(c, "%s index %.*s out of range", part[k], tlen[k], txt[k]);
+    (void)ti;   /* texture coordinates are ignored (only overflow is checked) */
+    if (resolve(c, vi, txt[0], tlen[0], nv, "face", &out->v))
         return -1;
     out->n = -1;
-    if (have_n && resolve(c, ni, nn, "face normal", &out->n))
+    if (have_n && resolve(c, ni, txt[2], tlen[2], nn, "face normal", &out->n))
         return -1;
     return 0;
 }
