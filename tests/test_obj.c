@@ -13,6 +13,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
 
 #include "qtest.h"
 #include <qlight/qlight.h>
@@ -259,6 +260,50 @@ static void test_file_and_obj2c(const char *obj2c)
     qt_end();
 }
 
+/* Run `cmd 2>FILE` through the shell: the exit status (-1 when it did not
+ * exit), its stderr's first line in msg. */
+static int run_cmd(const char *cmd, char *msg, size_t n)
+{
+    char full[4096];
+    const char *ef = in_dir("test_obj_stderr.txt");
+    FILE *f;
+    int st;
+    snprintf(full, sizeof full, "%s 2>%s", cmd, ef);
+    st = system(full);
+    msg[0] = 0;
+    f = fopen(ef, "r");
+    if (f) {
+        if (!fgets(msg, (int)n, f))
+            msg[0] = 0;
+        fclose(f);
+    }
+    msg[strcspn(msg, "\n")] = 0;
+    return st != -1 && WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+/* obj2c's command line: errors exit 1 (2 for usage) with a message naming the problem. */
+static void test_obj2c_cli(const char *obj2c)
+{
+    char cmd[2048], msg[1024];
+    const char *tri = in_dir("test_obj_tri.obj");
+    FILE *f = fopen(tri, "w");
+    int rc;
+    qt_case("obj2c: write errors, bad names, messages");
+    if (!QT_CHECK(f != NULL, "cannot write %s", tri)) { qt_end(); return; }
+    fputs("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", f);
+    fclose(f);
+    /* a full disk on stdout and on -o */
+    snprintf(cmd, sizeof cmd, "%s %s >/dev/full", obj2c, tri);
+    rc = run_cmd(cmd, msg, sizeof msg);
+    QT_CHECK(rc == 1 && strstr(msg, "obj2c: error writing stdout: No space left on device"),
+             "stdout on /dev/full: exit %d, '%s'", rc, msg);
+    snprintf(cmd, sizeof cmd, "%s -o /dev/full %s", obj2c, tri);
+    rc = run_cmd(cmd, msg, sizeof msg);
+    QT_CHECK(rc == 1 && strstr(msg, "obj2c: error writing /dev/full: No space left on device"),
+             "-o /dev/full: exit %d, '%s'", rc, msg);
+    qt_end();
+}
+
 /* The test's own directory (BUILD/tests) holds its scratch files; obj2c is
  * BUILD/obj2c unless given as argv[1]. */
 int main(int argc, char **argv)
@@ -274,5 +319,6 @@ int main(int argc, char **argv)
     test_good();
     test_bad();
     test_file_and_obj2c(obj2c);
+    test_obj2c_cli(obj2c);
     return qt_summary();
 }

@@ -13,6 +13,7 @@
  * the file and line (the host OBJ reader's messages); exit status 1.
  */
 #include <ctype.h>
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -94,10 +95,22 @@ int main(int argc, char **argv)
         fprintf(f, "    %u, %u, %u,\n", obj.indices[3 * v], obj.indices[3 * v + 1], obj.indices[3 * v + 2]);
     fprintf(f, "};\n\nconst ql_mesh %s = {\n    %s_positions, %s_normals, %s_indices, %uu, %uu\n};\n", ident,
             ident, ident, ident, obj.mesh.vertex_count, obj.mesh.triangle_count);
-    if (outp && fclose(f)) {
-        fprintf(stderr, "obj2c: error writing %s\n", outp);
-        ql_obj_free(&obj);
-        return 1;
+    /* a full disk or a closed pipe shows up here, on stdout too */
+    {
+        int bad, e;
+        errno = 0;
+        bad = fflush(f) != 0 || ferror(f);
+        e = errno;
+        if (outp && fclose(f) != 0 && !bad) {
+            bad = 1;
+            e = errno;
+        }
+        if (bad) {
+            fprintf(stderr, "obj2c: error writing %s: %s\n", outp ? outp : "stdout",
+                    e ? strerror(e) : "I/O error");
+            ql_obj_free(&obj);
+            return 1;
+        }
     }
     ql_obj_free(&obj);
     return 0;
