@@ -110,14 +110,15 @@ fi
 
 # ---- errors: exit status and message text
 expect_err() {  # status "text" args...
-  local want=$1 text=$2 rc; shift 2
+  local want=$1 text=$2 rc args; shift 2
+  args="$*"; [ ${#args} -le 200 ] || args="${args:0:200}..."
   "$SIM" "$@" > "$tmp/out" 2>&1; rc=$?
   if [ "$rc" -ne "$want" ]; then
-    bad "'$*': exit $rc, want $want ($(head -c 300 "$tmp/out"))"
+    bad "'$args': exit $rc, want $want ($(head -c 300 "$tmp/out"))"
   elif ! grep -qF -- "$text" "$tmp/out"; then
-    bad "'$*': message '$(head -c 300 "$tmp/out")' lacks '$text'"
+    bad "'$args': message '$(head -c 300 "$tmp/out")' lacks '$text'"
   else
-    ok "'$*' -> exit $want: $(head -n 1 "$tmp/out")"
+    ok "'$args' -> exit $want: $(head -n 1 "$tmp/out" | head -c 300)"
   fi
 }
 expect_err 2 "--shading: unknown value 'glossy' (accepted: flat, gouraud, phong)" --shading glossy
@@ -132,6 +133,14 @@ expect_err 2 "--size: 0x10 is out of range (width and height 1..4096)" --size 0x
 expect_err 2 "--band-lines: '0' is not a whole number in 1..32767" --band-lines 0
 expect_err 2 "--frames: 'many' is not a whole number in 1..100000" --frames many
 expect_err 2 "--frames 4: -o must be a pattern with one frame number conversion" --frames 4 -o "$tmp/x.ppm"
+expect_err 2 "--frames 2: -o: the frame number's field width is too large (at most 99)" --frames 2 -o "$tmp/q%99999999999d.ppm"
+expect_err 2 "--frames 2: --diff: the frame number's field width is too large" --frames 2 -o "$tmp/q%d.ppm" --diff "$tmp/d%0100d.ppm"
+long=$(head -c 4100 /dev/zero | tr '\0' a)
+expect_err 2 "-o: path too long (4105 bytes; at most 4095)" --size 8x8 -o "/tmp/$long"
+expect_err 2 "--diff: path too long" --size 8x8 --diff "/tmp/$long" -o "$tmp/x.ppm"
+expect_err 2 "-o: path too long: the name of frame 2 does not fit 4095 bytes" --frames 3 --size 8x8 -o "/${long:0:4000}%099d"
+if ls "$tmp" | grep -q '^q'; then bad "a rejected frame pattern wrote files: $(ls "$tmp")"
+else ok "rejected frame patterns and long paths write no file"; fi
 expect_err 2 "--size needs a value" --size
 expect_err 2 "-o - and --diff -: only one image can go to stdout" -o - --diff -
 expect_err 2 "unknown option '--bogus'" --bogus

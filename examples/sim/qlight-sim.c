@@ -28,6 +28,7 @@
 #define PROG "qlight-sim"
 #define MAX_SIZE 4096
 #define MAX_FRAMES 100000
+#define PATH_BUF 4096       /* file names, with the NUL */
 
 static const char usage_text[] =
     "usage: " PROG " [options]\n"
@@ -132,23 +133,76 @@ bad:
     return usage_error("--size: '%s' is not WxH (e.g. 320x240)", val);
 }
 
-/* A frame pattern holds exactly one %d conversion (flags 0-9 allowed), %% escapes. */
+/* A frame pattern holds exactly one %d conversion (flags 0-9 allowed, a
+ * field width of at most MAX_WIDTH), %% escapes.  0, -1 for a bad pattern,
+ * -2 for a width that is too large. */
+#define MAX_WIDTH 99
 static int check_pattern(const char *p)
 {
     int conv = 0;
     for (; *p; p++) {
+        long width = 0;
         if (*p != '%')
             continue;
         p++;
         if (*p == '%')
             continue;
-        while (*p >= '0' && *p <= '9')
+        while (*p >= '0' && *p <= '9') {
+            if (width <= MAX_WIDTH)
+                width = width * 10 + (*p - '0');
             p++;
+        }
         if (*p != 'd')
             return -1;
+        if (width > MAX_WIDTH)
+            return -2;
         conv++;
     }
     return conv == 1 ? 0 : -1;
+}
+
+/* The file name of frame k: 0, or -1 when it does not fit n bytes. */
+static int frame_name(char *buf, size_t n, const char *pattern, long frames, long k)
+{
+    int len;
+    if (frames > 1) {
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wformat-nonliteral"
+#endif
+        len = snprintf(buf, n, pattern, (int)k);   /* checked by check_pattern: one %d */
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+    } else {
+        len = snprintf(buf, n, "%s", pattern);
+    }
+    return len < 0 || (size_t)len >= n ? -1 : 0;
+}
+
+/* -o / --diff: a frame pattern whose width is sane, and file names (the
+ * longest is the last frame's) that fit the path buffer. */
+static int check_output(const char *flag, const char *pattern, long frames)
+{
+    char buf[PATH_BUF];
+    long last = frames > 1 ? frames - 1 : 0;
+    if (frames > 1) {
+        int pc = check_pattern(pattern);
+        if (pc == -2)
+            return usage_error("--frames %ld: %s: the frame number's field width is too large "
+                               "(at most %d)", frames, flag, MAX_WIDTH);
+        if (pc != 0)
+            return usage_error("--frames %ld: %s must be a pattern with one frame number "
+                               "conversion, e.g. %s out/spin-%%03d.ppm", frames, flag, flag);
+    }
+    if (frame_name(buf, sizeof buf, pattern, frames, last) != 0) {
+        if (frames > 1)
+            return usage_error("%s: path too long: the name of frame %ld does not fit %d bytes",
+                               flag, last, PATH_BUF - 1);
+        return usage_error("%s: path too long (%zu bytes; at most %d)", flag, strlen(pattern),
+                           PATH_BUF - 1);
+    }
+    return 0;
 }
 
 static int parse_args(int argc, char **argv, options *o)
@@ -225,14 +279,13 @@ static int parse_args(int argc, char **argv, options *o)
         if (rc)
             return rc;
     }
-    if (o->frames > 1) {
-        if (!o->out || check_pattern(o->out) != 0)
-            return usage_error("--frames %ld: -o must be a pattern with one frame number "
-                               "conversion, e.g. -o out/spin-%%03d.ppm", o->frames);
-        if (o->diff && check_pattern(o->diff) != 0)
-            return usage_error("--frames %ld: --diff must be a pattern with one frame number "
-                               "conversion, e.g. --diff out/diff-%%03d.ppm", o->frames);
-    }
+    if (o->frames > 1 && !o->out)
+        return usage_error("--frames %ld: -o must be a pattern with one frame number "
+                           "conversion, e.g. -o out/spin-%%03d.ppm", o->frames);
+    if (o->out && check_output("-o", o->out, o->frames) != 0)
+        return 2;
+    if (o->diff && check_output("--diff", o->diff, o->frames) != 0)
+        return 2;
     if (o->out && o->diff && strcmp(o->out, "-") == 0 && strcmp(o->diff, "-") == 0)
         return usage_error("-o - and --diff -: only one image can go to stdout");
     return 0;
@@ -242,7 +295,7 @@ static int parse_args(int argc, char **argv, options *o)
  * parent exists; failures are left to fopen, which names the file. */
 static void make_parent_dir(const char *path)
 {
-    char buf[4096];
+    char buf[PATH_BUF];
     char *slash;
     size_t n = strlen(path);
     if (n >= sizeof buf || strcmp(path, "-") == 0)
@@ -262,27 +315,11 @@ static double now_sec(void)
     return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
 }
 
-static void frame_name(char *buf, size_t n, const char *pattern, long frames, long k)
-{
-    if (frames > 1) {
-#if defined(__GNUC__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wformat-nonliteral"
-#endif
-        snprintf(buf, n, pattern, (int)k);   /* checked by check_pattern: one %d */
-#if defined(__GNUC__)
-#pragma GCC diagnostic pop
-#endif
-    } else {
-        snprintf(buf, n, "%s", pattern);
-    }
-}
-
 int main(int argc, char **argv)
 {
     options o;
     qlsim_job job;
-    char err[512], out_default[256], path[4096];
+    char err[512], out_default[256], path[PATH_BUF];
     uint8_t *img = NULL, *ref = NULL, *heat = NULL, *cov = NULL;
     int32_t *tri_f = NULL, *tri_r = NULL;
     size_t npix;
@@ -312,7 +349,12 @@ int main(int argc, char **argv)
     job.dither = o.dither;
     job.prepared = o.prepared;
     if (!o.out) {
-        snprintf(out_default, sizeof out_default, "out/%s.ppm", job.def->name);
+        int n = snprintf(out_default, sizeof out_default, "out/%s.ppm", job.def->name);
+        if (n < 0 || (size_t)n >= sizeof out_default) {
+            fprintf(stderr, PROG ": the default output name for '%s' is too long\n", job.def->name);
+            qlsim_job_free(&job);
+            return 1;
+        }
         o.out = out_default;
     }
 
@@ -354,7 +396,11 @@ int main(int argc, char **argv)
             }
         }
         shown = o.reference ? ref : img;
-        frame_name(path, sizeof path, o.out, frames, k);
+        if (frame_name(path, sizeof path, o.out, frames, k) != 0) {
+            fprintf(stderr, PROG ": -o: frame %ld: path too long\n", k);
+            status = 1;
+            goto done;
+        }
         make_parent_dir(path);
         if (ql_ppm_write(path, job.width, job.height, shown, "qlight-sim", err, sizeof err) != 0) {
             fprintf(stderr, PROG ": %s\n", err);
@@ -400,7 +446,11 @@ int main(int argc, char **argv)
                 }
             }
             ql_ppm_heatmap(job.width, job.height, img, ref, mask, 8, heat);
-            frame_name(path, sizeof path, o.diff, frames, k);
+            if (frame_name(path, sizeof path, o.diff, frames, k) != 0) {
+                fprintf(stderr, PROG ": --diff: frame %ld: path too long\n", k);
+                status = 1;
+                goto done;
+            }
             make_parent_dir(path);
             if (ql_ppm_write(path, job.width, job.height, heat, "qlight-sim |fixed - reference|",
                              err, sizeof err) != 0) {
