@@ -128,6 +128,60 @@ static void test_good(void)
     qt_end();
 }
 
+/* The largest distance of a mesh vertex from the origin, in units. */
+static double mesh_radius(const ql_obj *o)
+{
+    uint32_t v;
+    double worst = 0;
+    for (v = 0; v < o->mesh.vertex_count; v++) {
+        double l = sqrt((double)o->positions[v].x * o->positions[v].x + (double)o->positions[v].y * o->positions[v].y +
+                        (double)o->positions[v].z * o->positions[v].z) / 65536.0;
+        if (l > worst) worst = l;
+    }
+    return worst;
+}
+
+static void test_fit_extremes(void)
+{
+    char err[256];
+    ql_obj o;
+    ql_obj_options one = { 1.0 }, tiny = { 1e-300 };
+    qt_case("obj: fit of huge and tiny coordinates, tiny fit radii, huge normals");
+    /* r2 of these overflows a double: the mesh must not collapse to the origin */
+    if (QT_CHECK(parse("v 0 0 0\nv 2e154 0 0\nv 0 2e154 0\nf 1 2 3\n", "e154.obj", &one, &o, err) == 0, "%s", err)) {
+        QT_CHECK(fabs(mesh_radius(&o) - 1) < 1e-4, "2e154: fitted radius %f", mesh_radius(&o));
+        QT_CHECK(fabs(o.fit_scale * 1e154 * sqrt(2.0) - 1) < 1e-12 && o.fit_center[0] == 1e154, "2e154: scale %g centre %g",
+                 o.fit_scale, o.fit_center[0]);
+        ql_obj_free(&o);
+    }
+    if (QT_CHECK(parse("v -1.7e308 0 0\nv 1.7e308 0 0\nv 0 1.7e308 -1.7e308\nf 1 2 3\n", "e308.obj", &one, &o, err) == 0,
+                 "%s", err)) {
+        QT_CHECK(fabs(mesh_radius(&o) - 1) < 1e-4, "1.7e308: fitted radius %f", mesh_radius(&o));
+        QT_CHECK(o.fit_scale > 0 && isfinite(o.fit_scale), "1.7e308: scale %g", o.fit_scale);
+        ql_obj_free(&o);
+    }
+    if (QT_CHECK(parse("v 0 0 0\nv 1e-300 0 0\nv 0 1e-300 0\nf 1 2 3\n", "e-300.obj", &one, &o, err) == 0, "%s", err)) {
+        QT_CHECK(fabs(mesh_radius(&o) - 1) < 1e-4, "1e-300: fitted radius %f", mesh_radius(&o));
+        ql_obj_free(&o);
+    }
+    /* a radius too small for Q16, a scale that underflows: refused */
+    QT_CHECK(parse("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "small.obj", &tiny, &o, err) == -1 &&
+                 strstr(err, "small.obj: fit radius 1e-300 (scale 1.41421e-300): every triangle has zero area in Q16"),
+             "fit 1e-300: %s", err);
+    QT_CHECK(parse("v -1.7e308 0 0\nv 1.7e308 0 0\nv 0 1.7e308 0\nf 1 2 3\n", "zero.obj", &tiny, &o, err) == -1 &&
+                 strstr(err, "zero.obj: fit radius 1e-300: scale 0 for coordinates up to 1.7e+308 is not usable"),
+             "scale 0: %s", err);
+    /* a given normal whose length overflows a double is still a direction */
+    if (QT_CHECK(parse("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 1e300 1e300 1e300\nf 1//1 2//1 3//1\n", "vn.obj", NULL, &o, err) == 0,
+                 "%s", err)) {
+        double s3 = 1 / sqrt(3.0);
+        QT_CHECK(vec_eq(o.normals[0], s3, s3, s3, 1) && o.computed_normals == 0, "vn 1e300: normal %d %d %d (computed %u)",
+                 o.normals[0].x, o.normals[0].y, o.normals[0].z, o.computed_normals);
+        ql_obj_free(&o);
+    }
+    qt_end();
+}
+
 static void test_bad(void)
 {
     static const struct { const char *text, *want; } cases[] = {
@@ -317,6 +371,7 @@ int main(int argc, char **argv)
     else
         snprintf(obj2c, sizeof obj2c, "%s/../obj2c", dir);
     test_good();
+    test_fit_extremes();
     test_bad();
     test_file_and_obj2c(obj2c);
     test_obj2c_cli(obj2c);

@@ -176,6 +176,23 @@ static int parse_corner(ctx *c, const char *tok, size_t len, size_t nv, size_t n
     return 0;
 }
 
+/* Divide n by a power of two near its largest |component| (exact, so the
+ * direction is unchanged); returns n's original length, inf when that
+ * exceeds a double, 0 for a zero vector. */
+static double rescale3(dv3 *n)
+{
+    double m = fabs(n->x) > fabs(n->y) ? fabs(n->x) : fabs(n->y);
+    int e;
+    if (fabs(n->z) > m) m = fabs(n->z);
+    if (!(m > 0))
+        return 0;
+    (void)frexp(m, &e);
+    n->x = ldexp(n->x, -e);
+    n->y = ldexp(n->y, -e);
+    n->z = ldexp(n->z, -e);
+    return ldexp(sqrt(n->x * n->x + n->y * n->y + n->z * n->z), e);
+}
+
 /* Open-addressing map (v, n) -> mesh vertex. */
 typedef struct { long v, n; uint32_t id; int used; } slot;
 
@@ -210,7 +227,11 @@ int ql_obj_parse(const char *text, size_t len, const char *name, const ql_obj_op
     uint32_t nverts = 0, ntris = 0;
     long *vkey = NULL, *nkey = NULL;
     dv3 *acc = NULL;
-    double ctr[3] = { 0, 0, 0 }, scale = 1;
+    /* mesh position = (file / unit - ctr) * gain: unit is a power of two
+     * near the largest |coordinate| used (so the division is exact and
+     * nothing below overflows), ctr the centre and gain the fit in units of
+     * unit; without a fit unit = gain = 1, ctr = 0 */
+    double ctr[3] = { 0, 0, 0 }, unit = 1, gain = 1;
 
     if (!out)
         return fail(&c, "no output");
@@ -304,30 +325,49 @@ int ql_obj_parse(const char *text, size_t len, const char *name, const ql_obj_op
     {
         const dv3 *P = pos.data;
         double lo[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL }, hi[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL }, r2 = 0;
+        double big = 0;
         const corner *t = tris.data;
+        int k, e;
         for (i = 0; i < tris.count; i++) {
             const double *q = &P[t[i].v].x;
-            int k;
+            for (k = 0; k < 3; k++)
+                if (fabs(q[k]) > big) big = fabs(q[k]);
+        }
+        if (big > 0) {
+            (void)frexp(big, &e);
+            unit = ldexp(1.0, e - 1);   /* big / unit in [1, 2); 2^1023 at most */
+        }
+        for (i = 0; i < tris.count; i++) {
+            const double *q = &P[t[i].v].x;
             for (k = 0; k < 3; k++) {
-                if (q[k] < lo[k]) lo[k] = q[k];
-                if (q[k] > hi[k]) hi[k] = q[k];
+                double u = q[k] / unit;
+                if (u < lo[k]) lo[k] = u;
+                if (u > hi[k]) hi[k] = u;
             }
         }
         if (opt && opt->fit_radius > 0) {
-            int k;
-            for (k = 0; k < 3; k++) ctr[k] = (lo[k] + hi[k]) / 2;
+            double scale;
+            if (opt->fit_radius >= 32767) { fail(&c, "fit radius %g does not fit Q16", opt->fit_radius); goto done; }
+            for (k = 0; k < 3; k++) ctr[k] = lo[k] / 2 + hi[k] / 2;
             for (i = 0; i < tris.count; i++) {
                 const double *q = &P[t[i].v].x;
-                double d = (q[0] - ctr[0]) * (q[0] - ctr[0]) + (q[1] - ctr[1]) * (q[1] - ctr[1]) +
-                           (q[2] - ctr[2]) * (q[2] - ctr[2]);
+                double d = 0;
+                for (k = 0; k < 3; k++)
+                    d += (q[k] / unit - ctr[k]) * (q[k] / unit - ctr[k]);   /* < 48 */
                 if (d > r2) r2 = d;
             }
-            scale = r2 > 0 ? opt->fit_radius / sqrt(r2) : 1;
-            if (opt->fit_radius >= 32767) { fail(&c, "fit radius %g does not fit Q16", opt->fit_radius); goto done; }
-            memcpy(out->fit_center, ctr, sizeof ctr);
+            gain = r2 > 0 ? opt->fit_radius / sqrt(r2) : unit;
+            scale = gain / unit;
+            if (!(scale > 0) || !isfinite(scale)) {
+                fail(&c, "fit radius %g: scale %g for coordinates up to %g is not usable", opt->fit_radius,
+                     scale, big);
+                goto done;
+            }
+            for (k = 0; k < 3; k++) out->fit_center[k] = ctr[k] * unit;
             out->fit_scale = scale;
         } else {
             /* (every v was checked against the Q16 range on its line) */
+            unit = 1;
             out->fit_scale = 0;
         }
     }
@@ -372,7 +412,10 @@ int ql_obj_parse(const char *text, size_t len, const char *name, const ql_obj_op
         const corner *t = tris.data;
         const dv3 *P = pos.data;
         for (i = 0; i < tris.count; i += 3) {
-            dv3 a = P[t[i].v], b = P[t[i + 1].v], d = P[t[i + 2].v];
+            /* in units of unit: the direction is the same, nothing overflows */
+            dv3 a = { P[t[i].v].x / unit, P[t[i].v].y / unit, P[t[i].v].z / unit };
+            dv3 b = { P[t[i + 1].v].x / unit, P[t[i + 1].v].y / unit, P[t[i + 1].v].z / unit };
+            dv3 d = { P[t[i + 2].v].x / unit, P[t[i + 2].v].y / unit, P[t[i + 2].v].z / unit };
             dv3 e1 = { b.x - a.x, b.y - a.y, b.z - a.z }, e2 = { d.x - a.x, d.y - a.y, d.z - a.z };
             dv3 n = { e1.y * e2.z - e1.z * e2.y, e1.z * e2.x - e1.x * e2.z, e1.x * e2.y - e1.y * e2.x };
             int k;
@@ -390,25 +433,46 @@ int ql_obj_parse(const char *text, size_t len, const char *name, const ql_obj_op
             const dv3 *p = &P[vkey[v]];
             dv3 n = { 0, 0, 0 };
             double l;
-            double q[3] = { (p->x - ctr[0]) * scale, (p->y - ctr[1]) * scale, (p->z - ctr[2]) * scale };
+            double q[3] = { (p->x / unit - ctr[0]) * gain, (p->y / unit - ctr[1]) * gain,
+                            (p->z / unit - ctr[2]) * gain };
             out->positions[v].x = (ql_fix)lround(q[0] * 65536);
             out->positions[v].y = (ql_fix)lround(q[1] * 65536);
             out->positions[v].z = (ql_fix)lround(q[2] * 65536);
             if (nkey[v] >= 0)
                 n = N[nkey[v]];
-            l = sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+            l = rescale3(&n);
             if (!(l > 1e-30)) {
                 n = acc[vkey[v]];
-                l = sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+                l = rescale3(&n);
                 out->computed_normals++;
             }
             if (l > 0) {
+                l = sqrt(n.x * n.x + n.y * n.y + n.z * n.z);   /* of the rescaled n, in [0.5, 1.8) */
                 out->normals[v].x = (ql_fix)lround(n.x / l * 65536);
                 out->normals[v].y = (ql_fix)lround(n.y / l * 65536);
                 out->normals[v].z = (ql_fix)lround(n.z / l * 65536);
             } else {
                 out->normals[v].x = out->normals[v].y = out->normals[v].z = 0;
             }
+        }
+    }
+    if (opt && opt->fit_radius > 0) {
+        /* a fit too small for Q16 collapses every triangle */
+        const ql_vec3 *q = out->positions;
+        const ql_index *x = out->indices;
+        uint32_t t;
+        for (t = 0; t < ntris; t++) {
+            ql_vec3 a = q[x[3 * t]], b = q[x[3 * t + 1]], d = q[x[3 * t + 2]];
+            double e1[3] = { (double)b.x - a.x, (double)b.y - a.y, (double)b.z - a.z };
+            double e2[3] = { (double)d.x - a.x, (double)d.y - a.y, (double)d.z - a.z };
+            if (e1[1] * e2[2] != e1[2] * e2[1] || e1[2] * e2[0] != e1[0] * e2[2] ||
+                e1[0] * e2[1] != e1[1] * e2[0])
+                break;
+        }
+        if (t == ntris) {
+            fail(&c, "fit radius %g (scale %g): every triangle has zero area in Q16", opt->fit_radius,
+                 out->fit_scale);
+            goto done;
         }
     }
     out->mesh.positions = out->positions;
