@@ -322,7 +322,7 @@ static int run_cmd(const char *cmd, char *msg, size_t n)
     const char *ef = in_dir("test_obj_stderr.txt");
     FILE *f;
     int st;
-    snprintf(full, sizeof full, "%s 2>%s", cmd, ef);
+    snprintf(full, sizeof full, "(%s) 2>%s", cmd, ef);
     st = system(full);
     msg[0] = 0;
     f = fopen(ef, "r");
@@ -338,9 +338,10 @@ static int run_cmd(const char *cmd, char *msg, size_t n)
 /* obj2c's command line: errors exit 1 (2 for usage) with a message naming the problem. */
 static void test_obj2c_cli(const char *obj2c)
 {
-    char cmd[2048], msg[1024];
-    const char *tri = in_dir("test_obj_tri.obj");
-    FILE *f = fopen(tri, "w");
+    char cmd[2048], msg[1024], tri[512];
+    FILE *f;
+    snprintf(tri, sizeof tri, "%s", in_dir("test_obj_tri.obj"));
+    f = fopen(tri, "w");
     int rc;
     qt_case("obj2c: write errors, bad names, messages");
     if (!QT_CHECK(f != NULL, "cannot write %s", tri)) { qt_end(); return; }
@@ -355,6 +356,33 @@ static void test_obj2c_cli(const char *obj2c)
     rc = run_cmd(cmd, msg, sizeof msg);
     QT_CHECK(rc == 1 && strstr(msg, "obj2c: error writing /dev/full: No space left on device"),
              "-o /dev/full: exit %d, '%s'", rc, msg);
+    {
+        /* names that would not compile (or would clash with what the file includes) */
+        static const char *const names[] = { "int", "static", "_Bool", "ql_mesh", "size_t", "uint16_t", "main",
+                                             "_Foo", "a__b", "NULL", "INT8_MAX", "bool", "QL_X" };
+        size_t k;
+        for (k = 0; k < sizeof names / sizeof names[0]; k++) {
+            char want[128];
+            snprintf(cmd, sizeof cmd, "%s -n '%s' -o %s %s", obj2c, names[k], in_dir("test_obj_name.c"), tri);
+            rc = run_cmd(cmd, msg, sizeof msg);
+            snprintf(want, sizeof want, "obj2c: the mesh name '%s' ", names[k]);
+            QT_CHECK(rc == 2 && strstr(msg, want) && strstr(msg, "(use -n NAME)"), "-n %s: exit %d, '%s'", names[k], rc,
+                     msg);
+        }
+        /* the default name comes from the file name: int.obj */
+        snprintf(cmd, sizeof cmd, "cp %s %s && %s %s >/dev/null", tri, in_dir("int.obj"), obj2c, in_dir("int.obj"));
+        rc = run_cmd(cmd, msg, sizeof msg);
+        QT_CHECK(rc == 2 && strstr(msg, "obj2c: the mesh name 'int' is a C keyword"), "int.obj: exit %d, '%s'", rc, msg);
+    }
+    {
+        /* a path with comment delimiters in it: the header comment stays one comment */
+        const char *d = in_dir("c*"), *obj = in_dir("c*/*t.obj"), *c = in_dir("test_obj_comment.c");
+        snprintf(cmd, sizeof cmd, "mkdir -p '%s' && cp %s '%s' && %s -n t -o %s '%s' && "
+                 "cc -std=c99 -Wall -Wextra -Werror -Iinclude -c %s -o %s", d, tri, obj, obj2c, c, obj, c,
+                 in_dir("test_obj_comment.o"));
+        rc = run_cmd(cmd, msg, sizeof msg);
+        QT_CHECK(rc == 0, "obj2c of '%s' compiles warning-free: exit %d, '%s'", obj, rc, msg);
+    }
     qt_end();
 }
 
