@@ -357,6 +357,29 @@ static void test_obj2c_cli(const char *obj2c)
     QT_CHECK(rc == 1 && strstr(msg, "obj2c: error writing /dev/full: No space left on device"),
              "-o /dev/full: exit %d, '%s'", rc, msg);
     {
+        /* a file size limit (EFBIG, not SIGXFSZ) cuts the output short: no partial file is left */
+        const char *fan = in_dir("test_obj_fan.obj"), *c = in_dir("test_obj_fan.c");
+        FILE *g = fopen(fan, "w");
+        int k;
+        if (g) {
+            for (k = 0; k < 200; k++) fprintf(g, "v %d %d 0\n", k % 2 ? k : -k, k * k % 17);
+            fputs("f", g);
+            for (k = 1; k <= 200; k++) fprintf(g, " %d", k);
+            fputs("\n", g);
+            fclose(g);
+        }
+        remove(c);
+        snprintf(cmd, sizeof cmd, "ulimit -f 1; exec %s -o %s %s", obj2c, c, fan);
+        rc = run_cmd(cmd, msg, sizeof msg);
+        g = fopen(c, "r");
+        QT_CHECK(rc == 1 && strstr(msg, "File too large (incomplete file removed)") && g == NULL,
+                 "ulimit -f 1: exit %d, '%s', %s", rc, msg, g ? "partial file left" : "no file");
+        if (g) fclose(g);
+        f = fopen("/dev/full", "r");
+        QT_CHECK(f != NULL, "-o /dev/full removed /dev/full");
+        if (f) fclose(f);
+    }
+    {
         /* names that would not compile (or would clash with what the file includes) */
         static const char *const names[] = { "int", "static", "_Bool", "ql_mesh", "size_t", "uint16_t", "main",
                                              "_Foo", "a__b", "NULL", "INT8_MAX", "bool", "QL_X" };

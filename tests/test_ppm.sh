@@ -146,6 +146,16 @@ expect_err 2 "-o - and --diff -: only one image can go to stdout" -o - --diff -
 expect_err 2 "unknown option '--bogus'" --bogus
 expect_err 2 "unexpected argument 'teapot'" teapot
 expect_err 1 "cannot create: No such file or directory" --size 8x8 -o /nonexistent-dir/x/y.ppm
+# a write cut short (file size limit: EFBIG, not SIGXFSZ) leaves no partial file
+(ulimit -f 1; exec "$SIM" --size 100x100 -o "$tmp/limit.ppm") > "$tmp/out" 2>&1; rc=$?
+if [ "$rc" -eq 1 ] && grep -qF "$tmp/limit.ppm: write failed: File too large (incomplete file removed)" "$tmp/out" &&
+   [ ! -e "$tmp/limit.ppm" ]; then ok "ulimit -f 1: exit 1, $(cat "$tmp/out"), no file left"
+else bad "ulimit -f 1: exit $rc, '$(cat "$tmp/out")', file: $(ls -l "$tmp/limit.ppm" 2>&1)"; fi
+(ulimit -f 1; exec "$SIM" --size 8x8 -o "$tmp/small.ppm" --diff "$tmp/limit.ppm") > "$tmp/out" 2>&1; rc=$?
+if [ "$rc" -eq 0 ] && [ -s "$tmp/small.ppm" ]; then ok "ulimit -f 1: an 8x8 image still fits"
+else bad "ulimit -f 1, 8x8: exit $rc, '$(cat "$tmp/out")'"; fi
+expect_err 1 "/dev/full: write failed: No space left on device" --size 8x8 -o /dev/full
+if [ -c /dev/full ]; then ok "/dev/full is still there"; else bad "/dev/full was removed"; fi
 expect_err 1 "$tmp/none.obj" --obj "$tmp/none.obj"
 expect_err 1 "$tmp/bad.obj:3: face index 3 out of range" --obj "$tmp/bad.obj"
 "$SIM" --help > "$tmp/out" 2>&1 && grep -q -- "--band-lines N" "$tmp/out" && ok "--help lists the options" || bad "--help"

@@ -13,6 +13,7 @@
 #include <errno.h>
 #include <limits.h>
 #include <math.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -330,6 +331,9 @@ int main(int argc, char **argv)
 
     if (rc)
         return rc;
+    /* beyond a file size limit (ulimit -f) a write fails with EFBIG and the
+     * message names the file, instead of the signal killing the process */
+    (void)signal(SIGXFSZ, SIG_IGN);
     info = (o.out && strcmp(o.out, "-") == 0) || (o.diff && strcmp(o.diff, "-") == 0) ? stderr
                                                                                        : stdout;
     if (qlsim_job_init(&job, o.scene, o.obj, err, sizeof err) != 0) {

@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include <qlight/raster.h>
 
@@ -34,7 +35,7 @@ int ql_ppm_write(const char *path, int w, int h, const uint8_t *rgb,
                  const char *comment, char *err, size_t errlen)
 {
     FILE *f;
-    int to_stdout;
+    int to_stdout, regular = 0;
     size_t n;
 
     if (!path)
@@ -48,19 +49,34 @@ int ql_ppm_write(const char *path, int w, int h, const uint8_t *rgb,
     f = to_stdout ? stdout : fopen(path, "wb");
     if (!f)
         return fail(err, errlen, QL_PPM_EIO, path, "cannot create: %s", strerror(errno));
+    /* a regular file that cannot be written completely is removed again
+     * (never a device or a pipe: /dev/full stays) */
+    if (!to_stdout) {
+        struct stat st;
+        regular = fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode);
+    }
     if (comment && strchr(comment, '\n') == NULL)
         fprintf(f, "P6\n# %s\n%d %d\n255\n", comment, w, h);
     else
         fprintf(f, "P6\n%d %d\n255\n", w, h);
     n = (size_t)w * (size_t)h * 3u;
+    errno = 0;
     if (fwrite(rgb, 1, n, f) != n || fflush(f) != 0 || ferror(f)) {
         int e = errno;
         if (!to_stdout)
             fclose(f);
-        return fail(err, errlen, QL_PPM_EIO, path, "write failed: %s", strerror(e));
+        if (regular && remove(path) == 0)
+            return fail(err, errlen, QL_PPM_EIO, path, "write failed: %s (incomplete file removed)",
+                        e ? strerror(e) : "I/O error");
+        return fail(err, errlen, QL_PPM_EIO, path, "write failed: %s", e ? strerror(e) : "I/O error");
     }
-    if (!to_stdout && fclose(f) != 0)
-        return fail(err, errlen, QL_PPM_EIO, path, "close failed: %s", strerror(errno));
+    if (!to_stdout && fclose(f) != 0) {
+        int e = errno;
+        if (regular && remove(path) == 0)
+            return fail(err, errlen, QL_PPM_EIO, path, "close failed: %s (incomplete file removed)",
+                        strerror(e));
+        return fail(err, errlen, QL_PPM_EIO, path, "close failed: %s", strerror(e));
+    }
     return QL_PPM_OK;
 }
 
