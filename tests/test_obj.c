@@ -147,6 +147,12 @@ static void test_fit_extremes(void)
     ql_obj o;
     ql_obj_options one = { 1.0 }, tiny = { 1e-300 };
     qt_case("obj: fit of huge and tiny coordinates, tiny fit radii, huge normals");
+    /* underflow is a coordinate near zero, not an error; w and r g b colours may follow */
+    if (QT_CHECK(parse("v 0 0 1e-310\nv 1 0 -1e-400 1\nv 0 1 0 0.5 0.25 1\nf 1 2 3\n", "under.obj", NULL, &o, err) == 0,
+                 "underflow, w, colours: %s", err)) {
+        QT_CHECK(o.positions[0].z == 0 && o.positions[1].z == 0, "near-zero z: %d %d", o.positions[0].z, o.positions[1].z);
+        ql_obj_free(&o);
+    }
     /* r2 of these overflows a double: the mesh must not collapse to the origin */
     if (QT_CHECK(parse("v 0 0 0\nv 2e154 0 0\nv 0 2e154 0\nf 1 2 3\n", "e154.obj", &one, &o, err) == 0, "%s", err)) {
         QT_CHECK(fabs(mesh_radius(&o) - 1) < 1e-4, "2e154: fitted radius %f", mesh_radius(&o));
@@ -198,6 +204,10 @@ static void test_bad(void)
         { "v 0 0 0\n", "bad.obj: no faces" },
         { "vn 0 0 1 1\n", "bad.obj:1: vn has more than 3 coordinates" },
         { "v 0 0 1e999\n", "bad.obj:1: v: number out of range" },
+        { "v 0 0 -1e400\n", "bad.obj:1: v: number out of range" },
+        { "v 0 0 0 garbage\n", "bad.obj:1: v: 'garbage' is not a number" },
+        { "v 0 0 0\nv 1 0 0 1 x\n", "bad.obj:2: v: 'x' is not a number" },
+        { "v 0 0 0 1 0.5 0.5 0.5 9\n", "bad.obj:1: v has more than 7 numbers" },
         /* indices beyond long: out of range, quoted as written (no -LONG_MIN) */
         { "v 0 0 0\nv 1 0 0\nv 1 1 1\nf 1 2 -9223372036854775808\n",
           "bad.obj:4: face index -9223372036854775808 out of range (3 defined so far)" },

@@ -128,6 +128,9 @@ expect_err 2 "--scene: unknown scene 'moon' (accepted: sphere, teapot, torus, cu
 expect_err 2 "--size: '320' is not WxH (e.g. 320x240)" --size 320
 expect_err 2 "--size: '10x10x10' is not WxH (e.g. 320x240)" --size 10x10x10
 expect_err 2 "--size: '10x' is not WxH (e.g. 320x240)" --size 10x
+expect_err 2 "--size: ' 5x+5' is not WxH (e.g. 320x240)" --size ' 5x+5'
+expect_err 2 "--size: '5x 5' is not WxH (e.g. 320x240)" --size '5x 5'
+expect_err 2 "--size: '-5x5' is not WxH (e.g. 320x240)" --size '-5x5'
 expect_err 2 "--size: '99999999999999999999x1' is out of range (width and height 1..4096)" --size 99999999999999999999x1
 expect_err 2 "--size: 0x10 is out of range (width and height 1..4096)" --size 0x10
 expect_err 2 "--band-lines: '0' is not a whole number in 1..32767" --band-lines 0

@@ -10,6 +10,7 @@
  * Exit status: 0 on success, 2 for a bad command line, 1 when rendering or
  * writing fails.  Messages name the flag and the accepted values.
  */
+#include <ctype.h>
 #include <errno.h>
 #include <limits.h>
 #include <math.h>
@@ -115,10 +116,15 @@ static int parse_size(const char *val, int *w, int *h)
     const char *hs;
     long a, b;
     errno = 0;
+    /* plain digits only: strtol alone takes ' 5' and '+5' */
+    if (!isdigit((unsigned char)val[0]))
+        goto bad;
     a = strtol(val, &end, 10);
     if (end == val || (*end != 'x' && *end != 'X'))
         goto bad;
     hs = end + 1;
+    if (!isdigit((unsigned char)hs[0]))
+        goto bad;
     b = strtol(hs, &end, 10);
     if (end == hs || *end != 0)
         goto bad;

@@ -83,7 +83,9 @@ static int parse_numbers(ctx *c, char **p, double out[3], int want, const char *
         d = strtod(*p, &end);
         if (end == *p || (*end && !isspace((unsigned char)*end)))
             return fail(c, "%s: '%.*s' is not a number", what, (int)strcspn(*p, " \t"), *p), -1;
-        if (!isfinite(d) || errno == ERANGE)
+        /* ERANGE on underflow is a coordinate near zero (accepted);
+         * on overflow strtod returns HUGE_VAL */
+        if (!isfinite(d) || (errno == ERANGE && fabs(d) > 1.0))
             return fail(c, "%s: number out of range", what), -1;
         out[n++] = d;
         *p = end;
@@ -267,8 +269,18 @@ int ql_obj_parse(const char *text, size_t len, const char *name, const ql_obj_op
             int isv = kw[1] == 0;
             if (parse_numbers(&c, &p, d, 3, isv ? "v" : "vn") < 0) goto done;
             if (isv) {
-                /* an optional w (and colour extensions) may follow: ignored */
+                /* an optional w, or the r g b (w r g b) colour extension,
+                 * may follow: numbers, ignored; anything else is an error */
                 dv3 q = { d[0], d[1], d[2] };
+                int extra = 0;
+                for (;;) {
+                    double x[3];
+                    while (*p == ' ' || *p == '\t') p++;
+                    if (!*p)
+                        break;
+                    if (++extra > 4) { fail(&c, "v has more than 7 numbers (x y z [w] [r g b])"); goto done; }
+                    if (parse_numbers(&c, &p, x, 1, "v") < 0) goto done;
+                }
                 if (!(opt && opt->fit_radius > 0) &&
                     (fabs(q.x) >= 32767.5 || fabs(q.y) >= 32767.5 || fabs(q.z) >= 32767.5)) {
                     fail(&c, "v (%g, %g, %g) outside the Q16 range |c| < 32768 (use a fit radius)", q.x, q.y, q.z);
