@@ -235,13 +235,29 @@ static void test_bad(void)
     QT_CHECK(ql_obj_load("/nonexistent/x.obj", NULL, &o, err, sizeof err) == -1 &&
              strncmp(err, "/nonexistent/x.obj: cannot open", 31) == 0, "missing file: %s", err);
     {
+        /* a path longer than the message buffer: shortened from the front, the reason kept */
+        char longp[600];
+        const char *want = "/x.obj: cannot open: No such file or directory";
+        memset(longp, 'd', sizeof longp);
+        memcpy(longp, "/nonexistent/", 13);
+        memcpy(longp + sizeof longp - 7, "/x.obj", 7);
+        QT_CHECK(ql_obj_load(longp, NULL, &o, err, sizeof err) == -1 && strncmp(err, "...", 3) == 0 &&
+                     strlen(err) == sizeof err - 1 && strcmp(err + strlen(err) - strlen(want), want) == 0,
+                 "long path: %s", err);
+        QT_CHECK(ql_obj_parse("v 0 0 0\n", 8, longp, NULL, &o, err, sizeof err) == -1 &&
+                     strcmp(err + strlen(err) - strlen("/x.obj: no faces"), "/x.obj: no faces") == 0,
+                 "long name: %s", err);
+    }
+    {
         /* 65537 distinct vertices: too many for 16-bit indices */
         size_t cap = 70000u * 40u, n = 0;
         char *t = malloc(cap);
         unsigned k;
         for (k = 0; k < 65539u; k++) n += (size_t)snprintf(t + n, cap - n, "v %u 0 0\n", k % 1000u);
         for (k = 0; k + 2 < 65539u; k += 3) n += (size_t)snprintf(t + n, cap - n, "f %u %u %u\n", k + 1, k + 2, k + 3);
-        QT_CHECK(ql_obj_parse(t, n, "big.obj", NULL, &o, err, sizeof err) == -1 && strstr(err, "16-bit indices"),
+        /* the face of line 65539 + 21846 brings vertex 65537 (the 21846th face) */
+        QT_CHECK(ql_obj_parse(t, n, "big.obj", NULL, &o, err, sizeof err) == -1 &&
+                     strcmp(err, "big.obj:87385: more than 65536 distinct vertices: too many for 16-bit indices") == 0,
                  "too many vertices: %s", err);
         free(t);
     }
@@ -388,6 +404,22 @@ static void test_obj2c_cli(const char *obj2c)
         f = fopen("/dev/full", "r");
         QT_CHECK(f != NULL, "-o /dev/full removed /dev/full");
         if (f) fclose(f);
+    }
+    {
+        /* messages: the reason is given; --help is no error */
+        snprintf(cmd, sizeof cmd, "%s -o /nonexistent/a.c %s", obj2c, tri);
+        rc = run_cmd(cmd, msg, sizeof msg);
+        QT_CHECK(rc == 1 && strstr(msg, "obj2c: cannot write /nonexistent/a.c: No such file or directory"),
+                 "-o /nonexistent/a.c: exit %d, '%s'", rc, msg);
+        snprintf(cmd, sizeof cmd, "%s %s", obj2c, dir);
+        rc = run_cmd(cmd, msg, sizeof msg);
+        QT_CHECK(rc == 1 && strstr(msg, ": read error: Is a directory"), "obj2c DIR: exit %d, '%s'", rc, msg);
+        snprintf(cmd, sizeof cmd, "%s --help | grep -q '^usage: obj2c'", obj2c);
+        rc = run_cmd(cmd, msg, sizeof msg);
+        QT_CHECK(rc == 0 && msg[0] == 0, "--help: exit %d, stderr '%s'", rc, msg);
+        snprintf(cmd, sizeof cmd, "%s --help >/dev/null", obj2c);
+        rc = run_cmd(cmd, msg, sizeof msg);
+        QT_CHECK(rc == 0, "--help exits %d", rc);
     }
     {
         /* names that would not compile (or would clash with what the file includes) */

@@ -125,6 +125,17 @@ int main(void)
         QT_CHECK(ql_ppm_write(path, 0, 1, (const uint8_t *)"abc", NULL, err, sizeof err) ==
                      QL_PPM_EARG && strstr(err, "bad image (0x1)"), "size 0: '%s'", err);
     }
+    {
+        /* a path longer than the message: shortened from the front, the reason kept */
+        ql_ppm_image img;
+        char longp[700], small[96];
+        const char *want = "/x.ppm: cannot open: No such file or directory";
+        memset(longp, 'd', sizeof longp);
+        memcpy(longp, "/nonexistent/", 13);
+        memcpy(longp + sizeof longp - 7, "/x.ppm", 7);
+        QT_CHECK(ql_ppm_read(longp, &img, small, sizeof small) == QL_PPM_EIO && strncmp(small, "...", 3) == 0 &&
+                     strcmp(small + strlen(small) - strlen(want), want) == 0, "long path: '%s'", small);
+    }
     qt_end();
 
     qt_case("ppm: RGB565 (native, BE), RGB888, GRAY8 to RGB888, all 65536 RGB565 values");

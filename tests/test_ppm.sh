@@ -149,6 +149,18 @@ expect_err 2 "-o - and --diff -: only one image can go to stdout" -o - --diff -
 expect_err 2 "unknown option '--bogus'" --bogus
 expect_err 2 "unexpected argument 'teapot'" teapot
 expect_err 1 "cannot create: No such file or directory" --size 8x8 -o /nonexistent-dir/x/y.ppm
+# a bad --diff or -o fails before anything is rendered, written or reported
+expect_err 1 "--diff '': cannot create: empty file name" --size 8x8 --diff '' -o "$tmp/n1.ppm"
+expect_err 1 "$tmp: cannot create: Is a directory" --size 8x8 --diff "$tmp" -o "$tmp/n2.ppm"
+expect_err 1 "$tmp: cannot create: Is a directory" --size 8x8 -o "$tmp"
+if [ -e "$tmp/n1.ppm" ] || [ -e "$tmp/n2.ppm" ] || grep -q wrote "$tmp/out"; then
+  bad "a bad --diff still wrote the image: $(ls "$tmp"/n?.ppm 2>&1)"
+else ok "a bad --diff writes and reports nothing"; fi
+expect_err 1 "$tmp: read error: Is a directory" --obj "$tmp"
+# a long path is shortened in the message, the reason survives
+d200=$(head -c 200 /dev/zero | tr '\0' d)
+longdir=$tmp/$d200/$d200/$d200
+expect_err 1 "/none.obj: cannot open: No such file or directory" --obj "$longdir/none.obj"
 # a write cut short (file size limit: EFBIG, not SIGXFSZ) leaves no partial file
 (ulimit -f 1; exec "$SIM" --size 100x100 -o "$tmp/limit.ppm") > "$tmp/out" 2>&1; rc=$?
 if [ "$rc" -eq 1 ] && grep -qF "$tmp/limit.ppm: write failed: File too large (incomplete file removed)" "$tmp/out" &&

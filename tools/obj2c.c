@@ -22,9 +22,11 @@
 
 #include "obj.h"
 
+#define USAGE "usage: obj2c [-n NAME] [-f RADIUS] [-o OUT.c] FILE.obj\n"
+
 static int usage(void)
 {
-    fprintf(stderr, "usage: obj2c [-n NAME] [-f RADIUS] [-o OUT.c] FILE.obj\n");
+    fputs(USAGE, stderr);
     return 2;
 }
 
@@ -99,6 +101,13 @@ int main(int argc, char **argv)
     int i, regular = 0;
     uint32_t v;
     for (i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0) {
+            fputs(USAGE "Write FILE.obj as a const qlight mesh (C99, <qlight/mesh.h>) to OUT.c or stdout.\n"
+                  "  -n NAME    the mesh's C name (default: the file's base name)\n"
+                  "  -f RADIUS  centre the mesh and scale it to this bounding radius\n"
+                  "  -o OUT.c   output file (default stdout)\n", stdout);
+            return fflush(stdout) != 0 || ferror(stdout) ? 1 : 0;
+        }
         if (strcmp(argv[i], "-n") == 0 && i + 1 < argc) name = argv[++i];
         else if (strcmp(argv[i], "-o") == 0 && i + 1 < argc) outp = argv[++i];
         else if (strcmp(argv[i], "-f") == 0 && i + 1 < argc) {
@@ -147,7 +156,7 @@ int main(int argc, char **argv)
     }
     f = outp ? fopen(outp, "w") : stdout;
     if (!f) {
-        fprintf(stderr, "obj2c: cannot write %s\n", outp);
+        fprintf(stderr, "obj2c: cannot write %s: %s\n", outp, strerror(errno));
         ql_obj_free(&obj);
         return 1;
     }

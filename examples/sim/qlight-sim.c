@@ -22,6 +22,7 @@
 #include <sys/stat.h>
 #include <sys/types.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "ppm.h"
 #include "scenes.h"
@@ -315,6 +316,42 @@ static void make_parent_dir(const char *path)
     (void)mkdir(buf, 0777);
 }
 
+/* Whether the file can be created (or overwritten), checked before the
+ * render so that a bad -o or --diff (a directory, a missing or read-only
+ * directory, '') fails before anything is written or reported.  0, or -1
+ * with errno set. */
+static int check_creatable(const char *path)
+{
+    char dir[PATH_BUF];
+    struct stat st;
+    const char *slash;
+    if (path[0] == 0) {
+        errno = ENOENT;
+        return -1;
+    }
+    if (stat(path, &st) == 0) {
+        if (S_ISDIR(st.st_mode)) {
+            errno = EISDIR;
+            return -1;
+        }
+        return access(path, W_OK);
+    }
+    if (errno != ENOENT)
+        return -1;
+    slash = strrchr(path, '/');
+    if (!slash)
+        return access(".", W_OK | X_OK);
+    if (slash == path)
+        return access("/", W_OK | X_OK);
+    if ((size_t)(slash - path) >= sizeof dir) {
+        errno = ENAMETOOLONG;
+        return -1;
+    }
+    memcpy(dir, path, (size_t)(slash - path));
+    dir[slash - path] = 0;
+    return access(dir, W_OK | X_OK);
+}
+
 static double now_sec(void)
 {
     struct timespec ts;
@@ -385,6 +422,28 @@ int main(int argc, char **argv)
     }
 
     frames = o.frames > 1 ? o.frames : 1;
+    {
+        const char *outs[2] = { o.out, o.diff };
+        int j;
+        for (j = 0; j < 2; j++) {
+            if (!outs[j] || strcmp(outs[j], "-") == 0)
+                continue;
+            if (frame_name(path, sizeof path, outs[j], frames, 0) != 0) {
+                fprintf(stderr, PROG ": %s: path too long\n", j ? "--diff" : "-o");
+                status = 1;
+                goto done;
+            }
+            make_parent_dir(path);
+            if (check_creatable(path) != 0) {
+                if (path[0] == 0)
+                    fprintf(stderr, PROG ": %s '': cannot create: empty file name\n", j ? "--diff" : "-o");
+                else
+                    fprintf(stderr, PROG ": %s: cannot create: %s\n", path, strerror(errno));
+                status = 1;
+                goto done;
+            }
+        }
+    }
     t0 = now_sec();
     for (k = 0; k < frames; k++) {
         const uint8_t *shown;

@@ -2,6 +2,7 @@
  * ports/host/obj.c - Wavefront OBJ reader (see obj.h).
  */
 #include "obj.h"
+#include "pathmsg.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -48,17 +49,17 @@ __attribute__((format(printf, 2, 3)))
 #endif
 static int fail(ctx *c, const char *fmt, ...)
 {
-    char msg[256];
+    char msg[320];
+    int n;
     va_list ap;
+    if (c->line > 0)
+        n = snprintf(msg, sizeof msg, ":%ld: ", c->line);
+    else
+        n = snprintf(msg, sizeof msg, ": ");
     va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
+    vsnprintf(msg + n, sizeof msg - (size_t)n, fmt, ap);
     va_end(ap);
-    if (c->err && c->errlen) {
-        if (c->line > 0)
-            snprintf(c->err, c->errlen, "%s:%ld: %s", c->name, c->line, msg);
-        else
-            snprintf(c->err, c->errlen, "%s: %s", c->name, msg);
-    }
+    ql_path_msg(c->err, c->errlen, c->name, msg);
     return -1;
 }
 
@@ -220,6 +221,7 @@ int ql_obj_parse(const char *text, size_t len, const char *name, const ql_obj_op
     ctx c = { name ? name : "<obj>", err, errlen, 0 };
     vec pos = { 0, 0, 0, sizeof(dv3) }, nrm = { 0, 0, 0, sizeof(dv3) }, tris = { 0, 0, 0, sizeof(corner) };
     vec facev = { 0, 0, 0, sizeof(corner) };
+    vec tline = { 0, 0, 0, sizeof(long) };   /* the line of each triangle (for messages) */
     size_t off = 0, i;
     char *line = NULL;
     size_t linecap = 0;
@@ -315,7 +317,8 @@ int ql_obj_parse(const char *text, size_t len, const char *name, const ql_obj_op
                     out->dropped_triangles++;
                     continue;
                 }
-                if (vec_push(&tris, &f[0]) || vec_push(&tris, &f[i]) || vec_push(&tris, &f[i + 1])) {
+                if (vec_push(&tris, &f[0]) || vec_push(&tris, &f[i]) || vec_push(&tris, &f[i + 1]) ||
+                    vec_push(&tline, &c.line)) {
                     fail(&c, "out of memory");
                     goto done;
                 }
@@ -400,6 +403,7 @@ int ql_obj_parse(const char *text, size_t len, const char *name, const ql_obj_op
                 h = (h + 1) & (uint32_t)(mapcap - 1);
             if (!map[h].used) {
                 if (nverts >= QL_MESH_MAX_VERTICES) {
+                    c.line = ((const long *)tline.data)[i / 3];   /* the face that crossed the limit */
                     fail(&c, "more than %u distinct vertices: too many for 16-bit indices", QL_MESH_MAX_VERTICES);
                     goto done;
                 }
@@ -503,6 +507,7 @@ done:
     free(nrm.data);
     free(tris.data);
     free(facev.data);
+    free(tline.data);
     free(map);
     free(vkey);
     free(nkey);
@@ -520,13 +525,15 @@ int ql_obj_load(const char *path, const ql_obj_options *opt, ql_obj *out, char *
     int rc;
     if (out)
         memset(out, 0, sizeof *out);
+    char msg[160];
     if (!path) {
-        if (err && errlen) snprintf(err, errlen, "<obj>: no file name");
+        ql_path_msg(err, errlen, "<obj>", ": no file name");
         return -1;
     }
     f = fopen(path, "rb");
     if (!f) {
-        if (err && errlen) snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+        snprintf(msg, sizeof msg, ": cannot open: %s", strerror(errno));
+        ql_path_msg(err, errlen, path, msg);
         return -1;
     }
     for (;;) {
@@ -537,21 +544,24 @@ int ql_obj_load(const char *path, const ql_obj_options *opt, ql_obj *out, char *
             if (!nb) {
                 free(buf);
                 fclose(f);
-                if (err && errlen) snprintf(err, errlen, "%s: out of memory", path);
+                ql_path_msg(err, errlen, path, ": out of memory");
                 return -1;
             }
             buf = nb;
             cap = nc;
         }
+        errno = 0;
         got = fread(buf + n, 1, cap - n, f);
         n += got;
         if (got == 0)
             break;
     }
     if (ferror(f)) {
+        /* e.g. a directory: "Is a directory" */
+        snprintf(msg, sizeof msg, ": read error: %s", errno ? strerror(errno) : "I/O error");
         free(buf);
         fclose(f);
-        if (err && errlen) snprintf(err, errlen, "%s: read error", path);
+        ql_path_msg(err, errlen, path, msg);
         return -1;
     }
     fclose(f);

@@ -2,6 +2,7 @@
  * ports/host/ppm.c - PPM/PGM writer and reader, RGB888 display conversion.
  */
 #include "ppm.h"
+#include "pathmsg.h"
 
 #include <errno.h>
 #include <stdarg.h>
@@ -18,15 +19,12 @@ __attribute__((format(printf, 5, 6)))
 static int fail(char *err, size_t errlen, int code, const char *path, const char *fmt, ...)
 {
     if (err && errlen > 0) {
+        char msg[320] = ": ";
         va_list ap;
-        int n = snprintf(err, errlen, "%s: ", path ? path : "(null)");
-        if (n < 0)
-            n = 0;
-        if ((size_t)n < errlen) {
-            va_start(ap, fmt);
-            vsnprintf(err + n, errlen - (size_t)n, fmt, ap);
-            va_end(ap);
-        }
+        va_start(ap, fmt);
+        vsnprintf(msg + 2, sizeof msg - 2, fmt, ap);
+        va_end(ap);
+        ql_path_msg(err, errlen, path, msg);
     }
     return code;
 }
