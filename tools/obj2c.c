@@ -9,8 +9,11 @@
  * NAME_VERTICES / NAME_TRIANGLES in a comment and as enum constants.
  * -f RADIUS centres the mesh and scales it to that bounding radius (needed
  * when the file's coordinates exceed the Q16 range).  NAME defaults to the
- * file's base name (non-identifier characters become '_').  Errors name
- * the file and line (the host OBJ reader's messages); exit status 1.
+ * file's base name (non-identifier characters become '_'); names the
+ * generated file could not compile (C keywords, reserved identifiers,
+ * names of <stddef.h>/<stdint.h>, ql_/QL_, main) are refused.  Errors name
+ * the file and line (the host OBJ reader's messages); exit status 1 (2 for
+ * a bad command line); a partly written OUT.c is removed.  -h: usage.
  */
 #include <ctype.h>
 #include <errno.h>

@@ -2,7 +2,8 @@
  * ports/host/obj.h - Wavefront OBJ reader (host port, hosted C99).
  *
  * Reads real files into a qlight mesh (ql_mesh, 16-bit indices):
- *   v x y z [w]           positions (w ignored)
+ *   v x y z [w]           positions (w ignored; so are r g b colours after
+ *                         x y z [w]; anything else after them is an error)
  *   vn x y z              normals (normalised on load)
  *   vt ...                accepted, ignored (no textures)
  *   f a b c ...           faces of 3 or more vertices, each a as v, v/vt,
