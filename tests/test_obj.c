@@ -13,6 +13,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
 
 #include "qtest.h"
 #include <qlight/qlight.h>
@@ -127,6 +128,66 @@ static void test_good(void)
     qt_end();
 }
 
+/* The largest distance of a mesh vertex from the origin, in units. */
+static double mesh_radius(const ql_obj *o)
+{
+    uint32_t v;
+    double worst = 0;
+    for (v = 0; v < o->mesh.vertex_count; v++) {
+        double l = sqrt((double)o->positions[v].x * o->positions[v].x + (double)o->positions[v].y * o->positions[v].y +
+                        (double)o->positions[v].z * o->positions[v].z) / 65536.0;
+        if (l > worst) worst = l;
+    }
+    return worst;
+}
+
+static void test_fit_extremes(void)
+{
+    char err[256];
+    ql_obj o;
+    ql_obj_options one = { 1.0 }, tiny = { 1e-300 };
+    qt_case("obj: fit of huge and tiny coordinates, tiny fit radii, huge normals");
+    /* underflow is a coordinate near zero, not an error; w and r g b colours may follow */
+    if (QT_CHECK(parse("v 0 0 1e-310\nv 1 0 -1e-400 1\nv 0 1 0 0.5 0.25 1\nf 1 2 3\n", "under.obj", NULL, &o, err) == 0,
+                 "underflow, w, colours: %s", err)) {
+        QT_CHECK(o.positions[0].z == 0 && o.positions[1].z == 0, "near-zero z: %d %d", o.positions[0].z, o.positions[1].z);
+        ql_obj_free(&o);
+    }
+    /* r2 of these overflows a double: the mesh must not collapse to the origin */
+    if (QT_CHECK(parse("v 0 0 0\nv 2e154 0 0\nv 0 2e154 0\nf 1 2 3\n", "e154.obj", &one, &o, err) == 0, "%s", err)) {
+        QT_CHECK(fabs(mesh_radius(&o) - 1) < 1e-4, "2e154: fitted radius %f", mesh_radius(&o));
+        QT_CHECK(fabs(o.fit_scale * 1e154 * sqrt(2.0) - 1) < 1e-12 && o.fit_center[0] == 1e154, "2e154: scale %g centre %g",
+                 o.fit_scale, o.fit_center[0]);
+        ql_obj_free(&o);
+    }
+    if (QT_CHECK(parse("v -1.7e308 0 0\nv 1.7e308 0 0\nv 0 1.7e308 -1.7e308\nf 1 2 3\n", "e308.obj", &one, &o, err) == 0,
+                 "%s", err)) {
+        QT_CHECK(fabs(mesh_radius(&o) - 1) < 1e-4, "1.7e308: fitted radius %f", mesh_radius(&o));
+        QT_CHECK(o.fit_scale > 0 && isfinite(o.fit_scale), "1.7e308: scale %g", o.fit_scale);
+        ql_obj_free(&o);
+    }
+    if (QT_CHECK(parse("v 0 0 0\nv 1e-300 0 0\nv 0 1e-300 0\nf 1 2 3\n", "e-300.obj", &one, &o, err) == 0, "%s", err)) {
+        QT_CHECK(fabs(mesh_radius(&o) - 1) < 1e-4, "1e-300: fitted radius %f", mesh_radius(&o));
+        ql_obj_free(&o);
+    }
+    /* a radius too small for Q16, a scale that underflows: refused */
+    QT_CHECK(parse("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "small.obj", &tiny, &o, err) == -1 &&
+                 strstr(err, "small.obj: fit radius 1e-300 (scale 1.41421e-300): every triangle has zero area in Q16"),
+             "fit 1e-300: %s", err);
+    QT_CHECK(parse("v -1.7e308 0 0\nv 1.7e308 0 0\nv 0 1.7e308 0\nf 1 2 3\n", "zero.obj", &tiny, &o, err) == -1 &&
+                 strstr(err, "zero.obj: fit radius 1e-300: scale 0 for coordinates up to 1.7e+308 is not usable"),
+             "scale 0: %s", err);
+    /* a given normal whose length overflows a double is still a direction */
+    if (QT_CHECK(parse("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 1e300 1e300 1e300\nf 1//1 2//1 3//1\n", "vn.obj", NULL, &o, err) == 0,
+                 "%s", err)) {
+        double s3 = 1 / sqrt(3.0);
+        QT_CHECK(vec_eq(o.normals[0], s3, s3, s3, 1) && o.computed_normals == 0, "vn 1e300: normal %d %d %d (computed %u)",
+                 o.normals[0].x, o.normals[0].y, o.normals[0].z, o.computed_normals);
+        ql_obj_free(&o);
+    }
+    qt_end();
+}
+
 static void test_bad(void)
 {
     static const struct { const char *text, *want; } cases[] = {
@@ -143,6 +204,23 @@ static void test_bad(void)
         { "v 0 0 0\n", "bad.obj: no faces" },
         { "vn 0 0 1 1\n", "bad.obj:1: vn has more than 3 coordinates" },
         { "v 0 0 1e999\n", "bad.obj:1: v: number out of range" },
+        { "v 0 0 -1e400\n", "bad.obj:1: v: number out of range" },
+        { "v 0 0 0 garbage\n", "bad.obj:1: v: 'garbage' is not a number" },
+        { "v 0 0 0\nv 1 0 0 1 x\n", "bad.obj:2: v: 'x' is not a number" },
+        { "v 0 0 0 1 0.5 0.5 0.5 9\n", "bad.obj:1: v has more than 7 numbers" },
+        /* indices beyond long: out of range, quoted as written (no -LONG_MIN) */
+        { "v 0 0 0\nv 1 0 0\nv 1 1 1\nf 1 2 -9223372036854775808\n",
+          "bad.obj:4: face index -9223372036854775808 out of range (3 defined so far)" },
+        { "v 0 0 0\nv 1 0 0\nv 1 1 1\nf 1 2 -9223372036854775809\n",
+          "bad.obj:4: face index -9223372036854775809 out of range" },
+        { "v 0 0 0\nv 1 0 0\nv 1 1 1\nf 1 2 99999999999999999999\n",
+          "bad.obj:4: face index 99999999999999999999 out of range" },
+        { "v 0 0 0\nv 1 0 0\nv 1 1 1\nvn 0 0 1\nf 1//1 2//1 3//-99999999999999999999\n",
+          "bad.obj:5: face normal index -99999999999999999999 out of range" },
+        { "v 0 0 0\nv 1 0 0\nv 1 1 1\nvn 0 0 1\nf 1//1 2//1 3//-9223372036854775808\n",
+          "bad.obj:5: face normal index -9223372036854775808 out of range (1 defined so far)" },
+        { "v 0 0 0\nv 1 0 0\nv 1 1 1\nf 1/99999999999999999999 2 3\n",
+          "bad.obj:4: face texture index 99999999999999999999 out of range" },
     };
     size_t i;
     char err[256];
@@ -157,13 +235,29 @@ static void test_bad(void)
     QT_CHECK(ql_obj_load("/nonexistent/x.obj", NULL, &o, err, sizeof err) == -1 &&
              strncmp(err, "/nonexistent/x.obj: cannot open", 31) == 0, "missing file: %s", err);
     {
+        /* a path longer than the message buffer: shortened from the front, the reason kept */
+        char longp[600];
+        const char *want = "/x.obj: cannot open: No such file or directory";
+        memset(longp, 'd', sizeof longp);
+        memcpy(longp, "/nonexistent/", 13);
+        memcpy(longp + sizeof longp - 7, "/x.obj", 7);
+        QT_CHECK(ql_obj_load(longp, NULL, &o, err, sizeof err) == -1 && strncmp(err, "...", 3) == 0 &&
+                     strlen(err) == sizeof err - 1 && strcmp(err + strlen(err) - strlen(want), want) == 0,
+                 "long path: %s", err);
+        QT_CHECK(ql_obj_parse("v 0 0 0\n", 8, longp, NULL, &o, err, sizeof err) == -1 &&
+                     strcmp(err + strlen(err) - strlen("/x.obj: no faces"), "/x.obj: no faces") == 0,
+                 "long name: %s", err);
+    }
+    {
         /* 65537 distinct vertices: too many for 16-bit indices */
         size_t cap = 70000u * 40u, n = 0;
         char *t = malloc(cap);
         unsigned k;
         for (k = 0; k < 65539u; k++) n += (size_t)snprintf(t + n, cap - n, "v %u 0 0\n", k % 1000u);
         for (k = 0; k + 2 < 65539u; k += 3) n += (size_t)snprintf(t + n, cap - n, "f %u %u %u\n", k + 1, k + 2, k + 3);
-        QT_CHECK(ql_obj_parse(t, n, "big.obj", NULL, &o, err, sizeof err) == -1 && strstr(err, "16-bit indices"),
+        /* the face of line 65539 + 21846 brings vertex 65537 (the 21846th face) */
+        QT_CHECK(ql_obj_parse(t, n, "big.obj", NULL, &o, err, sizeof err) == -1 &&
+                     strcmp(err, "big.obj:87385: more than 65536 distinct vertices: too many for 16-bit indices") == 0,
                  "too many vertices: %s", err);
         free(t);
     }
@@ -246,6 +340,117 @@ static void test_file_and_obj2c(const char *obj2c)
     qt_end();
 }
 
+/* Run `cmd 2>FILE` through the shell: the exit status (-1 when it did not
+ * exit), its stderr's first line in msg. */
+static int run_cmd(const char *cmd, char *msg, size_t n)
+{
+    char full[4096];
+    const char *ef = in_dir("test_obj_stderr.txt");
+    FILE *f;
+    int st;
+    snprintf(full, sizeof full, "(%s) 2>%s", cmd, ef);
+    st = system(full);
+    msg[0] = 0;
+    f = fopen(ef, "r");
+    if (f) {
+        if (!fgets(msg, (int)n, f))
+            msg[0] = 0;
+        fclose(f);
+    }
+    msg[strcspn(msg, "\n")] = 0;
+    return st != -1 && WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+/* obj2c's command line: errors exit 1 (2 for usage) with a message naming the problem. */
+static void test_obj2c_cli(const char *obj2c)
+{
+    char cmd[2048], msg[1024], tri[512];
+    FILE *f;
+    snprintf(tri, sizeof tri, "%s", in_dir("test_obj_tri.obj"));
+    f = fopen(tri, "w");
+    int rc;
+    qt_case("obj2c: write errors, bad names, messages");
+    if (!QT_CHECK(f != NULL, "cannot write %s", tri)) { qt_end(); return; }
+    fputs("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", f);
+    fclose(f);
+    /* a full disk on stdout and on -o */
+    snprintf(cmd, sizeof cmd, "%s %s >/dev/full", obj2c, tri);
+    rc = run_cmd(cmd, msg, sizeof msg);
+    QT_CHECK(rc == 1 && strstr(msg, "obj2c: error writing stdout: No space left on device"),
+             "stdout on /dev/full: exit %d, '%s'", rc, msg);
+    snprintf(cmd, sizeof cmd, "%s -o /dev/full %s", obj2c, tri);
+    rc = run_cmd(cmd, msg, sizeof msg);
+    QT_CHECK(rc == 1 && strstr(msg, "obj2c: error writing /dev/full: No space left on device"),
+             "-o /dev/full: exit %d, '%s'", rc, msg);
+    {
+        /* a file size limit (EFBIG, not SIGXFSZ) cuts the output short: no partial file is left */
+        const char *fan = in_dir("test_obj_fan.obj"), *c = in_dir("test_obj_fan.c");
+        FILE *g = fopen(fan, "w");
+        int k;
+        if (g) {
+            for (k = 0; k < 200; k++) fprintf(g, "v %d %d 0\n", k % 2 ? k : -k, k * k % 17);
+            fputs("f", g);
+            for (k = 1; k <= 200; k++) fprintf(g, " %d", k);
+            fputs("\n", g);
+            fclose(g);
+        }
+        remove(c);
+        snprintf(cmd, sizeof cmd, "ulimit -f 1; exec %s -o %s %s", obj2c, c, fan);
+        rc = run_cmd(cmd, msg, sizeof msg);
+        g = fopen(c, "r");
+        QT_CHECK(rc == 1 && strstr(msg, "File too large (incomplete file removed)") && g == NULL,
+                 "ulimit -f 1: exit %d, '%s', %s", rc, msg, g ? "partial file left" : "no file");
+        if (g) fclose(g);
+        f = fopen("/dev/full", "r");
+        QT_CHECK(f != NULL, "-o /dev/full removed /dev/full");
+        if (f) fclose(f);
+    }
+    {
+        /* messages: the reason is given; --help is no error */
+        snprintf(cmd, sizeof cmd, "%s -o /nonexistent/a.c %s", obj2c, tri);
+        rc = run_cmd(cmd, msg, sizeof msg);
+        QT_CHECK(rc == 1 && strstr(msg, "obj2c: cannot write /nonexistent/a.c: No such file or directory"),
+                 "-o /nonexistent/a.c: exit %d, '%s'", rc, msg);
+        snprintf(cmd, sizeof cmd, "%s %s", obj2c, dir);
+        rc = run_cmd(cmd, msg, sizeof msg);
+        QT_CHECK(rc == 1 && strstr(msg, ": read error: Is a directory"), "obj2c DIR: exit %d, '%s'", rc, msg);
+        snprintf(cmd, sizeof cmd, "%s --help | grep -q '^usage: obj2c'", obj2c);
+        rc = run_cmd(cmd, msg, sizeof msg);
+        QT_CHECK(rc == 0 && msg[0] == 0, "--help: exit %d, stderr '%s'", rc, msg);
+        snprintf(cmd, sizeof cmd, "%s --help >/dev/null", obj2c);
+        rc = run_cmd(cmd, msg, sizeof msg);
+        QT_CHECK(rc == 0, "--help exits %d", rc);
+    }
+    {
+        /* names that would not compile (or would clash with what the file includes) */
+        static const char *const names[] = { "int", "static", "_Bool", "ql_mesh", "size_t", "uint16_t", "main",
+                                             "_Foo", "a__b", "NULL", "INT8_MAX", "bool", "QL_X" };
+        size_t k;
+        for (k = 0; k < sizeof names / sizeof names[0]; k++) {
+            char want[128];
+            snprintf(cmd, sizeof cmd, "%s -n '%s' -o %s %s", obj2c, names[k], in_dir("test_obj_name.c"), tri);
+            rc = run_cmd(cmd, msg, sizeof msg);
+            snprintf(want, sizeof want, "obj2c: the mesh name '%s' ", names[k]);
+            QT_CHECK(rc == 2 && strstr(msg, want) && strstr(msg, "(use -n NAME)"), "-n %s: exit %d, '%s'", names[k], rc,
+                     msg);
+        }
+        /* the default name comes from the file name: int.obj */
+        snprintf(cmd, sizeof cmd, "cp %s %s && %s %s >/dev/null", tri, in_dir("int.obj"), obj2c, in_dir("int.obj"));
+        rc = run_cmd(cmd, msg, sizeof msg);
+        QT_CHECK(rc == 2 && strstr(msg, "obj2c: the mesh name 'int' is a C keyword"), "int.obj: exit %d, '%s'", rc, msg);
+    }
+    {
+        /* a path with comment delimiters in it: the header comment stays one comment */
+        const char *d = in_dir("c*"), *obj = in_dir("c*/*t.obj"), *c = in_dir("test_obj_comment.c");
+        snprintf(cmd, sizeof cmd, "mkdir -p '%s' && cp %s '%s' && %s -n t -o %s '%s' && "
+                 "cc -std=c99 -Wall -Wextra -Werror -Iinclude -c %s -o %s", d, tri, obj, obj2c, c, obj, c,
+                 in_dir("test_obj_comment.o"));
+        rc = run_cmd(cmd, msg, sizeof msg);
+        QT_CHECK(rc == 0, "obj2c of '%s' compiles warning-free: exit %d, '%s'", obj, rc, msg);
+    }
+    qt_end();
+}
+
 /* The test's own directory (BUILD/tests) holds its scratch files; obj2c is
  * BUILD/obj2c unless given as argv[1]. */
 int main(int argc, char **argv)
@@ -259,7 +464,9 @@ int main(int argc, char **argv)
     else
         snprintf(obj2c, sizeof obj2c, "%s/../obj2c", dir);
     test_good();
+    test_fit_extremes();
     test_bad();
     test_file_and_obj2c(obj2c);
+    test_obj2c_cli(obj2c);
     return qt_summary();
 }

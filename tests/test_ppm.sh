@@ -75,6 +75,26 @@ if render "turntable" 20 20 --scene torus --size 20x20 --frames 3 -o "$tmp/spin-
   if cmp -s "$tmp/spin-00.ppm" "$tmp/spin-01.ppm"; then bad "turntable: frames 0 and 1 are identical"
   else ok "turntable: frames differ"; fi
 fi
+# an image on stdout carries nothing else: the status lines go to stderr
+stdout_image() {  # name W H COMMENT args...  (COMMENT: the header's comment line)
+  local name=$1 w=$2 h=$3 comment=$4; shift 4
+  if ! "$SIM" "$@" > "$tmp/stdout.ppm" 2> "$tmp/stderr"; then
+    bad "$name: $SIM $* failed: $(cat "$tmp/stderr")"; return 1
+  fi
+  check_ppm "$name: stdout" "$tmp/stdout.ppm" "$w" "$h"
+  local size want=$(( $(printf 'P6\n# %s\n%d %d\n255\n' "$comment" "$w" "$h" | wc -c) + w * h * 3 ))
+  size=$(wc -c < "$tmp/stdout.ppm")
+  if [ "$size" -eq "$want" ]; then ok "$name: stdout holds the image only ($size bytes)"
+  else bad "$name: stdout holds $size bytes, the image $want: $(grep -a wrote "$tmp/stdout.ppm")"; fi
+}
+stdout_image "-o -" 16 12 qlight-sim --scene cube --size 16x12 -o -
+if stdout_image "--diff -" 16 12 "qlight-sim |fixed - reference|" --scene sphere --size 16x12 \
+     --diff - -o "$tmp/dimg.ppm"; then
+  check_ppm "--diff -: image" "$tmp/dimg.ppm" 16 12
+  if grep -q 'PSNR' "$tmp/stderr"; then ok "--diff -: statistics on stderr"
+  else bad "--diff -: no statistics on stderr: $(cat "$tmp/stderr")"; fi
+fi
+
 # an OBJ file (quads, CRLF line ends, no normals) drawn in the teapot's frame
 printf 'v -1 -1 -1\r\nv 1 -1 -1\r\nv 1 1 -1\r\nv -1 1 -1\r\nv -1 -1 1\r\nv 1 -1 1\r\nv 1 1 1\r\nv -1 1 1\r\nf 1 4 3 2\r\nf 5 6 7 8\r\nf 1 2 6 5\r\nf 3 4 8 7\r\nf 2 3 7 6\r\nf 1 5 8 4\r\n' > "$tmp/cube.obj"
 render "obj cube" 40 30 --obj "$tmp/cube.obj" --size 40x30 --shading flat -o "$tmp/o.ppm" &&
@@ -90,14 +110,15 @@ fi
 
 # ---- errors: exit status and message text
 expect_err() {  # status "text" args...
-  local want=$1 text=$2 rc; shift 2
+  local want=$1 text=$2 rc args; shift 2
+  args="$*"; [ ${#args} -le 200 ] || args="${args:0:200}..."
   "$SIM" "$@" > "$tmp/out" 2>&1; rc=$?
   if [ "$rc" -ne "$want" ]; then
-    bad "'$*': exit $rc, want $want ($(head -c 300 "$tmp/out"))"
+    bad "'$args': exit $rc, want $want ($(head -c 300 "$tmp/out"))"
   elif ! grep -qF -- "$text" "$tmp/out"; then
-    bad "'$*': message '$(head -c 300 "$tmp/out")' lacks '$text'"
+    bad "'$args': message '$(head -c 300 "$tmp/out")' lacks '$text'"
   else
-    ok "'$*' -> exit $want: $(head -n 1 "$tmp/out")"
+    ok "'$args' -> exit $want: $(head -n 1 "$tmp/out" | head -c 300)"
   fi
 }
 expect_err 2 "--shading: unknown value 'glossy' (accepted: flat, gouraud, phong)" --shading glossy
@@ -107,15 +128,49 @@ expect_err 2 "--scene: unknown scene 'moon' (accepted: sphere, teapot, torus, cu
 expect_err 2 "--size: '320' is not WxH (e.g. 320x240)" --size 320
 expect_err 2 "--size: '10x10x10' is not WxH (e.g. 320x240)" --size 10x10x10
 expect_err 2 "--size: '10x' is not WxH (e.g. 320x240)" --size 10x
+expect_err 2 "--size: ' 5x+5' is not WxH (e.g. 320x240)" --size ' 5x+5'
+expect_err 2 "--size: '5x 5' is not WxH (e.g. 320x240)" --size '5x 5'
+expect_err 2 "--size: '-5x5' is not WxH (e.g. 320x240)" --size '-5x5'
 expect_err 2 "--size: '99999999999999999999x1' is out of range (width and height 1..4096)" --size 99999999999999999999x1
 expect_err 2 "--size: 0x10 is out of range (width and height 1..4096)" --size 0x10
 expect_err 2 "--band-lines: '0' is not a whole number in 1..32767" --band-lines 0
 expect_err 2 "--frames: 'many' is not a whole number in 1..100000" --frames many
 expect_err 2 "--frames 4: -o must be a pattern with one frame number conversion" --frames 4 -o "$tmp/x.ppm"
+expect_err 2 "--frames 2: -o: the frame number's field width is too large (at most 99)" --frames 2 -o "$tmp/q%99999999999d.ppm"
+expect_err 2 "--frames 2: --diff: the frame number's field width is too large" --frames 2 -o "$tmp/q%d.ppm" --diff "$tmp/d%0100d.ppm"
+long=$(head -c 4100 /dev/zero | tr '\0' a)
+expect_err 2 "-o: path too long (4105 bytes; at most 4095)" --size 8x8 -o "/tmp/$long"
+expect_err 2 "--diff: path too long" --size 8x8 --diff "/tmp/$long" -o "$tmp/x.ppm"
+expect_err 2 "-o: path too long: the name of frame 2 does not fit 4095 bytes" --frames 3 --size 8x8 -o "/${long:0:4000}%099d"
+if ls "$tmp" | grep -q '^q'; then bad "a rejected frame pattern wrote files: $(ls "$tmp")"
+else ok "rejected frame patterns and long paths write no file"; fi
 expect_err 2 "--size needs a value" --size
+expect_err 2 "-o - and --diff -: only one image can go to stdout" -o - --diff -
 expect_err 2 "unknown option '--bogus'" --bogus
 expect_err 2 "unexpected argument 'teapot'" teapot
 expect_err 1 "cannot create: No such file or directory" --size 8x8 -o /nonexistent-dir/x/y.ppm
+# a bad --diff or -o fails before anything is rendered, written or reported
+expect_err 1 "--diff '': cannot create: empty file name" --size 8x8 --diff '' -o "$tmp/n1.ppm"
+expect_err 1 "$tmp: cannot create: Is a directory" --size 8x8 --diff "$tmp" -o "$tmp/n2.ppm"
+expect_err 1 "$tmp: cannot create: Is a directory" --size 8x8 -o "$tmp"
+if [ -e "$tmp/n1.ppm" ] || [ -e "$tmp/n2.ppm" ] || grep -q wrote "$tmp/out"; then
+  bad "a bad --diff still wrote the image: $(ls "$tmp"/n?.ppm 2>&1)"
+else ok "a bad --diff writes and reports nothing"; fi
+expect_err 1 "$tmp: read error: Is a directory" --obj "$tmp"
+# a long path is shortened in the message, the reason survives
+d200=$(head -c 200 /dev/zero | tr '\0' d)
+longdir=$tmp/$d200/$d200/$d200
+expect_err 1 "/none.obj: cannot open: No such file or directory" --obj "$longdir/none.obj"
+# a write cut short (file size limit: EFBIG, not SIGXFSZ) leaves no partial file
+(ulimit -f 1; exec "$SIM" --size 100x100 -o "$tmp/limit.ppm") > "$tmp/out" 2>&1; rc=$?
+if [ "$rc" -eq 1 ] && grep -qF "$tmp/limit.ppm: write failed: File too large (incomplete file removed)" "$tmp/out" &&
+   [ ! -e "$tmp/limit.ppm" ]; then ok "ulimit -f 1: exit 1, $(cat "$tmp/out"), no file left"
+else bad "ulimit -f 1: exit $rc, '$(cat "$tmp/out")', file: $(ls -l "$tmp/limit.ppm" 2>&1)"; fi
+(ulimit -f 1; exec "$SIM" --size 8x8 -o "$tmp/small.ppm" --diff "$tmp/limit.ppm") > "$tmp/out" 2>&1; rc=$?
+if [ "$rc" -eq 0 ] && [ -s "$tmp/small.ppm" ]; then ok "ulimit -f 1: an 8x8 image still fits"
+else bad "ulimit -f 1, 8x8: exit $rc, '$(cat "$tmp/out")'"; fi
+expect_err 1 "/dev/full: write failed: No space left on device" --size 8x8 -o /dev/full
+if [ -c /dev/full ]; then ok "/dev/full is still there"; else bad "/dev/full was removed"; fi
 expect_err 1 "$tmp/none.obj" --obj "$tmp/none.obj"
 expect_err 1 "$tmp/bad.obj:3: face index 3 out of range" --obj "$tmp/bad.obj"
 "$SIM" --help > "$tmp/out" 2>&1 && grep -q -- "--band-lines N" "$tmp/out" && ok "--help lists the options" || bad "--help"

@@ -10,9 +10,11 @@
  * Exit status: 0 on success, 2 for a bad command line, 1 when rendering or
  * writing fails.  Messages name the flag and the accepted values.
  */
+#include <ctype.h>
 #include <errno.h>
 #include <limits.h>
 #include <math.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -20,6 +22,7 @@
 #include <sys/stat.h>
 #include <sys/types.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "ppm.h"
 #include "scenes.h"
@@ -28,6 +31,7 @@
 #define PROG "qlight-sim"
 #define MAX_SIZE 4096
 #define MAX_FRAMES 100000
+#define PATH_BUF 4096       /* file names, with the NUL */
 
 static const char usage_text[] =
     "usage: " PROG " [options]\n"
@@ -113,10 +117,15 @@ static int parse_size(const char *val, int *w, int *h)
     const char *hs;
     long a, b;
     errno = 0;
+    /* plain digits only: strtol alone takes ' 5' and '+5' */
+    if (!isdigit((unsigned char)val[0]))
+        goto bad;
     a = strtol(val, &end, 10);
     if (end == val || (*end != 'x' && *end != 'X'))
         goto bad;
     hs = end + 1;
+    if (!isdigit((unsigned char)hs[0]))
+        goto bad;
     b = strtol(hs, &end, 10);
     if (end == hs || *end != 0)
         goto bad;
@@ -132,23 +141,76 @@ bad:
     return usage_error("--size: '%s' is not WxH (e.g. 320x240)", val);
 }
 
-/* A frame pattern holds exactly one %d conversion (flags 0-9 allowed), %% escapes. */
+/* A frame pattern holds exactly one %d conversion (flags 0-9 allowed, a
+ * field width of at most MAX_WIDTH), %% escapes.  0, -1 for a bad pattern,
+ * -2 for a width that is too large. */
+#define MAX_WIDTH 99
 static int check_pattern(const char *p)
 {
     int conv = 0;
     for (; *p; p++) {
+        long width = 0;
         if (*p != '%')
             continue;
         p++;
         if (*p == '%')
             continue;
-        while (*p >= '0' && *p <= '9')
+        while (*p >= '0' && *p <= '9') {
+            if (width <= MAX_WIDTH)
+                width = width * 10 + (*p - '0');
             p++;
+        }
         if (*p != 'd')
             return -1;
+        if (width > MAX_WIDTH)
+            return -2;
         conv++;
     }
     return conv == 1 ? 0 : -1;
+}
+
+/* The file name of frame k: 0, or -1 when it does not fit n bytes. */
+static int frame_name(char *buf, size_t n, const char *pattern, long frames, long k)
+{
+    int len;
+    if (frames > 1) {
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wformat-nonliteral"
+#endif
+        len = snprintf(buf, n, pattern, (int)k);   /* checked by check_pattern: one %d */
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+    } else {
+        len = snprintf(buf, n, "%s", pattern);
+    }
+    return len < 0 || (size_t)len >= n ? -1 : 0;
+}
+
+/* -o / --diff: a frame pattern whose width is sane, and file names (the
+ * longest is the last frame's) that fit the path buffer. */
+static int check_output(const char *flag, const char *pattern, long frames)
+{
+    char buf[PATH_BUF];
+    long last = frames > 1 ? frames - 1 : 0;
+    if (frames > 1) {
+        int pc = check_pattern(pattern);
+        if (pc == -2)
+            return usage_error("--frames %ld: %s: the frame number's field width is too large "
+                               "(at most %d)", frames, flag, MAX_WIDTH);
+        if (pc != 0)
+            return usage_error("--frames %ld: %s must be a pattern with one frame number "
+                               "conversion, e.g. %s out/spin-%%03d.ppm", frames, flag, flag);
+    }
+    if (frame_name(buf, sizeof buf, pattern, frames, last) != 0) {
+        if (frames > 1)
+            return usage_error("%s: path too long: the name of frame %ld does not fit %d bytes",
+                               flag, last, PATH_BUF - 1);
+        return usage_error("%s: path too long (%zu bytes; at most %d)", flag, strlen(pattern),
+                           PATH_BUF - 1);
+    }
+    return 0;
 }
 
 static int parse_args(int argc, char **argv, options *o)
@@ -225,14 +287,15 @@ static int parse_args(int argc, char **argv, options *o)
         if (rc)
             return rc;
     }
-    if (o->frames > 1) {
-        if (!o->out || check_pattern(o->out) != 0)
-            return usage_error("--frames %ld: -o must be a pattern with one frame number "
-                               "conversion, e.g. -o out/spin-%%03d.ppm", o->frames);
-        if (o->diff && check_pattern(o->diff) != 0)
-            return usage_error("--frames %ld: --diff must be a pattern with one frame number "
-                               "conversion, e.g. --diff out/diff-%%03d.ppm", o->frames);
-    }
+    if (o->frames > 1 && !o->out)
+        return usage_error("--frames %ld: -o must be a pattern with one frame number "
+                           "conversion, e.g. -o out/spin-%%03d.ppm", o->frames);
+    if (o->out && check_output("-o", o->out, o->frames) != 0)
+        return 2;
+    if (o->diff && check_output("--diff", o->diff, o->frames) != 0)
+        return 2;
+    if (o->out && o->diff && strcmp(o->out, "-") == 0 && strcmp(o->diff, "-") == 0)
+        return usage_error("-o - and --diff -: only one image can go to stdout");
     return 0;
 }
 
@@ -240,7 +303,7 @@ static int parse_args(int argc, char **argv, options *o)
  * parent exists; failures are left to fopen, which names the file. */
 static void make_parent_dir(const char *path)
 {
-    char buf[4096];
+    char buf[PATH_BUF];
     char *slash;
     size_t n = strlen(path);
     if (n >= sizeof buf || strcmp(path, "-") == 0)
@@ -253,6 +316,42 @@ static void make_parent_dir(const char *path)
     (void)mkdir(buf, 0777);
 }
 
+/* Whether the file can be created (or overwritten), checked before the
+ * render so that a bad -o or --diff (a directory, a missing or read-only
+ * directory, '') fails before anything is written or reported.  0, or -1
+ * with errno set. */
+static int check_creatable(const char *path)
+{
+    char dir[PATH_BUF];
+    struct stat st;
+    const char *slash;
+    if (path[0] == 0) {
+        errno = ENOENT;
+        return -1;
+    }
+    if (stat(path, &st) == 0) {
+        if (S_ISDIR(st.st_mode)) {
+            errno = EISDIR;
+            return -1;
+        }
+        return access(path, W_OK);
+    }
+    if (errno != ENOENT)
+        return -1;
+    slash = strrchr(path, '/');
+    if (!slash)
+        return access(".", W_OK | X_OK);
+    if (slash == path)
+        return access("/", W_OK | X_OK);
+    if ((size_t)(slash - path) >= sizeof dir) {
+        errno = ENAMETOOLONG;
+        return -1;
+    }
+    memcpy(dir, path, (size_t)(slash - path));
+    dir[slash - path] = 0;
+    return access(dir, W_OK | X_OK);
+}
+
 static double now_sec(void)
 {
     struct timespec ts;
@@ -260,36 +359,26 @@ static double now_sec(void)
     return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
 }
 
-static void frame_name(char *buf, size_t n, const char *pattern, long frames, long k)
-{
-    if (frames > 1) {
-#if defined(__GNUC__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wformat-nonliteral"
-#endif
-        snprintf(buf, n, pattern, (int)k);   /* checked by check_pattern: one %d */
-#if defined(__GNUC__)
-#pragma GCC diagnostic pop
-#endif
-    } else {
-        snprintf(buf, n, "%s", pattern);
-    }
-}
-
 int main(int argc, char **argv)
 {
     options o;
     qlsim_job job;
-    char err[512], out_default[256], path[4096];
+    char err[512], out_default[256], path[PATH_BUF];
     uint8_t *img = NULL, *ref = NULL, *heat = NULL, *cov = NULL;
     int32_t *tri_f = NULL, *tri_r = NULL;
     size_t npix;
     long frames, k;
     int rc = parse_args(argc, argv, &o), status = 0;
     double t0;
+    FILE *info;     /* the "wrote ..." lines: stderr when stdout carries an image */
 
     if (rc)
         return rc;
+    /* beyond a file size limit (ulimit -f) a write fails with EFBIG and the
+     * message names the file, instead of the signal killing the process */
+    (void)signal(SIGXFSZ, SIG_IGN);
+    info = (o.out && strcmp(o.out, "-") == 0) || (o.diff && strcmp(o.diff, "-") == 0) ? stderr
+                                                                                       : stdout;
     if (qlsim_job_init(&job, o.scene, o.obj, err, sizeof err) != 0) {
         fprintf(stderr, PROG ": %s\n", err);
         return 1;
@@ -307,7 +396,12 @@ int main(int argc, char **argv)
     job.dither = o.dither;
     job.prepared = o.prepared;
     if (!o.out) {
-        snprintf(out_default, sizeof out_default, "out/%s.ppm", job.def->name);
+        int n = snprintf(out_default, sizeof out_default, "out/%s.ppm", job.def->name);
+        if (n < 0 || (size_t)n >= sizeof out_default) {
+            fprintf(stderr, PROG ": the default output name for '%s' is too long\n", job.def->name);
+            qlsim_job_free(&job);
+            return 1;
+        }
         o.out = out_default;
     }
 
@@ -328,6 +422,28 @@ int main(int argc, char **argv)
     }
 
     frames = o.frames > 1 ? o.frames : 1;
+    {
+        const char *outs[2] = { o.out, o.diff };
+        int j;
+        for (j = 0; j < 2; j++) {
+            if (!outs[j] || strcmp(outs[j], "-") == 0)
+                continue;
+            if (frame_name(path, sizeof path, outs[j], frames, 0) != 0) {
+                fprintf(stderr, PROG ": %s: path too long\n", j ? "--diff" : "-o");
+                status = 1;
+                goto done;
+            }
+            make_parent_dir(path);
+            if (check_creatable(path) != 0) {
+                if (path[0] == 0)
+                    fprintf(stderr, PROG ": %s '': cannot create: empty file name\n", j ? "--diff" : "-o");
+                else
+                    fprintf(stderr, PROG ": %s: cannot create: %s\n", path, strerror(errno));
+                status = 1;
+                goto done;
+            }
+        }
+    }
     t0 = now_sec();
     for (k = 0; k < frames; k++) {
         const uint8_t *shown;
@@ -349,7 +465,11 @@ int main(int argc, char **argv)
             }
         }
         shown = o.reference ? ref : img;
-        frame_name(path, sizeof path, o.out, frames, k);
+        if (frame_name(path, sizeof path, o.out, frames, k) != 0) {
+            fprintf(stderr, PROG ": -o: frame %ld: path too long\n", k);
+            status = 1;
+            goto done;
+        }
         make_parent_dir(path);
         if (ql_ppm_write(path, job.width, job.height, shown, "qlight-sim", err, sizeof err) != 0) {
             fprintf(stderr, PROG ": %s\n", err);
@@ -357,7 +477,7 @@ int main(int argc, char **argv)
             goto done;
         }
         if (strcmp(path, "-") != 0)
-            printf("wrote %s: %s %dx%d %s %s%s%s%s in %.1f ms\n", path, o.obj ? o.obj : job.def->name,
+            fprintf(info, "wrote %s: %s %dx%d %s %s%s%s%s in %.1f ms\n", path, o.obj ? o.obj : job.def->name,
                    job.width, job.height, qlsim_shading_name(job.shading),
                    qlsim_format_name(job.format), job.dither ? " dithered" : "",
                    job.prepared && !o.reference ? " prepared" : "",
@@ -395,7 +515,11 @@ int main(int argc, char **argv)
                 }
             }
             ql_ppm_heatmap(job.width, job.height, img, ref, mask, 8, heat);
-            frame_name(path, sizeof path, o.diff, frames, k);
+            if (frame_name(path, sizeof path, o.diff, frames, k) != 0) {
+                fprintf(stderr, PROG ": --diff: frame %ld: path too long\n", k);
+                status = 1;
+                goto done;
+            }
             make_parent_dir(path);
             if (ql_ppm_write(path, job.width, job.height, heat, "qlight-sim |fixed - reference|",
                              err, sizeof err) != 0) {
@@ -405,20 +529,20 @@ int main(int argc, char **argv)
             }
             if (n > 0) {
                 double mse = sse / (3.0 * (double)n), mses = same ? sses / (3.0 * (double)same) : 0;
-                printf("wrote %s: |fixed - reference| over %ld covered pixels: max %d, mean %.4f, "
+                fprintf(info, "wrote %s: |fixed - reference| over %ld covered pixels: max %d, mean %.4f, "
                        "PSNR %.2f dB\n", path, n, maxd, sum / (3.0 * (double)n),
                        mse > 0 ? 10.0 * log10(255.0 * 255.0 / mse) : HUGE_VAL);
-                printf("  same triangle at %ld pixels: max %d, mean %.4f, PSNR %.2f dB; "
+                fprintf(info, "  same triangle at %ld pixels: max %d, mean %.4f, PSNR %.2f dB; "
                        "triangle differs at %ld\n", same, maxs,
                        same ? sums / (3.0 * (double)same) : 0.0,
                        mses > 0 ? 10.0 * log10(255.0 * 255.0 / mses) : HUGE_VAL, n - same);
             } else {
-                printf("wrote %s: no pixel covered by both pipelines\n", path);
+                fprintf(info, "wrote %s: no pixel covered by both pipelines\n", path);
             }
         }
     }
     if (frames > 1)
-        printf("%ld frames in %.1f ms\n", frames, (now_sec() - t0) * 1e3);
+        fprintf(info, "%ld frames in %.1f ms\n", frames, (now_sec() - t0) * 1e3);
 done:
     free(img);
     free(ref);

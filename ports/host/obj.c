@@ -2,6 +2,7 @@
  * ports/host/obj.c - Wavefront OBJ reader (see obj.h).
  */
 #include "obj.h"
+#include "pathmsg.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -48,17 +49,17 @@ __attribute__((format(printf, 2, 3)))
 #endif
 static int fail(ctx *c, const char *fmt, ...)
 {
-    char msg[256];
+    char msg[320];
+    int n;
     va_list ap;
+    if (c->line > 0)
+        n = snprintf(msg, sizeof msg, ":%ld: ", c->line);
+    else
+        n = snprintf(msg, sizeof msg, ": ");
     va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
+    vsnprintf(msg + n, sizeof msg - (size_t)n, fmt, ap);
     va_end(ap);
-    if (c->err && c->errlen) {
-        if (c->line > 0)
-            snprintf(c->err, c->errlen, "%s:%ld: %s", c->name, c->line, msg);
-        else
-            snprintf(c->err, c->errlen, "%s: %s", c->name, msg);
-    }
+    ql_path_msg(c->err, c->errlen, c->name, msg);
     return -1;
 }
 
@@ -83,7 +84,9 @@ static int parse_numbers(ctx *c, char **p, double out[3], int want, const char *
         d = strtod(*p, &end);
         if (end == *p || (*end && !isspace((unsigned char)*end)))
             return fail(c, "%s: '%.*s' is not a number", what, (int)strcspn(*p, " \t"), *p), -1;
-        if (!isfinite(d) || errno == ERANGE)
+        /* ERANGE on underflow is a coordinate near zero (accepted);
+         * on overflow strtod returns HUGE_VAL */
+        if (!isfinite(d) || (errno == ERANGE && fabs(d) > 1.0))
             return fail(c, "%s: number out of range", what), -1;
         out[n++] = d;
         *p = end;
@@ -93,27 +96,44 @@ static int parse_numbers(ctx *c, char **p, double out[3], int want, const char *
     return n;
 }
 
-/* Resolve a 1-based or negative OBJ index against count items so far. */
-static int resolve(ctx *c, long i, size_t count, const char *what, long *out)
+/* Resolve a 1-based or negative OBJ index against count items so far;
+ * txt/len is the index as written (for the message). */
+static int resolve(ctx *c, long i, const char *txt, int len, size_t count, const char *what,
+                   long *out)
 {
     if (i == 0)
         return fail(c, "%s index 0 (OBJ indices start at 1)", what);
     if (i > 0) {
         if ((size_t)i > count)
-            return fail(c, "%s index %ld out of range (%zu defined so far)", what, i, count);
+            return fail(c, "%s index %.*s out of range (%zu defined so far)", what, len, txt, count);
         *out = i - 1;
     } else {
-        if ((size_t)(-i) > count)
-            return fail(c, "%s index %ld out of range (%zu defined so far)", what, i, count);
+        /* -(i + 1) cannot overflow, even for LONG_MIN */
+        if ((unsigned long)-(i + 1) >= count)
+            return fail(c, "%s index %.*s out of range (%zu defined so far)", what, len, txt, count);
         *out = (long)count + i;
     }
     return 0;
 }
 
+/* One index of a face corner at p: 0 and *end set, 1 when there is no
+ * number, 2 when it does not fit a long (*end still set past its digits). */
+static int parse_index(const char *p, char **end, long *out)
+{
+    errno = 0;
+    *out = strtol(p, end, 10);
+    if (*end == p)
+        return 1;
+    return errno == ERANGE ? 2 : 0;
+}
+
 static int parse_corner(ctx *c, const char *tok, size_t len, size_t nv, size_t nn, corner *out)
 {
+    static const char *const part[3] = { "face", "face texture", "face normal" };
     char buf[96];
     char *p, *end;
+    const char *txt[3] = { NULL, NULL, NULL };
+    int tlen[3] = { 0, 0, 0 }, range[3] = { 0, 0, 0 }, k;
     long vi, ti = 0, ni = 0;
     int have_n = 0;
     if (len >= sizeof buf)
@@ -121,37 +141,59 @@ static int parse_corner(ctx *c, const char *tok, size_t len, size_t nv, size_t n
     memcpy(buf, tok, len);
     buf[len] = 0;
     p = buf;
-    errno = 0;
-    vi = strtol(p, &end, 10);
-    if (end == p || errno)
+    if ((range[0] = parse_index(p, &end, &vi)) == 1)
         return fail(c, "bad face vertex '%s' (want v, v/vt, v//vn or v/vt/vn)", buf);
+    txt[0] = p;
+    tlen[0] = (int)(end - p);
     p = end;
     if (*p == '/') {
         p++;
         if (*p != '/') {
-            ti = strtol(p, &end, 10);
-            if (end == p)
+            if ((range[1] = parse_index(p, &end, &ti)) == 1)
                 return fail(c, "bad face vertex '%s' (want v, v/vt, v//vn or v/vt/vn)", buf);
+            txt[1] = p;
+            tlen[1] = (int)(end - p);
             p = end;
         }
         if (*p == '/') {
             p++;
-            ni = strtol(p, &end, 10);
-            if (end == p)
+            if ((range[2] = parse_index(p, &end, &ni)) == 1)
                 return fail(c, "bad face vertex '%s' (want v, v/vt, v//vn or v/vt/vn)", buf);
+            txt[2] = p;
+            tlen[2] = (int)(end - p);
             p = end;
             have_n = 1;
         }
     }
     if (*p)
         return fail(c, "bad face vertex '%s' (want v, v/vt, v//vn or v/vt/vn)", buf);
-    (void)ti;   /* texture coordinates are ignored (their range is not checked) */
-    if (resolve(c, vi, nv, "face", &out->v))
+    for (k = 0; k < 3; k++)
+        if (range[k])
+            return fail(c, "%s index %.*s out of range", part[k], tlen[k], txt[k]);
+    (void)ti;   /* texture coordinates are ignored (only overflow is checked) */
+    if (resolve(c, vi, txt[0], tlen[0], nv, "face", &out->v))
         return -1;
     out->n = -1;
-    if (have_n && resolve(c, ni, nn, "face normal", &out->n))
+    if (have_n && resolve(c, ni, txt[2], tlen[2], nn, "face normal", &out->n))
         return -1;
     return 0;
+}
+
+/* Divide n by a power of two near its largest |component| (exact, so the
+ * direction is unchanged); returns n's original length, inf when that
+ * exceeds a double, 0 for a zero vector. */
+static double rescale3(dv3 *n)
+{
+    double m = fabs(n->x) > fabs(n->y) ? fabs(n->x) : fabs(n->y);
+    int e;
+    if (fabs(n->z) > m) m = fabs(n->z);
+    if (!(m > 0))
+        return 0;
+    (void)frexp(m, &e);
+    n->x = ldexp(n->x, -e);
+    n->y = ldexp(n->y, -e);
+    n->z = ldexp(n->z, -e);
+    return ldexp(sqrt(n->x * n->x + n->y * n->y + n->z * n->z), e);
 }
 
 /* Open-addressing map (v, n) -> mesh vertex. */
@@ -179,6 +221,7 @@ int ql_obj_parse(const char *text, size_t len, const char *name, const ql_obj_op
     ctx c = { name ? name : "<obj>", err, errlen, 0 };
     vec pos = { 0, 0, 0, sizeof(dv3) }, nrm = { 0, 0, 0, sizeof(dv3) }, tris = { 0, 0, 0, sizeof(corner) };
     vec facev = { 0, 0, 0, sizeof(corner) };
+    vec tline = { 0, 0, 0, sizeof(long) };   /* the line of each triangle (for messages) */
     size_t off = 0, i;
     char *line = NULL;
     size_t linecap = 0;
@@ -188,7 +231,11 @@ int ql_obj_parse(const char *text, size_t len, const char *name, const ql_obj_op
     uint32_t nverts = 0, ntris = 0;
     long *vkey = NULL, *nkey = NULL;
     dv3 *acc = NULL;
-    double ctr[3] = { 0, 0, 0 }, scale = 1;
+    /* mesh position = (file / unit - ctr) * gain: unit is a power of two
+     * near the largest |coordinate| used (so the division is exact and
+     * nothing below overflows), ctr the centre and gain the fit in units of
+     * unit; without a fit unit = gain = 1, ctr = 0 */
+    double ctr[3] = { 0, 0, 0 }, unit = 1, gain = 1;
 
     if (!out)
         return fail(&c, "no output");
@@ -224,8 +271,18 @@ int ql_obj_parse(const char *text, size_t len, const char *name, const ql_obj_op
             int isv = kw[1] == 0;
             if (parse_numbers(&c, &p, d, 3, isv ? "v" : "vn") < 0) goto done;
             if (isv) {
-                /* an optional w (and colour extensions) may follow: ignored */
+                /* an optional w, or the r g b (w r g b) colour extension,
+                 * may follow: numbers, ignored; anything else is an error */
                 dv3 q = { d[0], d[1], d[2] };
+                int extra = 0;
+                for (;;) {
+                    double x[3];
+                    while (*p == ' ' || *p == '\t') p++;
+                    if (!*p)
+                        break;
+                    if (++extra > 4) { fail(&c, "v has more than 7 numbers (x y z [w] [r g b])"); goto done; }
+                    if (parse_numbers(&c, &p, x, 1, "v") < 0) goto done;
+                }
                 if (!(opt && opt->fit_radius > 0) &&
                     (fabs(q.x) >= 32767.5 || fabs(q.y) >= 32767.5 || fabs(q.z) >= 32767.5)) {
                     fail(&c, "v (%g, %g, %g) outside the Q16 range |c| < 32768 (use a fit radius)", q.x, q.y, q.z);
@@ -260,7 +317,8 @@ int ql_obj_parse(const char *text, size_t len, const char *name, const ql_obj_op
                     out->dropped_triangles++;
                     continue;
                 }
-                if (vec_push(&tris, &f[0]) || vec_push(&tris, &f[i]) || vec_push(&tris, &f[i + 1])) {
+                if (vec_push(&tris, &f[0]) || vec_push(&tris, &f[i]) || vec_push(&tris, &f[i + 1]) ||
+                    vec_push(&tline, &c.line)) {
                     fail(&c, "out of memory");
                     goto done;
                 }
@@ -282,30 +340,49 @@ int ql_obj_parse(const char *text, size_t len, const char *name, const ql_obj_op
     {
         const dv3 *P = pos.data;
         double lo[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL }, hi[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL }, r2 = 0;
+        double big = 0;
         const corner *t = tris.data;
+        int k, e;
         for (i = 0; i < tris.count; i++) {
             const double *q = &P[t[i].v].x;
-            int k;
+            for (k = 0; k < 3; k++)
+                if (fabs(q[k]) > big) big = fabs(q[k]);
+        }
+        if (big > 0) {
+            (void)frexp(big, &e);
+            unit = ldexp(1.0, e - 1);   /* big / unit in [1, 2); 2^1023 at most */
+        }
+        for (i = 0; i < tris.count; i++) {
+            const double *q = &P[t[i].v].x;
             for (k = 0; k < 3; k++) {
-                if (q[k] < lo[k]) lo[k] = q[k];
-                if (q[k] > hi[k]) hi[k] = q[k];
+                double u = q[k] / unit;
+                if (u < lo[k]) lo[k] = u;
+                if (u > hi[k]) hi[k] = u;
             }
         }
         if (opt && opt->fit_radius > 0) {
-            int k;
-            for (k = 0; k < 3; k++) ctr[k] = (lo[k] + hi[k]) / 2;
+            double scale;
+            if (opt->fit_radius >= 32767) { fail(&c, "fit radius %g does not fit Q16", opt->fit_radius); goto done; }
+            for (k = 0; k < 3; k++) ctr[k] = lo[k] / 2 + hi[k] / 2;
             for (i = 0; i < tris.count; i++) {
                 const double *q = &P[t[i].v].x;
-                double d = (q[0] - ctr[0]) * (q[0] - ctr[0]) + (q[1] - ctr[1]) * (q[1] - ctr[1]) +
-                           (q[2] - ctr[2]) * (q[2] - ctr[2]);
+                double d = 0;
+                for (k = 0; k < 3; k++)
+                    d += (q[k] / unit - ctr[k]) * (q[k] / unit - ctr[k]);   /* < 48 */
                 if (d > r2) r2 = d;
             }
-            scale = r2 > 0 ? opt->fit_radius / sqrt(r2) : 1;
-            if (opt->fit_radius >= 32767) { fail(&c, "fit radius %g does not fit Q16", opt->fit_radius); goto done; }
-            memcpy(out->fit_center, ctr, sizeof ctr);
+            gain = r2 > 0 ? opt->fit_radius / sqrt(r2) : unit;
+            scale = gain / unit;
+            if (!(scale > 0) || !isfinite(scale)) {
+                fail(&c, "fit radius %g: scale %g for coordinates up to %g is not usable", opt->fit_radius,
+                     scale, big);
+                goto done;
+            }
+            for (k = 0; k < 3; k++) out->fit_center[k] = ctr[k] * unit;
             out->fit_scale = scale;
         } else {
             /* (every v was checked against the Q16 range on its line) */
+            unit = 1;
             out->fit_scale = 0;
         }
     }
@@ -326,6 +403,7 @@ int ql_obj_parse(const char *text, size_t len, const char *name, const ql_obj_op
                 h = (h + 1) & (uint32_t)(mapcap - 1);
             if (!map[h].used) {
                 if (nverts >= QL_MESH_MAX_VERTICES) {
+                    c.line = ((const long *)tline.data)[i / 3];   /* the face that crossed the limit */
                     fail(&c, "more than %u distinct vertices: too many for 16-bit indices", QL_MESH_MAX_VERTICES);
                     goto done;
                 }
@@ -350,7 +428,10 @@ int ql_obj_parse(const char *text, size_t len, const char *name, const ql_obj_op
         const corner *t = tris.data;
         const dv3 *P = pos.data;
         for (i = 0; i < tris.count; i += 3) {
-            dv3 a = P[t[i].v], b = P[t[i + 1].v], d = P[t[i + 2].v];
+            /* in units of unit: the direction is the same, nothing overflows */
+            dv3 a = { P[t[i].v].x / unit, P[t[i].v].y / unit, P[t[i].v].z / unit };
+            dv3 b = { P[t[i + 1].v].x / unit, P[t[i + 1].v].y / unit, P[t[i + 1].v].z / unit };
+            dv3 d = { P[t[i + 2].v].x / unit, P[t[i + 2].v].y / unit, P[t[i + 2].v].z / unit };
             dv3 e1 = { b.x - a.x, b.y - a.y, b.z - a.z }, e2 = { d.x - a.x, d.y - a.y, d.z - a.z };
             dv3 n = { e1.y * e2.z - e1.z * e2.y, e1.z * e2.x - e1.x * e2.z, e1.x * e2.y - e1.y * e2.x };
             int k;
@@ -368,25 +449,46 @@ int ql_obj_parse(const char *text, size_t len, const char *name, const ql_obj_op
             const dv3 *p = &P[vkey[v]];
             dv3 n = { 0, 0, 0 };
             double l;
-            double q[3] = { (p->x - ctr[0]) * scale, (p->y - ctr[1]) * scale, (p->z - ctr[2]) * scale };
+            double q[3] = { (p->x / unit - ctr[0]) * gain, (p->y / unit - ctr[1]) * gain,
+                            (p->z / unit - ctr[2]) * gain };
             out->positions[v].x = (ql_fix)lround(q[0] * 65536);
             out->positions[v].y = (ql_fix)lround(q[1] * 65536);
             out->positions[v].z = (ql_fix)lround(q[2] * 65536);
             if (nkey[v] >= 0)
                 n = N[nkey[v]];
-            l = sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+            l = rescale3(&n);
             if (!(l > 1e-30)) {
                 n = acc[vkey[v]];
-                l = sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+                l = rescale3(&n);
                 out->computed_normals++;
             }
             if (l > 0) {
+                l = sqrt(n.x * n.x + n.y * n.y + n.z * n.z);   /* of the rescaled n, in [0.5, 1.8) */
                 out->normals[v].x = (ql_fix)lround(n.x / l * 65536);
                 out->normals[v].y = (ql_fix)lround(n.y / l * 65536);
                 out->normals[v].z = (ql_fix)lround(n.z / l * 65536);
             } else {
                 out->normals[v].x = out->normals[v].y = out->normals[v].z = 0;
             }
+        }
+    }
+    if (opt && opt->fit_radius > 0) {
+        /* a fit too small for Q16 collapses every triangle */
+        const ql_vec3 *q = out->positions;
+        const ql_index *x = out->indices;
+        uint32_t t;
+        for (t = 0; t < ntris; t++) {
+            ql_vec3 a = q[x[3 * t]], b = q[x[3 * t + 1]], d = q[x[3 * t + 2]];
+            double e1[3] = { (double)b.x - a.x, (double)b.y - a.y, (double)b.z - a.z };
+            double e2[3] = { (double)d.x - a.x, (double)d.y - a.y, (double)d.z - a.z };
+            if (e1[1] * e2[2] != e1[2] * e2[1] || e1[2] * e2[0] != e1[0] * e2[2] ||
+                e1[0] * e2[1] != e1[1] * e2[0])
+                break;
+        }
+        if (t == ntris) {
+            fail(&c, "fit radius %g (scale %g): every triangle has zero area in Q16", opt->fit_radius,
+                 out->fit_scale);
+            goto done;
         }
     }
     out->mesh.positions = out->positions;
@@ -405,6 +507,7 @@ done:
     free(nrm.data);
     free(tris.data);
     free(facev.data);
+    free(tline.data);
     free(map);
     free(vkey);
     free(nkey);
@@ -422,13 +525,15 @@ int ql_obj_load(const char *path, const ql_obj_options *opt, ql_obj *out, char *
     int rc;
     if (out)
         memset(out, 0, sizeof *out);
+    char msg[160];
     if (!path) {
-        if (err && errlen) snprintf(err, errlen, "<obj>: no file name");
+        ql_path_msg(err, errlen, "<obj>", ": no file name");
         return -1;
     }
     f = fopen(path, "rb");
     if (!f) {
-        if (err && errlen) snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+        snprintf(msg, sizeof msg, ": cannot open: %s", strerror(errno));
+        ql_path_msg(err, errlen, path, msg);
         return -1;
     }
     for (;;) {
@@ -439,21 +544,24 @@ int ql_obj_load(const char *path, const ql_obj_options *opt, ql_obj *out, char *
             if (!nb) {
                 free(buf);
                 fclose(f);
-                if (err && errlen) snprintf(err, errlen, "%s: out of memory", path);
+                ql_path_msg(err, errlen, path, ": out of memory");
                 return -1;
             }
             buf = nb;
             cap = nc;
         }
+        errno = 0;
         got = fread(buf + n, 1, cap - n, f);
         n += got;
         if (got == 0)
             break;
     }
     if (ferror(f)) {
+        /* e.g. a directory: "Is a directory" */
+        snprintf(msg, sizeof msg, ": read error: %s", errno ? strerror(errno) : "I/O error");
         free(buf);
         fclose(f);
-        if (err && errlen) snprintf(err, errlen, "%s: read error", path);
+        ql_path_msg(err, errlen, path, msg);
         return -1;
     }
     fclose(f);
