@@ -12,6 +12,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
 
 #include "qtest.h"
 #include "ppm.h"
@@ -113,6 +115,43 @@ int main(void)
     expect_error("zero.ppm", "P6 0 1 255\n", 11, QL_PPM_EFORMAT, "unsupported size 0x1");
     expect_error("short.ppm", "P6 2 2 255\n\1\2\3\4\5", 16, QL_PPM_EFORMAT, "truncated: 5 of 12");
     expect_error("big.pgm", "P5 2 1 100\n\1\x65", 13, QL_PPM_EFORMAT, "exceeds maxval 100");
+    expect_error("p61.ppm", "P61 1 255\n\0\0\0", 13, QL_PPM_EFORMAT, "no whitespace after the magic P6");
+    {
+        /* A 20-byte file whose header claims 65535 x 65535: truncated, found
+         * without first allocating the 12.9 GB the header claims (checked in
+         * a child limited to 1 GB of address space; sanitizer builds reserve
+         * more than that for themselves, so they check the message only). */
+        static const char hdr[] = "P6 65535 65535 255\n\1";
+        int limited = 1;
+#if defined(__SANITIZE_ADDRESS__)
+        limited = 0;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+        limited = 0;
+#endif
+#endif
+        path_of(path, sizeof path, "huge.ppm");
+        write_raw(path, hdr, sizeof hdr - 1);
+        if (limited) {
+            pid_t pid = fork();
+            int st = 0;
+            if (pid == 0) {
+                struct rlimit rl = { (rlim_t)1 << 30, (rlim_t)1 << 30 };
+                ql_ppm_image img;
+                char e[256];
+                int rc;
+                setrlimit(RLIMIT_AS, &rl);
+                rc = ql_ppm_read(path, &img, e, sizeof e);
+                _exit(rc == QL_PPM_EFORMAT && strstr(e, "truncated: 1 of 12884508675") ? 0 : 1);
+            }
+            QT_CHECK(pid > 0 && waitpid(pid, &st, 0) == pid && WIFEXITED(st) && WEXITSTATUS(st) == 0,
+                     "a huge header in a 20-byte file under a 1 GB limit: child status %d", st);
+        } else {
+            ql_ppm_image img;
+            QT_CHECK(ql_ppm_read(path, &img, err, sizeof err) == QL_PPM_EFORMAT &&
+                         strstr(err, "truncated: 1 of 12884508675") != NULL, "huge header: '%s'", err);
+        }
+    }
     {
         ql_ppm_image img;
         path_of(path, sizeof path, "missing.ppm");

@@ -141,6 +141,16 @@ int ql_ppm_read(const char *path, ql_ppm_image *img, char *err, size_t errlen)
         return fail(err, errlen, QL_PPM_EFORMAT, path,
                     "not a binary PPM/PGM file (magic must be P6 or P5)");
     }
+    {
+        /* the magic ends in whitespace (or a comment): "P61 1 255" is not P6 */
+        int c2 = getc(f);
+        if (c2 != ' ' && c2 != '\t' && c2 != '\n' && c2 != '\r' && c2 != '\v' && c2 != '\f' && c2 != '#') {
+            fclose(f);
+            return fail(err, errlen, QL_PPM_EFORMAT, path,
+                        "not a binary PPM/PGM file (no whitespace after the magic P%c)", c1);
+        }
+        ungetc(c2, f);
+    }
     channels = c1 == '6' ? 3 : 1;
     fields[0] = &w;
     fields[1] = &h;
@@ -165,23 +175,42 @@ int ql_ppm_read(const char *path, ql_ppm_image *img, char *err, size_t errlen)
     }
     npix = (size_t)w * (size_t)h;
     nbytes = npix * (size_t)channels;
-    data = malloc(nbytes);
+    /* The pixels are read into a buffer that grows as they arrive, so a
+     * short file whose header claims a huge image is reported as truncated
+     * without first allocating what the header claims (up to 12 GB). */
+    {
+        size_t cap = nbytes < ((size_t)1 << 20) ? nbytes : ((size_t)1 << 20);
+        data = malloc(cap);
+        got = 0;
+        while (data) {
+            got += fread(data + got, 1, cap - got, f);
+            if (got < cap || cap == nbytes)
+                break;                      /* end of file, or all pixels */
+            {
+                size_t ncap = cap > nbytes / 2 ? nbytes : 2 * cap;
+                uint8_t *nd = realloc(data, ncap);
+                if (!nd) {
+                    free(data);
+                    data = NULL;
+                    break;
+                }
+                data = nd;
+                cap = ncap;
+            }
+        }
+    }
+    fclose(f);
+    if (data && got != nbytes) {
+        free(data);
+        return fail(err, errlen, QL_PPM_EFORMAT, path, "truncated: %zu of %zu pixel bytes",
+                    got, nbytes);
+    }
     rgb = channels == 3 ? data : malloc(npix * 3u);
     if (!data || !rgb) {
         free(data);
         if (rgb != data)
             free(rgb);
-        fclose(f);
         return fail(err, errlen, QL_PPM_ENOMEM, path, "out of memory");
-    }
-    got = fread(data, 1, nbytes, f);
-    fclose(f);
-    if (got != nbytes) {
-        free(data);
-        if (rgb != data)
-            free(rgb);
-        return fail(err, errlen, QL_PPM_EFORMAT, path, "truncated: %zu of %zu pixel bytes",
-                    got, nbytes);
     }
     for (i = 0; i < nbytes; i++) {
         if (data[i] > maxval) {
