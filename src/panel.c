@@ -202,15 +202,28 @@ int ql_panel_init(ql_panel *p, const ql_panel_bus *bus, const ql_panel_config *c
 
 int ql_panel_set_rotation(ql_panel *p, uint32_t rotation)
 {
-    ql_panel_geometry_info geo;
+    ql_panel_geometry_info geo, old;
+    uint32_t old_rotation;
+    uint8_t madctl;
     int e;
-    if (!p || !p->bus.write_cmd) return QL_PANEL_ERR_ARG;
+    if (!p || !p->bus.write_cmd || !p->bus.write_data) return QL_PANEL_ERR_ARG;
     e = ql_panel_geometry(p->cfg.model, rotation, &geo);
     if (e) return e;
+    old = p->geo;
+    old_rotation = p->cfg.rotation;
     p->geo = geo;
     p->cfg.rotation = rotation;
-    p->madctl = madctl_for(p);
-    return cmd1(p, QL_DCS_MADCTL, p->madctl);
+    madctl = madctl_for(p);
+    e = cmd1(p, QL_DCS_MADCTL, madctl);
+    if (e) {
+        /* the driver keeps the rotation it had (the controller may hold
+         * either: call again, or ql_panel_init) */
+        p->geo = old;
+        p->cfg.rotation = old_rotation;
+        return e;
+    }
+    p->madctl = madctl;
+    return QL_PANEL_OK;
 }
 
 static int addr(ql_panel *p, uint8_t c, uint32_t a, uint32_t b)
@@ -228,7 +241,7 @@ static int addr(ql_panel *p, uint8_t c, uint32_t a, uint32_t b)
 int ql_panel_window(ql_panel *p, int32_t x0, int32_t y0, int32_t x1, int32_t y1)
 {
     int e;
-    if (!p || !p->bus.write_cmd) return QL_PANEL_ERR_ARG;
+    if (!p || !p->bus.write_cmd || !p->bus.write_data) return QL_PANEL_ERR_ARG;
     if (x0 < 0 || y0 < 0 || x0 > x1 || y0 > y1 || x1 >= (int32_t)p->geo.width ||
         y1 >= (int32_t)p->geo.height)
         return QL_PANEL_ERR_RANGE;

@@ -416,6 +416,50 @@ static void test_errors(void)
     qt_end();
 }
 
+/* A bus whose calls fail from the n-th on (cmd and data counted together). */
+static int fail_from;
+static int count_fail(void) { return --fail_from < 0 ? -1 : 0; }
+static int ff_cmd(void *u, const uint8_t *b, size_t n) { (void)u; (void)b; (void)n; return count_fail(); }
+static int ff_data(void *u, const uint8_t *b, size_t n) { (void)u; (void)b; (void)n; return count_fail(); }
+
+static void test_partial_bus(void)
+{
+    ql_panel p, q;
+    ql_panel_bus bus = {0};
+    ql_panel_config cfg = {0};
+    qt_case("errors: a bus without write_data is refused, a failed rotation keeps the old one");
+    bus.write_cmd = ff_cmd;
+    bus.write_data = ff_data;
+    bus.delay_ms = no_delay;
+    cfg.model = QL_PANEL_ST7789_135X240;
+    fail_from = 1000;
+    QT_CHECK(ql_panel_init(&p, &bus, &cfg) == 0, "init");
+    /* a struct whose bus lost write_data (the header: every call but
+     * backlight needs write_cmd and write_data): refused, not called */
+    q = p;
+    q.bus.write_data = NULL;
+    QT_CHECK(ql_panel_window(&q, 0, 0, 9, 9) == QL_PANEL_ERR_ARG, "window without write_data");
+    QT_CHECK(ql_panel_set_rotation(&q, 1) == QL_PANEL_ERR_ARG, "rotation without write_data");
+    QT_CHECK(ql_panel_write_rect(&q, 0, 0, 0, 0, (const uint8_t *)"ab") == QL_PANEL_ERR_ARG,
+             "rect without write_data");
+    for (int n = 0; n < 2; n++) {
+        /* MADCTL's command (n = 0) or its parameter (n = 1) fails */
+        q = p;
+        fail_from = n;
+        QT_CHECK(ql_panel_set_rotation(&q, 1) == QL_PANEL_ERR_BUS, "rotation, bus failure at call %d", n);
+        QT_CHECK(q.cfg.rotation == 0 && q.geo.width == p.geo.width && q.geo.height == p.geo.height &&
+                     q.geo.off_x == p.geo.off_x && q.geo.off_y == p.geo.off_y && q.madctl == p.madctl,
+                 "failure at call %d: rotation %u, %ux%u, madctl 0x%02x kept (was 0, %ux%u, 0x%02x)", n,
+                 (unsigned)q.cfg.rotation, (unsigned)q.geo.width, (unsigned)q.geo.height, q.madctl,
+                 (unsigned)p.geo.width, (unsigned)p.geo.height, p.madctl);
+    }
+    fail_from = 1000;
+    q = p;
+    QT_CHECK(ql_panel_set_rotation(&q, 1) == 0 && q.cfg.rotation == 1 && q.geo.width == 240 &&
+                 q.geo.height == 135 && q.madctl != p.madctl, "rotation 1 on a working bus");
+    qt_end();
+}
+
 /* ------------------------------------------------------------ chunking */
 static uint8_t sent[300000];
 static size_t nsent;
@@ -641,6 +685,7 @@ int main(void)
     test_partial();
     test_init_sequence();
     test_errors();
+    test_partial_bus();
     test_chunking();
     test_frame_bytes();
     test_frame_seam();

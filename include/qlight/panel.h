@@ -182,7 +182,9 @@ int ql_panel_init(ql_panel *p, const ql_panel_bus *bus, const ql_panel_config *c
 
 /**
  * Change the rotation: sends MADCTL and recomputes the picture size and
- * offsets.  The frame memory is not rewritten.
+ * offsets.  The frame memory is not rewritten.  On an error p keeps the
+ * rotation, size and offsets it had (after QL_PANEL_ERR_BUS the controller
+ * may hold either rotation: call again, or ql_panel_init).
  * @return 0, QL_PANEL_ERR_ROTATION, QL_PANEL_ERR_ARG or QL_PANEL_ERR_BUS.
  */
 int ql_panel_set_rotation(ql_panel *p, uint32_t rotation);
