@@ -174,6 +174,9 @@ int main(void)
         memcpy(longp + sizeof longp - 7, "/x.ppm", 7);
         QT_CHECK(ql_ppm_read(longp, &img, small, sizeof small) == QL_PPM_EIO && strncmp(small, "...", 3) == 0 &&
                      strcmp(small + strlen(small) - strlen(want), want) == 0, "long path: '%s'", small);
+        /* a buffer too small for the reason as well: cut, the name first */
+        QT_CHECK(ql_ppm_read(longp, &img, small, 40) == QL_PPM_EIO && strlen(small) == 39 &&
+                     strncmp(small, longp, 39) == 0, "small buffer: '%s'", small);
     }
     qt_end();
 
