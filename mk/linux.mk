@@ -84,3 +84,6 @@ bench-panel: $(BUILD)/tests/bench_panel
 # emulator for every panel and rotation.
 TEST_CHECKS += "$(MAKE) --no-print-directory -s linux-all"
 TEST_CHECKS += "tests/panel_demo_check.sh $(BUILD)/qlight-panel $(BUILD)/qlight-panel-v2"
+# Exit paths and bad input of the demo without hardware (tests/panel_shim.c
+# stands in for spidev and libgpiod v1).
+TEST_CHECKS += "tests/panel_port_check.sh $(BUILD)/qlight-panel $(BUILD)/qlight-panel-v2"

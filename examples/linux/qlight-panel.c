@@ -9,9 +9,10 @@
  *       --mode 0 --frames 0 --shading phong --band-lines 16
  *   qlight-panel --emulate glass.ppm --panel st7789-135x240 --rotation 1 --frames 3
  *
- * Every exit path (errors, --frames reached, SIGINT, SIGTERM, SIGHUP) releases the
- * lines and closes the devices, and leaves the panel with the backlight
- * off, display off and in sleep (unless --keep-on).  Exit status: 0 done or
+ * Every exit path (errors, --frames reached, SIGINT, SIGTERM, SIGHUP, and
+ * SIGPIPE: the reader of stdout went away, as in `qlight-panel | head -1`)
+ * releases the lines and closes the devices, and leaves the panel with the
+ * backlight off, display off and in sleep (unless --keep-on).  Exit status: 0 done or
  * stopped by a signal, 1 runtime error (message on stderr), 2 bad usage.
  */
 #define _GNU_SOURCE 1
@@ -71,7 +72,8 @@ static void usage(FILE *f)
             "--emulate drives the panel emulator instead of hardware and writes the glass (native\n"
             "orientation, so rotations 1-3 appear turned) to FILE.ppm.\n"
             "--dump-frame / --dump-last write the first / the last picture sent (RGB565 big-endian,\n"
-            "rotated picture size, row after row) for tests.\n");
+            "rotated picture size, row after row) for tests.\n"
+            "SIGINT, SIGTERM, SIGHUP and SIGPIPE stop it (exit 0) and leave the panel dark (unless --keep-on).\n");
 }
 
 static int parse_int(const char *s, long lo, long hi, long *out)
@@ -287,6 +289,10 @@ int main(int argc, char **argv)
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
     sigaction(SIGHUP, &sa, NULL);
+    /* Without a handler, a reader of stdout that goes away (| head) would
+     * kill the process with the panel lit: stop like SIGINT instead (the
+     * writes to stdout then fail with EPIPE and are dropped). */
+    sigaction(SIGPIPE, &sa, NULL);
 
     e = ql_panel_geometry(r->o.model, r->o.rotation, &geo);
     if (e) {
@@ -444,7 +450,8 @@ int main(int argc, char **argv)
                r->spi.ioctls, r->emu ? (unsigned long long)(r->panel.cmd_bytes + r->panel.data_bytes) : r->spi.bytes,
                stop_signal == SIGINT ? ", stopped by SIGINT"
                : stop_signal == SIGTERM ? ", stopped by SIGTERM"
-               : stop_signal ? ", stopped by SIGHUP" : "");
+               : stop_signal == SIGHUP ? ", stopped by SIGHUP"
+               : stop_signal ? ", stopped by SIGPIPE" : "");
         if (r->o.te >= 0 && r->gpio)
             printf("qlight-panel: TE: %lu frames started on an edge, %lu after the 100 ms timeout\n", r->te_edges,
                    r->te_timeouts);

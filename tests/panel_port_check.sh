@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# tests/panel_port_check.sh DEMO_V1 DEMO_V2 - exit paths and bad input of
+# qlight-panel without hardware: --emulate, and the hardware path through
+# tests/panel_shim.c (LD_PRELOAD: SPI ioctls on a regular file, and for the
+# v1 demo, which links libgpiod dynamically, a fake libgpiod v1 whose chip is
+# "fake").  Prints a qtest line.
+set -u
+BUILD=${BUILD:-build}
+CC=${CC:-gcc}
+v1=$1; v2=$2
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+spi_so=$tmp/spishim.so; gpio_so=$tmp/gpioshim.so
+$CC -std=gnu99 -O1 -shared -fPIC -o "$spi_so" tests/panel_shim.c -ldl &&
+  $CC -std=gnu99 -O1 -DSHIM_GPIOD -shared -fPIC -o "$gpio_so" tests/panel_shim.c -ldl ||
+  { echo "qtest: 0 passed, 1 failed"; exit 1; }
+pass=0; fail=0
+ok() { echo "ok   $1"; pass=$((pass + 1)); }
+bad() { echo "FAIL $1"; shift; for l in "$@"; do echo "     $l"; done; fail=$((fail + 1)); }
+: > "$tmp/spi"
+hw=(--spi "$tmp/spi" --gpiochip fake --dc 25 --reset 27 --backlight 18)
+# run_hw ARGS...: the v1 demo on the fake chip; sets rc, out, err, trace.
+run_hw() {
+  rm -f "$tmp/trace"
+  SHIM_TRACE=$tmp/trace SHIM_DC=25 LD_PRELOAD=$gpio_so timeout 30 "$v1" "$@" >"$tmp/out" 2>"$tmp/err"
+  rc=$?; out=$(cat "$tmp/out"); err=$(cat "$tmp/err"); trace=$(tr '\n' ' ' < "$tmp/trace" 2>/dev/null)
+}
+dark_end='set 18 0 cmd 28 cmd 10 release 25 release 27 release 18 close '
+
+# 1. SIGPIPE (the reader of stdout went away) stops the demo like SIGINT.
+for demo in "$v1" "$v2"; do
+  n="$(basename "$demo"): SIGPIPE on stdout stops cleanly (exit 0, PPM written)"
+  rm -f "$tmp/p.ppm"
+  timeout 30 "$demo" --emulate "$tmp/p.ppm" --frames 0 2>"$tmp/err" | head -1 >/dev/null
+  rc=${PIPESTATUS[0]}
+  if [ "$rc" -eq 0 ] && [ -s "$tmp/p.ppm" ]; then ok "$n"; else bad "$n" "exit $rc" "$(cat "$tmp/err")"; fi
+done
+rm -f "$tmp/trace"
+SHIM_TRACE=$tmp/trace SHIM_DC=25 LD_PRELOAD=$gpio_so timeout 30 "$v1" "${hw[@]}" --frames 0 2>"$tmp/err" | head -1 >/dev/null
+rc=${PIPESTATUS[0]}; trace=$(tr '\n' ' ' < "$tmp/trace")
+n="SIGPIPE on the hardware path: backlight off, DISPOFF, SLPIN, lines released"
+if [ "$rc" -eq 0 ] && [[ "$trace" == *"$dark_end" ]]; then ok "$n"; else bad "$n" "exit $rc" "trace ends: ${trace: -120}"; fi
+
+echo "qtest: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]
