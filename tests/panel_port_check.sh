@@ -40,5 +40,18 @@ rc=${PIPESTATUS[0]}; trace=$(tr '\n' ' ' < "$tmp/trace")
 n="SIGPIPE on the hardware path: backlight off, DISPOFF, SLPIN, lines released"
 if [ "$rc" -eq 0 ] && [[ "$trace" == *"$dark_end" ]]; then ok "$n"; else bad "$n" "exit $rc" "trace ends: ${trace: -120}"; fi
 
+# 2. A failed shutdown is an error.
+run_hw "${hw[@]}" --frames 1 --quiet
+n="a normal run ends dark (exit 0)"
+if [ "$rc" -eq 0 ] && [[ "$trace" == *"$dark_end" ]]; then ok "$n"; else bad "$n" "exit $rc" "$err"; fi
+SHIM_FAIL_LINE=18 SHIM_FAIL_VALUE=0 SHIM_FAIL_NTH=2 run_hw "${hw[@]}" --frames 1 --quiet
+n="backlight off failing at shutdown: exit 1 with the message"
+if [ "$rc" -eq 1 ] && [[ "$err" == *"putting the panel to sleep: setting backlight: Input/output error"* ]]; then ok "$n"
+else bad "$n" "exit $rc" "$err"; fi
+SHIM_FAIL_CMD=0x10 run_hw "${hw[@]}" --frames 1 --quiet
+n="SLPIN failing at shutdown: exit 1 with the message"
+if [ "$rc" -eq 1 ] && [[ "$err" == *"putting the panel to sleep: "*"SPI transfer failed: Input/output error"* ]]; then ok "$n"
+else bad "$n" "exit $rc" "$err"; fi
+
 echo "qtest: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

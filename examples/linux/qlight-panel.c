@@ -13,7 +13,8 @@
  * SIGPIPE: the reader of stdout went away, as in `qlight-panel | head -1`)
  * releases the lines and closes the devices, and leaves the panel with the
  * backlight off, display off and in sleep (unless --keep-on).  Exit status: 0 done or
- * stopped by a signal, 1 runtime error (message on stderr), 2 bad usage.
+ * stopped by a signal, 1 runtime error (message on stderr; a failed shutdown
+ * included), 2 bad usage.
  */
 #define _GNU_SOURCE 1
 #include <errno.h>
@@ -241,12 +242,17 @@ static int write_dump(const run *r, const char *path, const uint8_t *buf)
     return ok ? 0 : -1;
 }
 
-/* Leave the panel in the stated state and give everything back. */
-static void shutdown_all(run *r)
+/* Leave the panel in the stated state and give everything back.  Returns
+ * -1 when the panel could not be put to sleep (the message is printed). */
+static int shutdown_all(run *r)
 {
+    int status = 0;
     if (r->panel_up && !r->o.keep_on) {
         int e = ql_panel_sleep(&r->panel);
-        if (e) report_error(r, "putting the panel to sleep", e);
+        if (e) {
+            report_error(r, "putting the panel to sleep", e);
+            status = -1;
+        }
     }
     if (r->gpio) qlp_gpio_close(r->gpio);
     r->gpio = NULL;
@@ -257,6 +263,7 @@ static void shutdown_all(run *r)
     r->dump_buf = NULL;
     free(r->last_buf);
     r->last_buf = NULL;
+    return status;
 }
 
 int main(int argc, char **argv)
@@ -468,6 +475,6 @@ int main(int argc, char **argv)
         }
     }
     qld_scene_free(scene);
-    shutdown_all(r);
+    if (shutdown_all(r)) status = 1;
     return status;
 }
