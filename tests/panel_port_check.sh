@@ -53,5 +53,23 @@ n="SLPIN failing at shutdown: exit 1 with the message"
 if [ "$rc" -eq 1 ] && [[ "$err" == *"putting the panel to sleep: "*"SPI transfer failed: Input/output error"* ]]; then ok "$n"
 else bad "$n" "exit $rc" "$err"; fi
 
+# 3. Numbers are decimal.
+run_hw --spi "$tmp/spi" --gpiochip fake --dc 025 --frames 1 --quiet
+n="--dc 025 is line 25"
+if [ "$rc" -eq 0 ] && [[ "$trace" == *"release 25 close"* ]]; then ok "$n"; else bad "$n" "exit $rc" "$err" "$trace"; fi
+for demo in "$v1" "$v2"; do
+  b=$(basename "$demo")
+  out=$("$demo" --emulate "$tmp/p.ppm" --frames 010 --speed 032000000 2>&1); rc=$?
+  n="$b: --frames 010 renders 10 frames, --speed 032000000 is 32 MHz"
+  if [ "$rc" -eq 0 ] && [[ "$out" == *" 10 frames in "* ]] && [[ "$out" == *" 32000000 Hz mode 0"* ]]; then ok "$n"
+  else bad "$n" "exit $rc" "$out"; fi
+  for arg in "--frames 0x10" "--dc 0x19" "--rotation +1" "--band-lines 1e1" "--frames ' 5'" "--frames -0"; do
+    eval "set -- $arg"
+    out=$(timeout 10 "$demo" --emulate "$tmp/p.ppm" --frames 1 "$@" 2>&1); rc=$?
+    n="$b: $arg refused (exit 2, 'decimal')"
+    if [ "$rc" -eq 2 ] && [[ "$out" == *"$1 $2: want a decimal number"* ]]; then ok "$n"; else bad "$n" "exit $rc" "$(echo "$out" | head -2)"; fi
+  done
+done
+
 echo "qtest: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -74,16 +74,22 @@ static void usage(FILE *f)
             "orientation, so rotations 1-3 appear turned) to FILE.ppm.\n"
             "--dump-frame / --dump-last write the first / the last picture sent (RGB565 big-endian,\n"
             "rotated picture size, row after row) for tests.\n"
+            "Numbers are decimal (a leading 0 is not octal, 0x is refused).\n"
             "SIGINT, SIGTERM, SIGHUP and SIGPIPE stop it (exit 0) and leave the panel dark (unless --keep-on).\n");
 }
 
+/* Decimal digits only: no sign, no spaces, and a leading 0 is not octal nor
+ * 0x hex ("025" is 25, "0x19" is refused).  lo >= 0 for every option. */
 static int parse_int(const char *s, long lo, long hi, long *out)
 {
-    char *end;
-    long v;
-    errno = 0;
-    v = strtol(s, &end, 0);
-    if (errno || end == s || *end || v < lo || v > hi) return -1;
+    long v = 0;
+    if (!*s) return -1;
+    for (; *s; s++) {
+        int d = *s - '0';
+        if (d < 0 || d > 9 || v > (hi - d) / 10) return -1;
+        v = v * 10 + d;
+    }
+    if (v < lo || v > hi) return -1;
     *out = v;
     return 0;
 }
@@ -114,7 +120,7 @@ static int parse(int argc, char **argv, opts *o)
     do {                                                                       \
         NEED_ARG();                                                            \
         if (parse_int(v, lo, hi, &n)) {                                        \
-            fprintf(stderr, "qlight-panel: %s %s: want a number in %ld..%ld\n", a, v, (long)(lo), (long)(hi)); \
+            fprintf(stderr, "qlight-panel: %s %s: want a decimal number in %ld..%ld\n", a, v, (long)(lo), (long)(hi)); \
             return -1;                                                         \
         }                                                                      \
     } while (0)
