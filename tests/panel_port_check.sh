@@ -71,5 +71,13 @@ for demo in "$v1" "$v2"; do
   done
 done
 
+# 4. An unknown scene is bad usage, found before any device is opened.
+for demo in "$v1" "$v2"; do
+  out=$("$demo" --scene nope --spi "$tmp/missing" --dc 1 2>&1); rc=$?
+  n="$(basename "$demo"): --scene nope: exit 2 before opening the SPI device"
+  if [ "$rc" -eq 2 ] && [[ "$out" == *"unknown scene 'nope'"* ]] && [[ "$out" != *missing* ]]; then ok "$n"
+  else bad "$n" "exit $rc" "$(echo "$out" | head -2)"; fi
+done
+
 echo "qtest: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

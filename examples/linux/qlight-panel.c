@@ -29,6 +29,7 @@
 #include "panel_emu.h"
 #include "panel_bus.h"
 #include "scene.h"
+#include "scenes.h"
 
 typedef struct {
     const char *spi, *chip, *emulate, *dump, *dump_last, *consumer, *scene;
@@ -170,7 +171,15 @@ static int parse(int argc, char **argv, opts *o)
         else if (!strcmp(a, "--dump-frame")) { NEED_ARG(); o->dump = v; }
         else if (!strcmp(a, "--dump-last")) { NEED_ARG(); o->dump_last = v; }
         else if (!strcmp(a, "--consumer")) { NEED_ARG(); o->consumer = v; }
-        else if (!strcmp(a, "--scene")) { NEED_ARG(); o->scene = v; }
+        else if (!strcmp(a, "--scene")) {
+            NEED_ARG();
+            /* Checked here, so a bad name is usage (2) before any device is opened. */
+            if (!qls_scene_by_name(v)) {
+                fprintf(stderr, "qlight-panel: unknown scene '%s' (teapot, sphere, torus, cube)\n", v);
+                return -1;
+            }
+            o->scene = v;
+        }
         else if (!strcmp(a, "--keep-on")) o->keep_on = 1;
         else if (!strcmp(a, "--no-dirty")) o->no_dirty = 1;
         else if (!strcmp(a, "--quiet")) o->quiet = 1;
