@@ -79,5 +79,19 @@ for demo in "$v1" "$v2"; do
   else bad "$n" "exit $rc" "$(echo "$out" | head -2)"; fi
 done
 
+# 5. A chip name with '/' is a path (v1 and v2 alike).
+: > "$tmp/notchip"
+for demo in "$v1" "$v2"; do
+  b=$(basename "$demo")
+  out=$(LD_PRELOAD=$spi_so "$demo" --spi "$tmp/spi" --gpiochip "$tmp/notchip" --dc 1 2>&1); rc=$?
+  n="$b: --gpiochip FILE that is no chip: says so, not ENOENT"
+  if [ "$rc" -eq 1 ] && [[ "$out" == *"$tmp/notchip is not a GPIO chip"* ]] && [[ "$out" != *"No such file"* ]]; then ok "$n"
+  else bad "$n" "exit $rc" "$out"; fi
+  out=$(LD_PRELOAD=$spi_so "$demo" --spi "$tmp/spi" --gpiochip "$tmp/nochip" --dc 1 2>&1); rc=$?
+  n="$b: --gpiochip MISSING-PATH: missing"
+  if [ "$rc" -eq 1 ] && [[ "$out" == *"no GPIO chip '$tmp/nochip' ($tmp/nochip missing)"* ]]; then ok "$n"
+  else bad "$n" "exit $rc" "$out"; fi
+done
+
 echo "qtest: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -17,7 +17,7 @@
 enum { QLP_LINE_DC = 0, QLP_LINE_RESET = 1, QLP_LINE_BL = 2, QLP_LINE_TE = 3, QLP_LINES = 4 };
 
 typedef struct qlp_gpio_config {
-    const char *chip;         /* "gpiochip0", "/dev/gpiochip0", "0" or (v1) a label */
+    const char *chip;         /* "gpiochip0", "0", a path ("/dev/gpiochip0": has a '/') or (v1) a label */
     const char *consumer;     /* shown by gpioinfo; default "qlight" */
     int offset[QLP_LINES];    /* line offsets, -1 = not wired (DC must be wired) */
     int backlight_active_low;
@@ -43,8 +43,13 @@ int qlp_gpio_wait_te(qlp_gpio *g, int timeout_ms, char *err, size_t errlen);
 /* Release every line and close the chip (NULL is fine). */
 void qlp_gpio_close(qlp_gpio *g);
 
-/* Shared by the backends: "/dev/gpiochipN" for "N" or "gpiochipN", else the
- * name itself. */
+/* Shared by the backends: "/dev/gpiochipN" for "N" or "gpiochipN", a name
+ * with a '/' as it is (a path, opened as such by v1 and v2), else
+ * "/dev/NAME". */
 void qlp_gpio_chip_path(const char *chip, char *out, size_t n);
+
+/* The message for a chip that did not open (errnum from libgpiod): the
+ * permission advice, "missing", "not a GPIO chip", or the OS error. */
+void qlp_gpio_open_msg(const char *chip, const char *path, int errnum, char *err, size_t errlen);
 
 #endif /* QLP_GPIO_H */

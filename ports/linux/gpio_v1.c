@@ -36,16 +36,9 @@ void qlp_gpio_close(qlp_gpio *g)
 static void open_error(const char *chip, char *err, size_t errlen)
 {
     int e = errno;
-    char path[128];
-    struct stat st;
+    char path[4096];
     qlp_gpio_chip_path(chip, path, sizeof path);
-    if (e == EACCES || e == EPERM) qlp_perm_msg(err, errlen, path, e);
-    else if (stat(path, &st) != 0)
-        snprintf(err, errlen,
-                 "no GPIO chip '%s' (%s missing): list the chips with 'gpiodetect' (or ls /dev/gpiochip*) "
-                 "and pass --gpiochip NAME",
-                 chip, path);
-    else snprintf(err, errlen, "cannot open GPIO chip '%s' (%s): %s", chip, path, strerror(e));
+    qlp_gpio_open_msg(chip, path, e, err, errlen);
 }
 
 qlp_gpio *qlp_gpio_open(const qlp_gpio_config *cfg, char *err, size_t errlen)
@@ -63,7 +56,11 @@ qlp_gpio *qlp_gpio_open(const qlp_gpio_config *cfg, char *err, size_t errlen)
         return NULL;
     }
     errno = 0;
-    g->chip = gpiod_chip_open_lookup(cfg->chip);
+    /* A name with a '/' is a path, as in gpio_v2.c: gpiod_chip_open_lookup
+     * would put /dev/ in front of it unless it starts with /dev/, and report
+     * ENOENT for an existing file, whatever the real error. */
+    if (strchr(cfg->chip, '/')) g->chip = gpiod_chip_open(cfg->chip);
+    else g->chip = gpiod_chip_open_lookup(cfg->chip);
     if (!g->chip) {
         open_error(cfg->chip, err, errlen);
         free(g);

@@ -53,7 +53,7 @@ static const char *line_user(struct gpiod_chip *chip, unsigned off, char *buf, s
 qlp_gpio *qlp_gpio_open(const qlp_gpio_config *cfg, char *err, size_t errlen)
 {
     const char *consumer = cfg->consumer && *cfg->consumer ? cfg->consumer : "qlight";
-    char path[128];
+    char path[4096];
     qlp_gpio *g;
     struct gpiod_chip_info *info;
     struct gpiod_line_config *lc = NULL;
@@ -71,15 +71,7 @@ qlp_gpio *qlp_gpio_open(const qlp_gpio_config *cfg, char *err, size_t errlen)
     qlp_gpio_chip_path(cfg->chip, path, sizeof path);
     g->chip = gpiod_chip_open(path);
     if (!g->chip) {
-        int e = errno;
-        struct stat st;
-        if (e == EACCES || e == EPERM) qlp_perm_msg(err, errlen, path, e);
-        else if (stat(path, &st) != 0)
-            snprintf(err, errlen,
-                     "no GPIO chip '%s' (%s missing): list the chips with 'gpiodetect' (or ls /dev/gpiochip*) "
-                     "and pass --gpiochip NAME",
-                     cfg->chip, path);
-        else snprintf(err, errlen, "cannot open GPIO chip '%s' (%s): %s", cfg->chip, path, strerror(e));
+        qlp_gpio_open_msg(cfg->chip, path, errno, err, errlen);
         free(g);
         return NULL;
     }
