@@ -11,7 +11,8 @@
 # The libgpiod API is picked per variant with
 # `pkg-config --atleast-version=2.0 libgpiod` (gpio_v2.c, else gpio_v1.c).
 
-LINUX_PORT_SRCS := ports/linux/spidev.c ports/linux/panel_bus.c ports/linux/errmsg.c ports/linux/gpio_common.c
+LINUX_PORT_SRCS := ports/linux/spidev.c ports/linux/panel_bus.c ports/linux/errmsg.c ports/linux/gpio_common.c \
+  ports/linux/count_bus.c
 PANEL_DEMO_SRCS := examples/linux/qlight-panel.c examples/linux/scene_teapot.c
 GPIOD2_DIR := $(BUILD)/gpiod2
 # The demo shows the named scenes, so it links the teapot (ASSETS_LIB, set
@@ -87,3 +88,5 @@ TEST_CHECKS += "tests/panel_demo_check.sh $(BUILD)/qlight-panel $(BUILD)/qlight-
 # Exit paths and bad input of the demo without hardware (tests/panel_shim.c
 # stands in for spidev and libgpiod v1).
 TEST_CHECKS += "tests/panel_port_check.sh $(BUILD)/qlight-panel $(BUILD)/qlight-panel-v2"
+# The 64-bit byte counters of the --emulate statistics (ports/linux/count_bus.c).
+TEST_BINS += $(BUILD)/tests/test_linux_count

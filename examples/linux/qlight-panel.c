@@ -28,6 +28,7 @@
 #include <qlight/panel.h>
 #include "panel_emu.h"
 #include "panel_bus.h"
+#include "count_bus.h"
 #include "scene.h"
 #include "scenes.h"
 
@@ -203,6 +204,7 @@ typedef struct {
     opts o;
     ql_panel panel;
     qle_panel *emu;
+    qlp_count_bus count;            /* --emulate: bytes sent, 64-bit (the panel's counters are 32-bit) */
     qlp_spi spi;
     qlp_gpio *gpio;
     qlp_bus bus;
@@ -214,6 +216,12 @@ typedef struct {
     unsigned long bands_sent, bands_skipped;
     unsigned long te_edges, te_timeouts;
 } run;
+
+/* Bytes sent so far: spidev's count, or the emulated bus's (64-bit both). */
+static unsigned long long bytes_sent(const run *r)
+{
+    return r->emu ? (unsigned long long)(r->count.cmd_bytes + r->count.data_bytes) : r->spi.bytes;
+}
 
 static uint64_t xfer_ns(const run *r)
 {
@@ -336,6 +344,7 @@ int main(int argc, char **argv)
         }
         qle_init(r->emu, qle_module_for(r->o.model));
         bus = qle_bus(r->emu);
+        bus = qlp_count_bus_make(&r->count, &bus);
     } else {
         qlp_gpio_config gc;
         if (qlp_spi_open(&r->spi, r->o.spi, r->o.mode, r->o.speed, err, sizeof err)) {
@@ -445,8 +454,7 @@ int main(int argc, char **argv)
                 double s = (double)(now - t_last) / 1e9;
                 unsigned long nf = frames_done - last_frames;
                 double xs = (double)(xfer_ns(r) - last_xfer) / 1e9;
-                unsigned long long bytes = r->emu ? (unsigned long long)(r->panel.cmd_bytes + r->panel.data_bytes)
-                                                  : r->spi.bytes;
+                unsigned long long bytes = bytes_sent(r);
                 uint32_t total = ql_panel_frame_bytes(&r->panel, (uint32_t)r->o.band_lines, NULL, NULL, NULL);
                 printf("%.1f fps | render %.2f ms | transfer %.2f ms per frame | SPI %.2f MB/s | bands %lu sent, %lu "
                        "skipped | bus bound %.1f fps\n",
@@ -469,7 +477,7 @@ int main(int argc, char **argv)
         double s = (double)(qlp_now_ns() - t_start) / 1e9;
         printf("qlight-panel: %lu frames in %.2f s (%.1f fps), bands %lu sent, %lu skipped, %lu ioctls, %llu bytes%s\n",
                frames_done, s, s > 0 ? (double)frames_done / s : 0.0, r->bands_sent, r->bands_skipped,
-               r->spi.ioctls, r->emu ? (unsigned long long)(r->panel.cmd_bytes + r->panel.data_bytes) : r->spi.bytes,
+               r->spi.ioctls, bytes_sent(r),
                stop_signal == SIGINT ? ", stopped by SIGINT"
                : stop_signal == SIGTERM ? ", stopped by SIGTERM"
                : stop_signal == SIGHUP ? ", stopped by SIGHUP"
