@@ -93,5 +93,13 @@ for demo in "$v1" "$v2"; do
   else bad "$n" "exit $rc" "$out"; fi
 done
 
+# 7. The whole SPI path in transfer errors.
+long=$tmp/a-directory-with-a-rather-long-name/and-another-one-below-it
+mkdir -p "$long"; : > "$long/spidev-file"
+SHIM_FAIL_MSG=3 run_hw --spi "$long/spidev-file" --gpiochip fake --dc 25 --frames 1 --quiet
+n="a transfer error names the whole SPI path (${#long} + 12 characters)"
+if [ "$rc" -eq 1 ] && [[ "$err" == *"$long/spidev-file: SPI transfer failed: Input/output error"* ]]; then ok "$n"
+else bad "$n" "exit $rc" "$err"; fi
+
 echo "qtest: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

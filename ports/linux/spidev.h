@@ -11,12 +11,17 @@
 #ifndef QLP_SPIDEV_H
 #define QLP_SPIDEV_H
 
+#include <limits.h>
 #include <stddef.h>
 #include <stdint.h>
 
+#ifndef PATH_MAX
+#define PATH_MAX 4096
+#endif
+
 typedef struct qlp_spi {
     int fd;
-    char path[64];
+    char path[PATH_MAX];           /* for messages: the whole path (a longer one does not open) */
     uint8_t mode;
     uint32_t max_hz;
     size_t bufsiz;
