@@ -101,5 +101,32 @@ n="a transfer error names the whole SPI path (${#long} + 12 characters)"
 if [ "$rc" -eq 1 ] && [[ "$err" == *"$long/spidev-file: SPI transfer failed: Input/output error"* ]]; then ok "$n"
 else bad "$n" "exit $rc" "$err"; fi
 
+# 8. Incomplete output is an error, and outputs are checked before starting.
+for demo in "$v1" "$v2"; do
+  b=$(basename "$demo")
+  rm -f "$tmp/p.ppm" "$tmp/f.bin" "$tmp/l.bin"
+  out=$(SHIM_RAISE_INT=1 LD_PRELOAD=$spi_so "$demo" --emulate "$tmp/p.ppm" --dump-frame "$tmp/f.bin" \
+        --dump-last "$tmp/l.bin" --frames 5 2>&1); rc=$?
+  n="$b: SIGINT before the first frame: exit 1, no half PPM or dumps, says so"
+  if [ "$rc" -eq 1 ] && [ ! -e "$tmp/p.ppm" ] && [ ! -e "$tmp/f.bin" ] && [ ! -e "$tmp/l.bin" ] \
+     && [[ "$out" == *"stopped by SIGINT before the first frame was complete: $tmp/p.ppm, $tmp/f.bin and $tmp/l.bin not written"* ]]; then ok "$n"
+  else bad "$n" "exit $rc" "$out"; fi
+  if [ -w /dev/full ]; then
+    "$demo" --emulate "$tmp/p.ppm" --frames 1 >/dev/full 2>"$tmp/err"; rc=$?
+    n="$b: stdout on /dev/full: exit 1 with the message"
+    if [ "$rc" -eq 1 ] && grep -q "writing to stdout: No space left on device" "$tmp/err"; then ok "$n"; else bad "$n" "exit $rc" "$(cat "$tmp/err")"; fi
+  fi
+  for o in --emulate --dump-frame --dump-last; do
+    out=$(timeout 10 "$demo" --emulate "$tmp/p.ppm" $o "$tmp/nodir/x" --frames 100000 2>&1); rc=$?
+    n="$b: $o in a missing directory: exit 1 before rendering"
+    if [ "$rc" -eq 1 ] && [ "$out" = "qlight-panel: cannot create $tmp/nodir/x: No such file or directory" ]; then ok "$n"
+    else bad "$n" "exit $rc" "$out"; fi
+  done
+  out=$("$demo" --spi "$tmp/missing" --dc 1 --dump-last "$tmp/nodir/x" 2>&1); rc=$?
+  n="$b: hardware path: the dump file is checked before the SPI device is opened"
+  if [ "$rc" -eq 1 ] && [ "$out" = "qlight-panel: cannot create $tmp/nodir/x: No such file or directory" ]; then ok "$n"
+  else bad "$n" "exit $rc" "$out"; fi
+done
+
 echo "qtest: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -13,16 +13,22 @@
  * SIGPIPE: the reader of stdout went away, as in `qlight-panel | head -1`)
  * releases the lines and closes the devices, and leaves the panel with the
  * backlight off, display off and in sleep (unless --keep-on).  Exit status: 0 done or
- * stopped by a signal, 1 runtime error (message on stderr; a failed shutdown
- * included), 2 bad usage.
+ * stopped by a signal, 1 runtime error (message on stderr; a failed shutdown,
+ * a write error on stdout and a requested file not written included), 2 bad
+ * usage.  The output files (--emulate, --dump-frame, --dump-last) are checked
+ * to be creatable before any device is opened.  Stopped (or failed) before
+ * the first frame was complete, the tool writes none of them (the glass would
+ * show unwritten pixels), removes those it created, says so and exits 1.
  */
 #define _GNU_SOURCE 1
 #include <errno.h>
+#include <fcntl.h>
 #include <signal.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <qlight/panel.h>
@@ -77,6 +83,8 @@ static void usage(FILE *f)
             "--dump-frame / --dump-last write the first / the last picture sent (RGB565 big-endian,\n"
             "rotated picture size, row after row) for tests.\n"
             "Numbers are decimal (a leading 0 is not octal, 0x is refused).\n"
+            "The output files are checked before starting; stopped before the first frame is complete,\n"
+            "none is written: it says so and exits 1. A write error on stdout is an error, too.\n"
             "SIGINT, SIGTERM, SIGHUP and SIGPIPE stop it (exit 0) and leave the panel dark (unless --keep-on).\n");
 }
 
@@ -209,6 +217,10 @@ typedef struct {
     qlp_gpio *gpio;
     qlp_bus bus;
     int panel_up;
+    /* the output files: --emulate, --dump-frame, --dump-last */
+    const char *out_path[3];
+    int out_created[3];             /* created empty by check_outputs() */
+    int out_written[3];
     uint8_t *dump_buf;              /* the first picture (--dump-frame) */
     uint8_t *last_buf;              /* every band sent, so the last picture (--dump-last) */
     /* statistics */
@@ -265,6 +277,67 @@ static int write_dump(const run *r, const char *path, const uint8_t *buf)
     return ok ? 0 : -1;
 }
 
+enum { OUT_EMU = 0, OUT_DUMP = 1, OUT_LAST = 2 };
+
+/* Before any device is opened: can each output file be written?  A missing
+ * one is created (empty; removed again unless written).  Returns -1 with the
+ * message printed. */
+static int check_outputs(run *r)
+{
+    for (int k = 0; k < 3; k++) {
+        const char *p = r->out_path[k];
+        struct stat st;
+        int fd;
+        if (!p) continue;
+        for (int j = 0; j < k; j++)
+            if (r->out_path[j] && !strcmp(r->out_path[j], p)) {
+                fprintf(stderr, "qlight-panel: %s is named for two outputs\n", p);
+                return -1;
+            }
+        fd = open(p, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        if (fd >= 0) {
+            close(fd);
+            r->out_created[k] = 1;
+            continue;
+        }
+        if (errno == EEXIST && stat(p, &st) == 0) {
+            if (S_ISDIR(st.st_mode)) errno = EISDIR;
+            else if (access(p, W_OK) == 0) continue;
+        }
+        fprintf(stderr, "qlight-panel: cannot create %s: %s\n", p, strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+/* "A", "A and B" or "A, B and C": the outputs not written. */
+static void unwritten_list(const run *r, char *buf, size_t n)
+{
+    int left = 0, done = 0;
+    for (int k = 0; k < 3; k++) left += r->out_path[k] && !r->out_written[k];
+    buf[0] = '\0';
+    for (int k = 0; k < 3; k++) {
+        size_t len = strlen(buf);
+        if (!r->out_path[k] || r->out_written[k]) continue;
+        done++;
+        snprintf(buf + len, n - len, "%s%s", done == 1 ? "" : done == left ? " and " : ", ", r->out_path[k]);
+    }
+}
+
+/* stdout: the first write error, reported once (not EPIPE after SIGPIPE: the
+ * reader went away, which stops the demo like SIGINT).  Returns -1 after an
+ * error. */
+static int check_stdout(void)
+{
+    static int reported;
+    int e = fflush(stdout) ? errno : 0;
+    if (!ferror(stdout)) return 0;
+    if (stop_signal == SIGPIPE) return 0;
+    if (!reported) fprintf(stderr, "qlight-panel: writing to stdout: %s\n", e ? strerror(e) : "write error");
+    reported = 1;
+    return -1;
+}
+
 /* Leave the panel in the stated state and give everything back.  Returns
  * -1 when the panel could not be put to sleep (the message is printed). */
 static int shutdown_all(run *r)
@@ -286,6 +359,8 @@ static int shutdown_all(run *r)
     r->dump_buf = NULL;
     free(r->last_buf);
     r->last_buf = NULL;
+    for (int k = 0; k < 3; k++)
+        if (r->out_created[k] && !r->out_written[k]) unlink(r->out_path[k]);
     return status;
 }
 
@@ -310,6 +385,13 @@ int main(int argc, char **argv)
     if (parse(argc, argv, &r->o)) {
         usage(stderr);
         return 2;
+    }
+    r->out_path[OUT_EMU] = r->o.emulate;
+    r->out_path[OUT_DUMP] = r->o.dump;
+    r->out_path[OUT_LAST] = r->o.dump_last;
+    if (check_outputs(r)) {
+        shutdown_all(r);
+        return 1;
     }
     /* Signals first: a Ctrl-C during setup also ends cleanly.  No
      * SA_RESTART, so a blocking wait returns and the loop sees the flag. */
@@ -433,9 +515,12 @@ int main(int argc, char **argv)
             break;
         }
         if (frames_done == 0) {
-            if (r->dump_buf && write_dump(r, r->o.dump, r->dump_buf)) {
-                status = 1;
-                break;
+            if (r->dump_buf) {
+                if (write_dump(r, r->o.dump, r->dump_buf)) {
+                    status = 1;
+                    break;
+                }
+                r->out_written[OUT_DUMP] = 1;
             }
             free(r->dump_buf);
             r->dump_buf = NULL;
@@ -462,7 +547,10 @@ int main(int argc, char **argv)
                        xs * 1e3 / (double)(nf ? nf : 1), xs > 0 ? (double)(bytes - last_bytes) / xs / 1e6 : 0.0,
                        r->bands_sent - last_sent, r->bands_skipped - last_skipped,
                        (double)r->o.speed / 8.0 / (double)total);
-                fflush(stdout);
+                if (check_stdout()) {
+                    status = 1;
+                    break;
+                }
                 t_last = now;
                 last_frames = frames_done;
                 last_xfer = xfer_ns(r);
@@ -486,18 +574,37 @@ int main(int argc, char **argv)
             printf("qlight-panel: TE: %lu frames started on an edge, %lu after the 100 ms timeout\n", r->te_edges,
                    r->te_timeouts);
     }
-    if (r->last_buf && frames_done > 0 && write_dump(r, r->o.dump_last, r->last_buf)) status = 1;
-    if (r->emu) {
+    if (frames_done == 0 && (r->o.emulate || r->o.dump || r->o.dump_last)) {
+        /* No complete picture: a PPM or dump now would show unwritten
+         * pixels, or nothing at all; writing none is the clearer result. */
+        char list[3 * 4200];
+        unwritten_list(r, list, sizeof list);
+        if (list[0])
+            fprintf(stderr, "qlight-panel: %s before the first frame was complete: %s not written\n",
+                    stop_signal == SIGINT ? "stopped by SIGINT"
+                    : stop_signal == SIGTERM ? "stopped by SIGTERM"
+                    : stop_signal == SIGHUP ? "stopped by SIGHUP"
+                    : stop_signal ? "stopped by SIGPIPE" : "failed",
+                    list);
+        status = 1;
+    } else if (r->last_buf) {
+        if (write_dump(r, r->o.dump_last, r->last_buf)) status = 1;
+        else r->out_written[OUT_LAST] = 1;
+    }
+    if (r->emu && frames_done > 0) {
         if (qle_write_ppm(r->emu, r->o.emulate)) {
             fprintf(stderr, "qlight-panel: cannot write %s: %s\n", r->o.emulate, strerror(errno));
             status = 1;
-        } else if (!r->o.quiet) {
-            printf("qlight-panel: glass written to %s (%lu pixels never written, %u protocol violations%s%s)\n",
-                   r->o.emulate, qle_unwritten(r->emu), r->emu->violations, r->emu->violations ? ": " : "",
-                   r->emu->first_violation);
+        } else {
+            r->out_written[OUT_EMU] = 1;
+            if (!r->o.quiet)
+                    printf("qlight-panel: glass written to %s (%lu pixels never written, %u protocol violations%s%s)\n",
+                       r->o.emulate, qle_unwritten(r->emu), r->emu->violations, r->emu->violations ? ": " : "",
+                       r->emu->first_violation);
         }
     }
     qld_scene_free(scene);
     if (shutdown_all(r)) status = 1;
+    if (check_stdout()) status = 1;
     return status;
 }
