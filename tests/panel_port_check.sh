@@ -128,5 +128,16 @@ for demo in "$v1" "$v2"; do
   else bad "$n" "exit $rc" "$out"; fi
 done
 
+# Minor: a character device or file that is not spidev.
+for demo in "$v1" "$v2"; do
+  b=$(basename "$demo")
+  out=$("$demo" --spi /dev/null --dc 1 2>&1); rc=$?
+  n="$b: --spi /dev/null: not a spidev device"
+  if [ "$rc" -eq 1 ] && [[ "$out" == *"/dev/null is not a spidev device"* ]]; then ok "$n"; else bad "$n" "exit $rc" "$out"; fi
+  out=$("$demo" --spi "$tmp/spi" --dc 1 2>&1); rc=$?
+  n="$b: --spi REGULAR-FILE: not a spidev device"
+  if [ "$rc" -eq 1 ] && [[ "$out" == *"$tmp/spi is not a spidev device"* ]]; then ok "$n"; else bad "$n" "exit $rc" "$out"; fi
+done
+
 echo "qtest: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

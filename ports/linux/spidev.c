@@ -50,7 +50,13 @@ int qlp_spi_open(qlp_spi *s, const char *path, unsigned mode, uint32_t max_hz, c
         return -1;
     }
     if (ioctl(s->fd, SPI_IOC_WR_MODE, &m) < 0) {
-        snprintf(err, errlen, "%s: SPI mode %u refused by the controller (%s)", path, mode, strerror(errno));
+        if (errno == ENOTTY)  /* /dev/null, a regular file, another driver's device */
+            snprintf(err, errlen,
+                     "%s is not a spidev device (SPI_IOC_WR_MODE: %s): pass the panel's /dev/spidevB.C "
+                     "(ls /dev/spidev* lists them)",
+                     path, strerror(errno));
+        else
+            snprintf(err, errlen, "%s: SPI mode %u refused by the controller (%s)", path, mode, strerror(errno));
         goto fail;
     }
     if (ioctl(s->fd, SPI_IOC_WR_BITS_PER_WORD, &bits) < 0) {
