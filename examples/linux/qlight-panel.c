@@ -9,24 +9,34 @@
  *       --mode 0 --frames 0 --shading phong --band-lines 16
  *   qlight-panel --emulate glass.ppm --panel st7789-135x240 --rotation 1 --frames 3
  *
- * Every exit path (errors, --frames reached, SIGINT, SIGTERM, SIGHUP) releases the
- * lines and closes the devices, and leaves the panel with the backlight
- * off, display off and in sleep (unless --keep-on).  Exit status: 0 done or
- * stopped by a signal, 1 runtime error (message on stderr), 2 bad usage.
+ * Every exit path (errors, --frames reached, SIGINT, SIGTERM, SIGHUP, and
+ * SIGPIPE: the reader of stdout went away, as in `qlight-panel | head -1`)
+ * releases the lines and closes the devices, and leaves the panel with the
+ * backlight off, display off and in sleep (unless --keep-on).  Exit status: 0 done or
+ * stopped by a signal, 1 runtime error (message on stderr; a failed shutdown,
+ * a write error on stdout and a requested file not written included), 2 bad
+ * usage.  The output files (--emulate, --dump-frame, --dump-last) are checked
+ * to be creatable before any device is opened.  Stopped (or failed) before
+ * the first frame was complete, the tool writes none of them (the glass would
+ * show unwritten pixels), removes those it created, says so and exits 1.
  */
 #define _GNU_SOURCE 1
 #include <errno.h>
+#include <fcntl.h>
 #include <signal.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <qlight/panel.h>
 #include "panel_emu.h"
 #include "panel_bus.h"
+#include "count_bus.h"
 #include "scene.h"
+#include "scenes.h"
 
 typedef struct {
     const char *spi, *chip, *emulate, *dump, *dump_last, *consumer, *scene;
@@ -71,16 +81,25 @@ static void usage(FILE *f)
             "--emulate drives the panel emulator instead of hardware and writes the glass (native\n"
             "orientation, so rotations 1-3 appear turned) to FILE.ppm.\n"
             "--dump-frame / --dump-last write the first / the last picture sent (RGB565 big-endian,\n"
-            "rotated picture size, row after row) for tests.\n");
+            "rotated picture size, row after row) for tests.\n"
+            "Numbers are decimal (a leading 0 is not octal, 0x is refused).\n"
+            "The output files are checked before starting; stopped before the first frame is complete,\n"
+            "none is written: it says so and exits 1. A write error on stdout is an error, too.\n"
+            "SIGINT, SIGTERM, SIGHUP and SIGPIPE stop it (exit 0) and leave the panel dark (unless --keep-on).\n");
 }
 
+/* Decimal digits only: no sign, no spaces, and a leading 0 is not octal nor
+ * 0x hex ("025" is 25, "0x19" is refused).  lo >= 0 for every option. */
 static int parse_int(const char *s, long lo, long hi, long *out)
 {
-    char *end;
-    long v;
-    errno = 0;
-    v = strtol(s, &end, 0);
-    if (errno || end == s || *end || v < lo || v > hi) return -1;
+    long v = 0;
+    if (!*s) return -1;
+    for (; *s; s++) {
+        int d = *s - '0';
+        if (d < 0 || d > 9 || v > (hi - d) / 10) return -1;
+        v = v * 10 + d;
+    }
+    if (v < lo || v > hi) return -1;
     *out = v;
     return 0;
 }
@@ -111,7 +130,7 @@ static int parse(int argc, char **argv, opts *o)
     do {                                                                       \
         NEED_ARG();                                                            \
         if (parse_int(v, lo, hi, &n)) {                                        \
-            fprintf(stderr, "qlight-panel: %s %s: want a number in %ld..%ld\n", a, v, (long)(lo), (long)(hi)); \
+            fprintf(stderr, "qlight-panel: %s %s: want a decimal number in %ld..%ld\n", a, v, (long)(lo), (long)(hi)); \
             return -1;                                                         \
         }                                                                      \
     } while (0)
@@ -161,7 +180,15 @@ static int parse(int argc, char **argv, opts *o)
         else if (!strcmp(a, "--dump-frame")) { NEED_ARG(); o->dump = v; }
         else if (!strcmp(a, "--dump-last")) { NEED_ARG(); o->dump_last = v; }
         else if (!strcmp(a, "--consumer")) { NEED_ARG(); o->consumer = v; }
-        else if (!strcmp(a, "--scene")) { NEED_ARG(); o->scene = v; }
+        else if (!strcmp(a, "--scene")) {
+            NEED_ARG();
+            /* Checked here, so a bad name is usage (2) before any device is opened. */
+            if (!qls_scene_by_name(v)) {
+                fprintf(stderr, "qlight-panel: unknown scene '%s' (teapot, sphere, torus, cube)\n", v);
+                return -1;
+            }
+            o->scene = v;
+        }
         else if (!strcmp(a, "--keep-on")) o->keep_on = 1;
         else if (!strcmp(a, "--no-dirty")) o->no_dirty = 1;
         else if (!strcmp(a, "--quiet")) o->quiet = 1;
@@ -185,10 +212,15 @@ typedef struct {
     opts o;
     ql_panel panel;
     qle_panel *emu;
+    qlp_count_bus count;            /* --emulate: bytes sent, 64-bit (the panel's counters are 32-bit) */
     qlp_spi spi;
     qlp_gpio *gpio;
     qlp_bus bus;
     int panel_up;
+    /* the output files: --emulate, --dump-frame, --dump-last */
+    const char *out_path[3];
+    int out_created[3];             /* created empty by check_outputs() */
+    int out_written[3];
     uint8_t *dump_buf;              /* the first picture (--dump-frame) */
     uint8_t *last_buf;              /* every band sent, so the last picture (--dump-last) */
     /* statistics */
@@ -196,6 +228,12 @@ typedef struct {
     unsigned long bands_sent, bands_skipped;
     unsigned long te_edges, te_timeouts;
 } run;
+
+/* Bytes sent so far: spidev's count, or the emulated bus's (64-bit both). */
+static unsigned long long bytes_sent(const run *r)
+{
+    return r->emu ? (unsigned long long)(r->count.cmd_bytes + r->count.data_bytes) : r->spi.bytes;
+}
 
 static uint64_t xfer_ns(const run *r)
 {
@@ -239,12 +277,78 @@ static int write_dump(const run *r, const char *path, const uint8_t *buf)
     return ok ? 0 : -1;
 }
 
-/* Leave the panel in the stated state and give everything back. */
-static void shutdown_all(run *r)
+enum { OUT_EMU = 0, OUT_DUMP = 1, OUT_LAST = 2 };
+
+/* Before any device is opened: can each output file be written?  A missing
+ * one is created (empty; removed again unless written).  Returns -1 with the
+ * message printed. */
+static int check_outputs(run *r)
 {
+    for (int k = 0; k < 3; k++) {
+        const char *p = r->out_path[k];
+        struct stat st;
+        int fd;
+        if (!p) continue;
+        for (int j = 0; j < k; j++)
+            if (r->out_path[j] && !strcmp(r->out_path[j], p)) {
+                fprintf(stderr, "qlight-panel: %s is named for two outputs\n", p);
+                return -1;
+            }
+        fd = open(p, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        if (fd >= 0) {
+            close(fd);
+            r->out_created[k] = 1;
+            continue;
+        }
+        if (errno == EEXIST && stat(p, &st) == 0) {
+            if (S_ISDIR(st.st_mode)) errno = EISDIR;
+            else if (access(p, W_OK) == 0) continue;
+        }
+        fprintf(stderr, "qlight-panel: cannot create %s: %s\n", p, strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+/* "A", "A and B" or "A, B and C": the outputs not written. */
+static void unwritten_list(const run *r, char *buf, size_t n)
+{
+    int left = 0, done = 0;
+    for (int k = 0; k < 3; k++) left += r->out_path[k] && !r->out_written[k];
+    buf[0] = '\0';
+    for (int k = 0; k < 3; k++) {
+        size_t len = strlen(buf);
+        if (!r->out_path[k] || r->out_written[k]) continue;
+        done++;
+        snprintf(buf + len, n - len, "%s%s", done == 1 ? "" : done == left ? " and " : ", ", r->out_path[k]);
+    }
+}
+
+/* stdout: the first write error, reported once (not EPIPE after SIGPIPE: the
+ * reader went away, which stops the demo like SIGINT).  Returns -1 after an
+ * error. */
+static int check_stdout(void)
+{
+    static int reported;
+    int e = fflush(stdout) ? errno : 0;
+    if (!ferror(stdout)) return 0;
+    if (stop_signal == SIGPIPE) return 0;
+    if (!reported) fprintf(stderr, "qlight-panel: writing to stdout: %s\n", e ? strerror(e) : "write error");
+    reported = 1;
+    return -1;
+}
+
+/* Leave the panel in the stated state and give everything back.  Returns
+ * -1 when the panel could not be put to sleep (the message is printed). */
+static int shutdown_all(run *r)
+{
+    int status = 0;
     if (r->panel_up && !r->o.keep_on) {
         int e = ql_panel_sleep(&r->panel);
-        if (e) report_error(r, "putting the panel to sleep", e);
+        if (e) {
+            report_error(r, "putting the panel to sleep", e);
+            status = -1;
+        }
     }
     if (r->gpio) qlp_gpio_close(r->gpio);
     r->gpio = NULL;
@@ -255,6 +359,9 @@ static void shutdown_all(run *r)
     r->dump_buf = NULL;
     free(r->last_buf);
     r->last_buf = NULL;
+    for (int k = 0; k < 3; k++)
+        if (r->out_created[k] && !r->out_written[k]) unlink(r->out_path[k]);
+    return status;
 }
 
 int main(int argc, char **argv)
@@ -279,6 +386,13 @@ int main(int argc, char **argv)
         usage(stderr);
         return 2;
     }
+    r->out_path[OUT_EMU] = r->o.emulate;
+    r->out_path[OUT_DUMP] = r->o.dump;
+    r->out_path[OUT_LAST] = r->o.dump_last;
+    if (check_outputs(r)) {
+        shutdown_all(r);
+        return 1;
+    }
     /* Signals first: a Ctrl-C during setup also ends cleanly.  No
      * SA_RESTART, so a blocking wait returns and the loop sees the flag. */
     memset(&sa, 0, sizeof sa);
@@ -287,6 +401,10 @@ int main(int argc, char **argv)
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
     sigaction(SIGHUP, &sa, NULL);
+    /* Without a handler, a reader of stdout that goes away (| head) would
+     * kill the process with the panel lit: stop like SIGINT instead (the
+     * writes to stdout then fail with EPIPE and are dropped). */
+    sigaction(SIGPIPE, &sa, NULL);
 
     e = ql_panel_geometry(r->o.model, r->o.rotation, &geo);
     if (e) {
@@ -308,6 +426,7 @@ int main(int argc, char **argv)
         }
         qle_init(r->emu, qle_module_for(r->o.model));
         bus = qle_bus(r->emu);
+        bus = qlp_count_bus_make(&r->count, &bus);
     } else {
         qlp_gpio_config gc;
         if (qlp_spi_open(&r->spi, r->o.spi, r->o.mode, r->o.speed, err, sizeof err)) {
@@ -396,9 +515,12 @@ int main(int argc, char **argv)
             break;
         }
         if (frames_done == 0) {
-            if (r->dump_buf && write_dump(r, r->o.dump, r->dump_buf)) {
-                status = 1;
-                break;
+            if (r->dump_buf) {
+                if (write_dump(r, r->o.dump, r->dump_buf)) {
+                    status = 1;
+                    break;
+                }
+                r->out_written[OUT_DUMP] = 1;
             }
             free(r->dump_buf);
             r->dump_buf = NULL;
@@ -417,8 +539,7 @@ int main(int argc, char **argv)
                 double s = (double)(now - t_last) / 1e9;
                 unsigned long nf = frames_done - last_frames;
                 double xs = (double)(xfer_ns(r) - last_xfer) / 1e9;
-                unsigned long long bytes = r->emu ? (unsigned long long)(r->panel.cmd_bytes + r->panel.data_bytes)
-                                                  : r->spi.bytes;
+                unsigned long long bytes = bytes_sent(r);
                 uint32_t total = ql_panel_frame_bytes(&r->panel, (uint32_t)r->o.band_lines, NULL, NULL, NULL);
                 printf("%.1f fps | render %.2f ms | transfer %.2f ms per frame | SPI %.2f MB/s | bands %lu sent, %lu "
                        "skipped | bus bound %.1f fps\n",
@@ -426,7 +547,10 @@ int main(int argc, char **argv)
                        xs * 1e3 / (double)(nf ? nf : 1), xs > 0 ? (double)(bytes - last_bytes) / xs / 1e6 : 0.0,
                        r->bands_sent - last_sent, r->bands_skipped - last_skipped,
                        (double)r->o.speed / 8.0 / (double)total);
-                fflush(stdout);
+                if (check_stdout()) {
+                    status = 1;
+                    break;
+                }
                 t_last = now;
                 last_frames = frames_done;
                 last_xfer = xfer_ns(r);
@@ -441,26 +565,46 @@ int main(int argc, char **argv)
         double s = (double)(qlp_now_ns() - t_start) / 1e9;
         printf("qlight-panel: %lu frames in %.2f s (%.1f fps), bands %lu sent, %lu skipped, %lu ioctls, %llu bytes%s\n",
                frames_done, s, s > 0 ? (double)frames_done / s : 0.0, r->bands_sent, r->bands_skipped,
-               r->spi.ioctls, r->emu ? (unsigned long long)(r->panel.cmd_bytes + r->panel.data_bytes) : r->spi.bytes,
+               r->spi.ioctls, bytes_sent(r),
                stop_signal == SIGINT ? ", stopped by SIGINT"
                : stop_signal == SIGTERM ? ", stopped by SIGTERM"
-               : stop_signal ? ", stopped by SIGHUP" : "");
+               : stop_signal == SIGHUP ? ", stopped by SIGHUP"
+               : stop_signal ? ", stopped by SIGPIPE" : "");
         if (r->o.te >= 0 && r->gpio)
             printf("qlight-panel: TE: %lu frames started on an edge, %lu after the 100 ms timeout\n", r->te_edges,
                    r->te_timeouts);
     }
-    if (r->last_buf && frames_done > 0 && write_dump(r, r->o.dump_last, r->last_buf)) status = 1;
-    if (r->emu) {
+    if (frames_done == 0 && (r->o.emulate || r->o.dump || r->o.dump_last)) {
+        /* No complete picture: a PPM or dump now would show unwritten
+         * pixels, or nothing at all; writing none is the clearer result. */
+        char list[3 * 4200];
+        unwritten_list(r, list, sizeof list);
+        if (list[0])
+            fprintf(stderr, "qlight-panel: %s before the first frame was complete: %s not written\n",
+                    stop_signal == SIGINT ? "stopped by SIGINT"
+                    : stop_signal == SIGTERM ? "stopped by SIGTERM"
+                    : stop_signal == SIGHUP ? "stopped by SIGHUP"
+                    : stop_signal ? "stopped by SIGPIPE" : "failed",
+                    list);
+        status = 1;
+    } else if (r->last_buf) {
+        if (write_dump(r, r->o.dump_last, r->last_buf)) status = 1;
+        else r->out_written[OUT_LAST] = 1;
+    }
+    if (r->emu && frames_done > 0) {
         if (qle_write_ppm(r->emu, r->o.emulate)) {
             fprintf(stderr, "qlight-panel: cannot write %s: %s\n", r->o.emulate, strerror(errno));
             status = 1;
-        } else if (!r->o.quiet) {
-            printf("qlight-panel: glass written to %s (%lu pixels never written, %u protocol violations%s%s)\n",
-                   r->o.emulate, qle_unwritten(r->emu), r->emu->violations, r->emu->violations ? ": " : "",
-                   r->emu->first_violation);
+        } else {
+            r->out_written[OUT_EMU] = 1;
+            if (!r->o.quiet)
+                    printf("qlight-panel: glass written to %s (%lu pixels never written, %u protocol violations%s%s)\n",
+                       r->o.emulate, qle_unwritten(r->emu), r->emu->violations, r->emu->violations ? ": " : "",
+                       r->emu->first_violation);
         }
     }
     qld_scene_free(scene);
-    shutdown_all(r);
+    if (shutdown_all(r)) status = 1;
+    if (check_stdout()) status = 1;
     return status;
 }
