@@ -10,6 +10,7 @@
  * obj2c: its output compiles (checked by the build) and matches the reader.
  */
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -277,21 +278,33 @@ static const char *in_dir(const char *name)
     return buf[k];
 }
 
+/* Write text to the test directory's file name; its path into path. */
+static bool make_file(char *path, size_t n, const char *name, const char *text)
+{
+    FILE *f;
+    snprintf(path, n, "%s", in_dir(name));
+    f = fopen(path, "w");
+    if (!QT_CHECK(f != NULL, "cannot write %s", path))
+        return false;
+    fputs(text, f);
+    fclose(f);
+    return true;
+}
+
 static void test_file_and_obj2c(const char *obj2c)
 {
     char err[256], cmd[2048];
     char path[512];
-    FILE *f;
-    snprintf(path, sizeof path, "%s", in_dir("test_obj_cube.obj"));
-    f = fopen(path, "w");
     ql_obj o;
     qt_case("obj: load from a file (cube with quads, v/vt/vn) and obj2c");
-    if (!QT_CHECK(f != NULL, "cannot write %s", path)) { qt_end(); return; }
-    fputs("# cube\nv -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\nv -1 -1 1\nv 1 -1 1\nv 1 1 1\nv -1 1 1\n"
-          "vt 0 0\nvn 0 0 -1\nvn 0 0 1\nvn -1 0 0\nvn 1 0 0\nvn 0 -1 0\nvn 0 1 0\n"
-          "f 1/1/1 4/1/1 3/1/1 2/1/1\nf 5/1/2 6/1/2 7/1/2 8/1/2\nf 1/1/3 5/1/3 8/1/3 4/1/3\n"
-          "f 2/1/4 3/1/4 7/1/4 6/1/4\nf 1/1/5 2/1/5 6/1/5 5/1/5\nf 4/1/6 8/1/6 7/1/6 3/1/6\n", f);
-    fclose(f);
+    if (!make_file(path, sizeof path, "test_obj_cube.obj",
+                   "# cube\nv -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\nv -1 -1 1\nv 1 -1 1\nv 1 1 1\nv -1 1 1\n"
+                   "vt 0 0\nvn 0 0 -1\nvn 0 0 1\nvn -1 0 0\nvn 1 0 0\nvn 0 -1 0\nvn 0 1 0\n"
+                   "f 1/1/1 4/1/1 3/1/1 2/1/1\nf 5/1/2 6/1/2 7/1/2 8/1/2\nf 1/1/3 5/1/3 8/1/3 4/1/3\n"
+                   "f 2/1/4 3/1/4 7/1/4 6/1/4\nf 1/1/5 2/1/5 6/1/5 5/1/5\nf 4/1/6 8/1/6 7/1/6 3/1/6\n")) {
+        qt_end();
+        return;
+    }
     if (QT_CHECK(ql_obj_load(path, NULL, &o, err, sizeof err) == 0, "%s", err)) {
         uint32_t t;
         int outward = 1;
@@ -330,9 +343,11 @@ static void test_file_and_obj2c(const char *obj2c)
             QT_CHECK(rc == 0, "obj2c output compiles and equals the reader's mesh (rc %d): %s", rc, cmd);
             snprintf(cmd, sizeof cmd, "%s %s 2>%s", obj2c, in_dir("none.obj"), in_dir("test_obj_err.txt"));
             rc = system(cmd);
-            f = fopen(in_dir("test_obj_err.txt"), "r");
-            err[0] = 0;
-            if (f) { if (!fgets(err, sizeof err, f)) err[0] = 0; fclose(f); }
+            {
+                FILE *f = fopen(in_dir("test_obj_err.txt"), "r");
+                err[0] = 0;
+                if (f) { if (!fgets(err, sizeof err, f)) err[0] = 0; fclose(f); }
+            }
             QT_CHECK(rc != 0 && strstr(err, in_dir("none.obj: cannot open")), "obj2c error: %s", err);
         }
         ql_obj_free(&o);
@@ -361,27 +376,35 @@ static int run_cmd(const char *cmd, char *msg, size_t n)
     return st != -1 && WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
+/* Run the command made from fmt; check its exit status and that its
+ * stderr holds want (the check's label: the command). */
+__attribute__((format(printf, 3, 4)))
+static void expect_cmd(int want_rc, const char *want, const char *fmt, ...)
+{
+    char cmd[2048], msg[1024];
+    va_list ap;
+    int rc;
+    va_start(ap, fmt);
+    vsnprintf(cmd, sizeof cmd, fmt, ap);
+    va_end(ap);
+    rc = run_cmd(cmd, msg, sizeof msg);
+    QT_CHECK(rc == want_rc && strstr(msg, want), "%s: exit %d (want %d), '%s' (want '%s')", cmd, rc,
+             want_rc, msg, want);
+}
+
 /* obj2c's command line: errors exit 1 (2 for usage) with a message naming the problem. */
 static void test_obj2c_cli(const char *obj2c)
 {
     char cmd[2048], msg[1024], tri[512];
-    FILE *f;
-    snprintf(tri, sizeof tri, "%s", in_dir("test_obj_tri.obj"));
-    f = fopen(tri, "w");
     int rc;
     qt_case("obj2c: write errors, bad names, messages");
-    if (!QT_CHECK(f != NULL, "cannot write %s", tri)) { qt_end(); return; }
-    fputs("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", f);
-    fclose(f);
+    if (!make_file(tri, sizeof tri, "test_obj_tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")) {
+        qt_end();
+        return;
+    }
     /* a full disk on stdout and on -o */
-    snprintf(cmd, sizeof cmd, "%s %s >/dev/full", obj2c, tri);
-    rc = run_cmd(cmd, msg, sizeof msg);
-    QT_CHECK(rc == 1 && strstr(msg, "obj2c: error writing stdout: No space left on device"),
-             "stdout on /dev/full: exit %d, '%s'", rc, msg);
-    snprintf(cmd, sizeof cmd, "%s -o /dev/full %s", obj2c, tri);
-    rc = run_cmd(cmd, msg, sizeof msg);
-    QT_CHECK(rc == 1 && strstr(msg, "obj2c: error writing /dev/full: No space left on device"),
-             "-o /dev/full: exit %d, '%s'", rc, msg);
+    expect_cmd(1, "obj2c: error writing stdout: No space left on device", "%s %s >/dev/full", obj2c, tri);
+    expect_cmd(1, "obj2c: error writing /dev/full: No space left on device", "%s -o /dev/full %s", obj2c, tri);
     {
         /* a file size limit (EFBIG, not SIGXFSZ) cuts the output short: no partial file is left */
         const char *fan = in_dir("test_obj_fan.obj"), *c = in_dir("test_obj_fan.c");
@@ -401,19 +424,15 @@ static void test_obj2c_cli(const char *obj2c)
         QT_CHECK(rc == 1 && strstr(msg, "File too large (incomplete file removed)") && g == NULL,
                  "ulimit -f 1: exit %d, '%s', %s", rc, msg, g ? "partial file left" : "no file");
         if (g) fclose(g);
-        f = fopen("/dev/full", "r");
-        QT_CHECK(f != NULL, "-o /dev/full removed /dev/full");
-        if (f) fclose(f);
+        g = fopen("/dev/full", "r");
+        QT_CHECK(g != NULL, "-o /dev/full removed /dev/full");
+        if (g) fclose(g);
     }
     {
         /* messages: the reason is given; --help is no error */
-        snprintf(cmd, sizeof cmd, "%s -o /nonexistent/a.c %s", obj2c, tri);
-        rc = run_cmd(cmd, msg, sizeof msg);
-        QT_CHECK(rc == 1 && strstr(msg, "obj2c: cannot write /nonexistent/a.c: No such file or directory"),
-                 "-o /nonexistent/a.c: exit %d, '%s'", rc, msg);
-        snprintf(cmd, sizeof cmd, "%s %s", obj2c, dir);
-        rc = run_cmd(cmd, msg, sizeof msg);
-        QT_CHECK(rc == 1 && strstr(msg, ": read error: Is a directory"), "obj2c DIR: exit %d, '%s'", rc, msg);
+        expect_cmd(1, "obj2c: cannot write /nonexistent/a.c: No such file or directory", "%s -o /nonexistent/a.c %s",
+                   obj2c, tri);
+        expect_cmd(1, ": read error: Is a directory", "%s %s", obj2c, dir);
         snprintf(cmd, sizeof cmd, "%s --help | grep -q '^usage: obj2c'", obj2c);
         rc = run_cmd(cmd, msg, sizeof msg);
         QT_CHECK(rc == 0 && msg[0] == 0, "--help: exit %d, stderr '%s'", rc, msg);
