@@ -14,7 +14,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "qtest.h"
 #include <qlight/qlight.h>
@@ -424,6 +426,19 @@ static void test_obj2c_cli(const char *obj2c)
         QT_CHECK(rc == 1 && strstr(msg, "File too large (incomplete file removed)") && g == NULL,
                  "ulimit -f 1: exit %d, '%s', %s", rc, msg, g ? "partial file left" : "no file");
         if (g) fclose(g);
+        {
+            /* through a symbolic link the name is kept (removing it would
+             * leave the truncated data behind the target's name) */
+            const char *lnk = in_dir("test_obj_lnk.c");
+            struct stat ls;
+            remove(lnk);
+            QT_CHECK(symlink("test_obj_tgt.c", lnk) == 0, "symlink %s", lnk);
+            snprintf(cmd, sizeof cmd, "ulimit -f 1; exec %s -o %s %s", obj2c, lnk, fan);
+            rc = run_cmd(cmd, msg, sizeof msg);
+            QT_CHECK(rc == 1 && !strstr(msg, "removed") && lstat(lnk, &ls) == 0 && S_ISLNK(ls.st_mode),
+                     "ulimit -f 1 through a symlink: exit %d, '%s', the link %s", rc, msg,
+                     lstat(lnk, &ls) == 0 ? "kept" : "removed");
+        }
         g = fopen("/dev/full", "r");
         QT_CHECK(g != NULL, "-o /dev/full removed /dev/full");
         if (g) fclose(g);

@@ -169,6 +169,18 @@ else bad "ulimit -f 1: exit $rc, '$(cat "$tmp/out")', file: $(ls -l "$tmp/limit.
 (ulimit -f 1; exec "$SIM" --size 8x8 -o "$tmp/small.ppm" --diff "$tmp/limit.ppm") > "$tmp/out" 2>&1; rc=$?
 if [ "$rc" -eq 0 ] && [ -s "$tmp/small.ppm" ]; then ok "ulimit -f 1: an 8x8 image still fits"
 else bad "ulimit -f 1, 8x8: exit $rc, '$(cat "$tmp/out")'"; fi
+# through a symbolic link or a second hard link the name is not removed (that
+# would leave the truncated data behind the other name); the message says so
+echo precious > "$tmp/target.ppm"; ln -s target.ppm "$tmp/sym.ppm"
+(ulimit -f 1; exec "$SIM" --size 100x100 -o "$tmp/sym.ppm") > "$tmp/out" 2>&1; rc=$?
+if [ "$rc" -eq 1 ] && [ -L "$tmp/sym.ppm" ] && ! grep -q "removed" "$tmp/out"; then
+  ok "ulimit -f 1 through a symlink: exit 1, the link kept: $(cat "$tmp/out")"
+else bad "symlink: exit $rc, '$(cat "$tmp/out")', $(ls -l "$tmp/sym.ppm" 2>&1)"; fi
+echo precious > "$tmp/hard1.ppm"; ln "$tmp/hard1.ppm" "$tmp/hard2.ppm"
+(ulimit -f 1; exec "$SIM" --size 100x100 -o "$tmp/hard1.ppm") > "$tmp/out" 2>&1; rc=$?
+if [ "$rc" -eq 1 ] && [ -e "$tmp/hard1.ppm" ] && ! grep -q "removed" "$tmp/out"; then
+  ok "ulimit -f 1 with a second hard link: exit 1, the name kept"
+else bad "hard link: exit $rc, '$(cat "$tmp/out")'"; fi
 expect_err 1 "/dev/full: write failed: No space left on device" --size 8x8 -o /dev/full
 if [ -c /dev/full ]; then ok "/dev/full is still there"; else bad "/dev/full was removed"; fi
 expect_err 1 "$tmp/none.obj" --obj "$tmp/none.obj"

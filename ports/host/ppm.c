@@ -47,11 +47,15 @@ int ql_ppm_write(const char *path, int w, int h, const uint8_t *rgb,
     f = to_stdout ? stdout : fopen(path, "wb");
     if (!f)
         return fail(err, errlen, QL_PPM_EIO, path, "cannot create: %s", strerror(errno));
-    /* a regular file that cannot be written completely is removed again
-     * (never a device or a pipe: /dev/full stays) */
+    /* A file that cannot be written completely is removed again, but only
+     * a plain one: not a device or a pipe (/dev/full stays), and not one
+     * reached through a symbolic link or with other hard links (removing
+     * the name would leave the truncated data behind another name). */
     if (!to_stdout) {
-        struct stat st;
-        regular = fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode);
+        struct stat st, ln;
+        regular = fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode) && st.st_nlink == 1 &&
+                  lstat(path, &ln) == 0 && S_ISREG(ln.st_mode) && ln.st_dev == st.st_dev &&
+                  ln.st_ino == st.st_ino;
     }
     if (comment && strchr(comment, '\n') == NULL)
         fprintf(f, "P6\n# %s\n%d %d\n255\n", comment, w, h);
