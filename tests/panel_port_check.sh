@@ -128,6 +128,21 @@ for demo in "$v1" "$v2"; do
   else bad "$n" "exit $rc" "$out"; fi
 done
 
+# Outputs created by the check are removed again when setup fails, and a
+# file size limit is an error, not a kill (SIGXFSZ ignored).
+for demo in "$v1" "$v2"; do
+  b=$(basename "$demo")
+  rm -f "$tmp/d.bin" "$tmp/l.bin"
+  out=$("$demo" --spi "$tmp/missing" --dc 1 --dump-frame "$tmp/d.bin" --dump-last "$tmp/l.bin" 2>&1); rc=$?
+  n="$b: the SPI device cannot be opened: exit 1, the dump files it created removed"
+  if [ "$rc" -eq 1 ] && [ ! -e "$tmp/d.bin" ] && [ ! -e "$tmp/l.bin" ]; then ok "$n"
+  else bad "$n" "exit $rc" "$out" "$(ls -l "$tmp/d.bin" "$tmp/l.bin" 2>&1)"; fi
+  rm -f "$tmp/g.ppm"
+  out=$(ulimit -f 10; exec "$demo" --emulate "$tmp/g.ppm" --frames 1 --quiet 2>&1); rc=$?
+  n="$b: --emulate under ulimit -f 10: exit 1 with the reason, not killed by SIGXFSZ"
+  if [ "$rc" -eq 1 ] && [[ "$out" == *"File too large"* ]]; then ok "$n"; else bad "$n" "exit $rc" "$out"; fi
+done
+
 # Minor: a character device or file that is not spidev.
 for demo in "$v1" "$v2"; do
   b=$(basename "$demo")

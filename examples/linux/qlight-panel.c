@@ -389,12 +389,9 @@ int main(int argc, char **argv)
     r->out_path[OUT_EMU] = r->o.emulate;
     r->out_path[OUT_DUMP] = r->o.dump;
     r->out_path[OUT_LAST] = r->o.dump_last;
-    if (check_outputs(r)) {
-        shutdown_all(r);
-        return 1;
-    }
-    /* Signals first: a Ctrl-C during setup also ends cleanly.  No
-     * SA_RESTART, so a blocking wait returns and the loop sees the flag. */
+    /* Signals first, before any output file is created: a Ctrl-C during
+     * setup also ends cleanly.  No SA_RESTART, so a blocking wait returns
+     * and the loop sees the flag. */
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_signal;
     sigemptyset(&sa.sa_mask);
@@ -405,10 +402,18 @@ int main(int argc, char **argv)
      * kill the process with the panel lit: stop like SIGINT instead (the
      * writes to stdout then fail with EPIPE and are dropped). */
     sigaction(SIGPIPE, &sa, NULL);
+    /* A file size limit makes a write fail with EFBIG (reported, the panel
+     * put to sleep) instead of killing the process. */
+    (void)signal(SIGXFSZ, SIG_IGN);
+    if (check_outputs(r)) {
+        shutdown_all(r);
+        return 1;
+    }
 
     e = ql_panel_geometry(r->o.model, r->o.rotation, &geo);
     if (e) {
         fprintf(stderr, "qlight-panel: %s\n", ql_panel_strerror(e));
+        shutdown_all(r);
         return 2;
     }
     limit = ql_panel_max_write_hz(r->o.model);
@@ -422,6 +427,7 @@ int main(int argc, char **argv)
         r->emu = malloc(sizeof *r->emu);
         if (!r->emu) {
             fprintf(stderr, "qlight-panel: out of memory\n");
+            shutdown_all(r);
             return 1;
         }
         qle_init(r->emu, qle_module_for(r->o.model));
@@ -431,6 +437,7 @@ int main(int argc, char **argv)
         qlp_gpio_config gc;
         if (qlp_spi_open(&r->spi, r->o.spi, r->o.mode, r->o.speed, err, sizeof err)) {
             fprintf(stderr, "qlight-panel: %s\n", err);
+            shutdown_all(r);
             return 1;
         }
         memset(&gc, 0, sizeof gc);
