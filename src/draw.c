@@ -391,8 +391,8 @@ static QL_NOINLINE unsigned ql__clip_fan(ql__band_job *j, const ql_vec4 q[3], co
 
 /* A triangle with a vertex outside a clip plane: recompute its vertices
  * from the mesh, clip, and draw the polygon as a fan (through the band's
- * raster vertices). */
-/* Kept out of line: its vertices stay off the common path's stack. */
+ * raster vertices).  Kept out of line: its vertices stay off the common
+ * path's stack. */
 static QL_NOINLINE uint32_t ql__draw_clipped(ql__band_job *j, const uint32_t vi[3])
 {
     const ql_draw_ctx *c = j->c;
@@ -664,8 +664,6 @@ int ql_draw_begin(ql_draw_ctx *ctx, const ql_draw_params *p, int32_t width, int3
     return rc;
 }
 
-/* Division-free test: 1 when the vertex projects at least 2 rows above
- * band row y0, 2 when at least 2 rows below row y1, 0 otherwise (or w <= 0). */
 /* The clip-space y and w of the vertex at *pp (the rows ql__vpos
  * computes, the same bits); false when they do not place its triangles
  * (w <= 0, a saturated value, or outside a clip plane: a clipped
@@ -682,6 +680,9 @@ static bool ql__vertex_yw(const ql_draw_ctx *c, const ql_vec3 *pp, ql_fix *yc_ou
     return d.clip == 0 && !(q.w <= 0 || q.y == QL_FIX_MAX || q.y == QL_FIX_MIN || q.w == QL_FIX_MAX);
 }
 
+/* Division-free test: 1 when the vertex projects at least 2 rows above
+ * band row y0, 2 when at least 2 rows below row y1, 0 otherwise (or when
+ * ql__vertex_yw cannot place it). */
 static unsigned ql__band_side(const ql_draw_ctx *c, const ql_vec3 *pp, int32_t y0, int32_t y1)
 {
     ql_fix yc, w;

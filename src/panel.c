@@ -145,10 +145,11 @@ static void wait(ql_panel *p, uint32_t ms)
     p->bus.delay_ms(p->bus.user, ms);
 }
 
-static uint8_t madctl_for(const ql_panel *p)
+/* MADCTL for the panel's configuration at the geometry geo. */
+static uint8_t madctl_for(const ql_panel *p, const ql_panel_geometry_info *geo)
 {
     uint32_t bgr = models[p->cfg.model].bgr ^ ((p->cfg.flags & QL_PANEL_FLIP_BGR) ? 1u : 0u);
-    return (uint8_t)(p->geo.madctl | (bgr ? QL_MADCTL_BGR : 0u));
+    return (uint8_t)(geo->madctl | (bgr ? QL_MADCTL_BGR : 0u));
 }
 
 int ql_panel_init(ql_panel *p, const ql_panel_bus *bus, const ql_panel_config *cfg)
@@ -188,7 +189,7 @@ int ql_panel_init(ql_panel *p, const ql_panel_bus *bus, const ql_panel_config *c
     /* COLMOD 0x55: 65K colours (RGB interface bits), 16 bits per pixel on
      * the MCU interface. */
     if ((e = cmd1(p, QL_DCS_COLMOD, 0x55u)) != 0) return e;
-    p->madctl = madctl_for(p);
+    p->madctl = madctl_for(p, &p->geo);
     if ((e = cmd1(p, QL_DCS_MADCTL, p->madctl)) != 0) return e;
     inv = models[p->cfg.model].invert ^ ((p->cfg.flags & QL_PANEL_FLIP_INVERT) ? 1u : 0u);
     if ((e = cmd(p, inv ? QL_DCS_INVON : QL_DCS_INVOFF)) != 0) return e;
@@ -202,26 +203,19 @@ int ql_panel_init(ql_panel *p, const ql_panel_bus *bus, const ql_panel_config *c
 
 int ql_panel_set_rotation(ql_panel *p, uint32_t rotation)
 {
-    ql_panel_geometry_info geo, old;
-    uint32_t old_rotation;
+    ql_panel_geometry_info geo;
     uint8_t madctl;
     int e;
     if (!p || !p->bus.write_cmd || !p->bus.write_data) return QL_PANEL_ERR_ARG;
     e = ql_panel_geometry(p->cfg.model, rotation, &geo);
     if (e) return e;
-    old = p->geo;
-    old_rotation = p->cfg.rotation;
+    madctl = madctl_for(p, &geo);
+    /* the new rotation is taken only once the controller has it (on a bus
+     * error it may hold either: call again, or ql_panel_init) */
+    e = cmd1(p, QL_DCS_MADCTL, madctl);
+    if (e) return e;
     p->geo = geo;
     p->cfg.rotation = rotation;
-    madctl = madctl_for(p);
-    e = cmd1(p, QL_DCS_MADCTL, madctl);
-    if (e) {
-        /* the driver keeps the rotation it had (the controller may hold
-         * either: call again, or ql_panel_init) */
-        p->geo = old;
-        p->cfg.rotation = old_rotation;
-        return e;
-    }
     p->madctl = madctl;
     return QL_PANEL_OK;
 }
